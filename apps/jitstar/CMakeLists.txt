@@ -1,0 +1,5 @@
+file(GLOB JITSTAR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(jitstar_cli ${JITSTAR_CLI_SOURCES})
+set_target_properties(jitstar_cli PROPERTIES OUTPUT_NAME jitstar RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+target_link_libraries(jitstar_cli PRIVATE jitstar)
+target_compile_options(jitstar_cli PRIVATE ${JITSTAR_WARNINGS})

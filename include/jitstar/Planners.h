@@ -1,0 +1,24 @@
+// The planners the CLI and benchmarks can run, by name.
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace jitstar {
+
+/** Planner names: JITstar, JITstar-noJIT, JITstar-edge, JITstar-sample, and OMPL's
+ *  RRTConnect, RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar
+ *  when the OMPL in use has it). */
+std::vector<std::string> plannerNames();
+
+/** Allocates a planner by name, with the benchmark parameters of
+ *  shared/design/benchmarks.md (maxEdgeLength: the RRTs' range for this dimension).
+ *  Throws std::invalid_argument listing the valid names for an unknown one. */
+ompl::base::PlannerPtr makePlanner(const std::string& name,
+                                   const ompl::base::SpaceInformationPtr& si,
+                                   std::uint32_t seed = 0);
+
+}  // namespace jitstar

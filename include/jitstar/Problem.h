@@ -1,0 +1,84 @@
+// Abstract benchmark problems (PDT's narrow passage and random rectangles) in R^n,
+// their JSON files, and the OMPL setup that plans on them.
+#pragma once
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstdint>
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jitstar {
+
+/** Thrown for any malformed or inconsistent problem; what() names the problem. */
+class ProblemError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** An axis-aligned box obstacle. */
+struct Box {
+  std::vector<double> center;
+  std::vector<double> widths;  ///< full side lengths
+};
+
+/** A problem in R^n: bounds, start, goal, box obstacles, collision resolution. */
+struct Problem {
+  std::string type{"custom"};         ///< "np", "rr", "rr-pdt" or "custom"
+  std::optional<std::uint64_t> seed;  ///< the generator's seed, for generated problems
+  std::vector<std::pair<double, double>> bounds;
+  std::vector<double> start;
+  std::vector<double> goal;
+  std::vector<Box> boxes;
+  double resolution{5e-6};  ///< OMPL's state validity checking resolution (fraction)
+  std::optional<double> optimalCost;  ///< known optimum, if any (NP: 0.423607)
+
+  std::size_t dimension() const { return bounds.size(); }
+  /** Throws ProblemError naming the first thing that is wrong (dimensions, NaN,
+   *  empty bounds, non-positive widths or resolution, start/goal out of bounds or
+   *  inside an obstacle). */
+  void validate() const;
+  /** True when the point is inside the bounds and outside every box. */
+  bool isValid(const double* x) const;
+};
+
+/** PDT's narrow passage in R^n (n >= 2). */
+Problem makeNarrowPassage(std::size_t dimension);
+/** Random rectangles in R^n from a seed: PDT's 35 uniform boxes, plus (unless pdtOnly)
+ *  15 boxes straddling the start-goal segment. */
+Problem makeRandomRectangles(std::size_t dimension, std::uint64_t seed, bool pdtOnly = false);
+/** Generates by type name: "np", "rr", "rr-pdt". Throws ProblemError for others. */
+Problem makeProblem(const std::string& type, std::size_t dimension, std::uint64_t seed);
+
+nlohmann::json toJson(const Problem& p);
+/** Parses and validates; throws ProblemError with the field at fault. */
+Problem problemFromJson(const nlohmann::json& j);
+Problem loadProblem(const std::string& path);
+void saveProblem(const Problem& p, const std::string& path);
+
+/** OMPL objects for planning on a problem: a RealVectorStateSpace with its bounds, a
+ *  box validity checker, the resolution, start and goal, path-length objective. */
+struct ProblemSetup {
+  ompl::base::SpaceInformationPtr si;
+  ompl::base::ProblemDefinitionPtr pdef;
+};
+ProblemSetup makeSetup(const Problem& p);
+
+/** Independent re-validation of a path (no OMPL motion validator involved). */
+struct PathCheck {
+  bool valid{false};
+  std::string reason;  ///< empty when valid
+  double length{0.0};
+};
+/** Checks that the path starts at the start and ends at the goal (within tol), every
+ *  waypoint is in bounds, and every segment is collision-free when discretised at the
+ *  problem's resolution (step = resolution * max extent of the space). */
+PathCheck validatePath(const Problem& p, const std::vector<std::vector<double>>& path,
+                       double tol = 1e-9);
+
+}  // namespace jitstar
