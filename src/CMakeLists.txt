@@ -2,7 +2,7 @@ file(GLOB_RECURSE JITSTAR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(jitstar ${JITSTAR_SOURCES})
 target_include_directories(jitstar
   PUBLIC ${PROJECT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 target_link_libraries(jitstar PUBLIC ompl_external Eigen3::Eigen nlohmann_json::nlohmann_json
                               PRIVATE Boost::boost)
 target_compile_options(jitstar PRIVATE ${JITSTAR_WARNINGS})

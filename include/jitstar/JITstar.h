@@ -20,6 +20,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -51,6 +52,7 @@ class JITstar : public ompl::base::Planner {
 
   void setup() override;
   void clear() override;
+  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 

@@ -1,0 +1,195 @@
+#include "JITstarImpl.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+namespace jitstar {
+
+using planner::kInf;
+using planner::kNoVertex;
+
+namespace {
+constexpr std::size_t kMaxGoals = 100;
+
+ompl::RNG makeRng(std::uint32_t seed) { return seed == 0 ? ompl::RNG() : ompl::RNG(seed); }
+}  // namespace
+
+JITstar::Impl::Impl(JITstar& owner, ompl::base::SpaceInformationPtr si,
+                    ompl::base::ProblemDefinitionPtr pdef)
+    : si_(std::move(si)),
+      pdef_(std::move(pdef)),
+      owner_(owner),
+      graph_(si_),
+      validator_(si_, graph_),
+      dimension_(si_->getStateDimension()),
+      rng_(makeRng(owner.seed_)) {
+  objective_ = pdef_->getOptimizationObjective();
+  realVector_ = si_->getStateSpace()->getType() == ompl::base::STATE_SPACE_REAL_VECTOR;
+  uniformSampler_ = si_->allocStateSampler();
+  scratch_ = si_->allocState();
+  point_.assign(dimension_, 0.0);
+  sparseLevel_ = owner.initialSparseChecks_;
+}
+
+JITstar::Impl::~Impl() {
+  for (auto* s : bestPath_) si_->freeState(s);
+  si_->freeState(scratch_);
+}
+
+double JITstar::Impl::costHeuristic(VertexId a, VertexId b) const {
+  return objective_->motionCostHeuristic(graph_[a].state, graph_[b].state).value();
+}
+
+double JITstar::Impl::cost(VertexId a, VertexId b) const {
+  return objective_->motionCost(graph_[a].state, graph_[b].state).value();
+}
+
+double JITstar::Impl::informedMeasure() const {
+  const double space = si_->getSpaceMeasure();
+  if (!(bestCost_ < kInf) || !phs_) return space;
+  return std::min(space, sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_));
+}
+
+bool JITstar::Impl::inInformedSet(const ompl::base::State* s) const {
+  if (!(bestCost_ < kInf)) return true;
+  double toGoal = kInf;
+  for (VertexId goal : goals_)
+    toGoal = std::min(toGoal, objective_->motionCostHeuristic(s, graph_[goal].state).value());
+  const double fromStart = objective_->motionCostHeuristic(graph_[starts_.front()].state, s).value();
+  return fromStart + toGoal < bestCost_;
+}
+
+JITstar::Impl::VertexId JITstar::Impl::addVertex(const ompl::base::State* s, bool linkNow) {
+  const VertexId id = linkNow ? graph_.addNow(s) : graph_.add(s);
+  auto& v = graph_[id];
+  if (!starts_.empty()) {
+    const auto* start = graph_[starts_.front()].state;
+    v.costToComeHeuristic = objective_->motionCostHeuristic(start, v.state).value();
+    v.effortToComeHeuristic = validator_.segmentEffort(start, v.state);
+  }
+  for (VertexId goal : goals_)
+    v.costToGoHeuristic =
+        std::min(v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
+  if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+  ++sampleCount_;
+  return id;
+}
+
+bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& ptc,
+                               ompl::base::PlannerStatus& status) {
+  auto& pis = owner_.pis_;
+  // One start: the first valid one.
+  if (const ompl::base::State* start = pis.nextStart()) {
+    const VertexId id = graph_.add(start);
+    graph_[id].isStart = true;
+    starts_.push_back(id);
+  }
+  if (starts_.empty()) {
+    status = ompl::base::PlannerStatus::INVALID_START;
+    return false;
+  }
+  if (!pdef_->getGoal()->hasType(ompl::base::GOAL_SAMPLEABLE_REGION)) {
+    OMPL_ERROR("%s: the goal must be a sampleable region.", owner_.getName().c_str());
+    status = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    return false;
+  }
+  for (const ompl::base::State* goal = pis.nextGoal(ptc); goal != nullptr && goals_.size() < kMaxGoals;
+       goal = pis.nextGoal()) {
+    const VertexId id = graph_.add(goal);
+    graph_[id].isGoal = true;
+    goals_.push_back(id);
+  }
+  if (goals_.empty()) {
+    status = ompl::base::PlannerStatus::INVALID_GOAL;
+    return false;
+  }
+  // Heuristics of the start and goals themselves.
+  for (VertexId id : starts_) {
+    auto& v = graph_[id];
+    v.costToComeHeuristic = 0.0;
+    v.effortToComeHeuristic = 0.0;
+    for (VertexId goal : goals_)
+      v.costToGoHeuristic = std::min(v.costToGoHeuristic, costHeuristic(id, goal));
+    if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+  }
+  for (VertexId id : goals_) {
+    auto& v = graph_[id];
+    v.costToComeHeuristic = costHeuristic(starts_.front(), id);
+    v.effortToComeHeuristic = validator_.segmentEffort(graph_[starts_.front()].state, v.state);
+    v.costToGoHeuristic = 0.0;
+    if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+  }
+  if (realVector_ && goals_.size() == 1) {
+    using RV = ompl::base::RealVectorStateSpace::StateType;
+    const auto* a = graph_[starts_.front()].state->as<RV>()->values;
+    const auto* b = graph_[goals_.front()].state->as<RV>()->values;
+    const std::vector<double> fa(a, a + dimension_), fb(b, b + dimension_);
+    if (si_->distance(graph_[starts_.front()].state, graph_[goals_.front()].state) > 0.0)
+      phs_ = std::make_unique<sampling::PhsSampler>(fa, fb);
+  }
+  graph_.setNeighbourhood(owner_.useKNearest_, owner_.rewireFactor_, informedMeasure());
+  // A start that already satisfies the goal is a solution of zero length.
+  for (VertexId goal : goals_) {
+    if (si_->distance(graph_[starts_.front()].state, graph_[goal].state) == 0.0) {
+      restartForwardSearch();
+      connectForward(goal, starts_.front(), 0.0);
+    }
+  }
+  initialised_ = true;
+  return true;
+}
+
+void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) {
+  if (continueReverseSearch()) {
+    iterateReverseSearch();
+  } else if (continueForwardSearch()) {
+    iterateForwardSearch();
+  } else {
+    improveApproximation(ptc);
+  }
+}
+
+void JITstar::Impl::publish() {
+  auto& c = owner_.counters_;
+  const auto& v = validator_.counters();
+  c.stateChecks.store(v.stateChecks, std::memory_order_relaxed);
+  c.edgeChecks.store(v.edgeChecks, std::memory_order_relaxed);
+  c.samples.store(sampleCount_, std::memory_order_relaxed);
+  c.vertices.store(graph_.size(), std::memory_order_relaxed);
+  c.batches.store(batches_, std::memory_order_relaxed);
+  c.reverseRestarts.store(reverseRestarts_, std::memory_order_relaxed);
+  c.jitEdgeShortcuts.store(jitShortcuts_, std::memory_order_relaxed);
+  c.jitEdgeSurrogates.store(jitSurrogates_, std::memory_order_relaxed);
+  c.jitSamples.store(jitSamples_, std::memory_order_relaxed);
+}
+
+std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& distanceToGoal) const {
+  std::vector<const ompl::base::State*> path;
+  distanceToGoal = kInf;
+  if (closestToGoal_ == kNoVertex || !forwardValid(closestToGoal_)) return path;
+  for (VertexId v = closestToGoal_; v != kNoVertex; v = graph_[v].forwardParent)
+    path.push_back(graph_[v].state);
+  std::reverse(path.begin(), path.end());
+  pdef_->getGoal()->isSatisfied(path.back(), &distanceToGoal);
+  return path;
+}
+
+void JITstar::Impl::fillPlannerData(ompl::base::PlannerData& data) const {
+  for (VertexId id : graph_.ids()) {
+    const auto& v = graph_[id];
+    const ompl::base::PlannerDataVertex vertex(v.state, static_cast<int>(id));
+    if (v.isStart) {
+      data.addStartVertex(vertex);
+    } else if (v.isGoal) {
+      data.addGoalVertex(vertex);
+    } else {
+      data.addVertex(vertex);
+    }
+    if (forwardValid(id) && v.forwardParent != kNoVertex)
+      data.addEdge(ompl::base::PlannerDataVertex(graph_[v.forwardParent].state,
+                                                 static_cast<int>(v.forwardParent)),
+                   vertex);
+  }
+}
+
+}  // namespace jitstar

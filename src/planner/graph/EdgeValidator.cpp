@@ -1,0 +1,138 @@
+#include "graph/EdgeValidator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jitstar::planner {
+
+EdgeValidator::EdgeValidator(ompl::base::SpaceInformationPtr si, Graph& graph)
+    : si_(std::move(si)), graph_(graph), scratch_(si_->allocState()) {}
+
+EdgeValidator::~EdgeValidator() { si_->freeState(scratch_); }
+
+void EdgeValidator::clear() {
+  records_.clear();
+  counters_ = Counters{};
+}
+
+bool EdgeValidator::isValid(const ompl::base::State* s) {
+  ++counters_.stateChecks;
+  return si_->isValid(s);
+}
+
+unsigned int EdgeValidator::segments(const ompl::base::State* a, const ompl::base::State* b) const {
+  return std::max(1u, si_->getStateSpace()->validSegmentCount(a, b));
+}
+
+double EdgeValidator::segmentEffort(const ompl::base::State* a, const ompl::base::State* b) const {
+  return static_cast<double>(segments(a, b) - 1);
+}
+
+bool EdgeValidator::checkPoint(const ompl::base::State* a, const ompl::base::State* b, double t) {
+  si_->getStateSpace()->interpolate(a, b, t, scratch_);
+  return isValid(scratch_);
+}
+
+bool EdgeValidator::sparseValid(VertexId a, VertexId b, std::uint32_t level) {
+  Record& r = records_[undirectedKey(a, b)];
+  if (r.invalid) return false;
+  if (r.valid || r.level >= level) return true;
+  const auto* sa = graph_[std::min(a, b)].state;
+  const auto* sb = graph_[std::max(a, b)].state;
+  const unsigned int n = segments(sa, sb);
+  if (level + 1 >= n) return fullValid(a, b);
+  ++counters_.edgeChecks;
+  const std::uint32_t m = level + 1;
+  const std::uint64_t previous = r.level + 1;
+  for (std::uint32_t i = 1; i < m; ++i) {
+    if (r.level > 0 && (i * previous) % m == 0) continue;  // checked at the lower level
+    if (!checkPoint(sa, sb, static_cast<double>(i) / m)) {
+      r.invalid = true;
+      return false;
+    }
+  }
+  r.level = level;
+  return true;
+}
+
+bool EdgeValidator::fullValid(VertexId a, VertexId b) {
+  Record& r = records_[undirectedKey(a, b)];
+  if (r.invalid) return false;
+  if (r.valid) return true;
+  ++counters_.edgeChecks;
+  const auto* sa = graph_[std::min(a, b)].state;
+  const auto* sb = graph_[std::max(a, b)].state;
+  // Round the segment count up to a multiple of the sparse count so the sparse points
+  // are among the full check's points (a finer check than the resolution asks for).
+  const std::uint64_t m = r.level + 1;
+  const std::uint64_t n = ((segments(sa, sb) + m - 1) / m) * m;
+  const std::uint64_t skip = n / m;
+  std::uint64_t top = 1;
+  while (top < n) top <<= 1;
+  // Every index in (0, n) has one lowest set bit: visiting strides from coarse to fine
+  // visits each interior point once, in bisection order.
+  for (std::uint64_t stride = top; stride >= 1; stride >>= 1) {
+    for (std::uint64_t i = stride; i < n; i += 2 * stride) {
+      if (r.level > 0 && i % skip == 0) continue;
+      if (!checkPoint(sa, sb, static_cast<double>(i) / static_cast<double>(n))) {
+        r.invalid = true;
+        return false;
+      }
+    }
+  }
+  r.valid = true;
+  return true;
+}
+
+bool EdgeValidator::motionValid(const ompl::base::State* a, const ompl::base::State* b) {
+  ++counters_.edgeChecks;
+  const std::uint64_t n = segments(a, b);
+  std::uint64_t top = 1;
+  while (top < n) top <<= 1;
+  for (std::uint64_t stride = top; stride >= 1; stride >>= 1)
+    for (std::uint64_t i = stride; i < n; i += 2 * stride)
+      if (!checkPoint(a, b, static_cast<double>(i) / static_cast<double>(n))) return false;
+  return true;
+}
+
+bool EdgeValidator::sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,
+                                      std::uint32_t level) {
+  const unsigned int n = segments(a, b);
+  if (level + 1 >= n) return motionValid(a, b);
+  ++counters_.edgeChecks;
+  for (std::uint32_t i = 1; i <= level; ++i)
+    if (!checkPoint(a, b, static_cast<double>(i) / (level + 1))) return false;
+  return true;
+}
+
+void EdgeValidator::markSparse(VertexId a, VertexId b, std::uint32_t level) {
+  Record& r = records_[undirectedKey(a, b)];
+  if (!r.invalid && !r.valid) r.level = std::max(r.level, level);
+}
+
+double EdgeValidator::effort(VertexId a, VertexId b) const {
+  auto it = records_.find(undirectedKey(a, b));
+  const double total = segmentEffort(graph_[a].state, graph_[b].state);
+  if (it == records_.end()) return total;
+  if (it->second.invalid) return kInf;
+  if (it->second.valid) return 0.0;
+  return std::max(0.0, total - it->second.level);
+}
+
+bool EdgeValidator::knownInvalid(VertexId a, VertexId b) const {
+  auto it = records_.find(undirectedKey(a, b));
+  return it != records_.end() && it->second.invalid;
+}
+
+bool EdgeValidator::knownValid(VertexId a, VertexId b) const {
+  auto it = records_.find(undirectedKey(a, b));
+  return it != records_.end() && it->second.valid;
+}
+
+void EdgeValidator::markValid(VertexId a, VertexId b) {
+  Record& r = records_[undirectedKey(a, b)];
+  r.valid = true;
+  r.invalid = false;
+}
+
+}  // namespace jitstar::planner

@@ -1,0 +1,83 @@
+// Collision checking of graph edges for both searches, with a record per edge of what
+// is known: the sparse level checked so far, or that it is fully valid or invalid.
+//
+// Sparse checks are nested: level L checks the L interior points at i/(L+1); levels grow
+// as L -> 2L+1, so the points of a lower level are reused. A full check visits the
+// segment's points coarse-to-fine (bisection order) and skips the sparse points done.
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstdint>
+#include <unordered_map>
+
+#include "graph/Graph.h"
+
+namespace jitstar::planner {
+
+class EdgeValidator {
+ public:
+  struct Counters {
+    std::uint64_t stateChecks{0};
+    std::uint64_t edgeChecks{0};
+  };
+
+  EdgeValidator(ompl::base::SpaceInformationPtr si, Graph& graph);
+  ~EdgeValidator();
+  EdgeValidator(const EdgeValidator&) = delete;
+  EdgeValidator& operator=(const EdgeValidator&) = delete;
+
+  void clear();
+
+  /** Checks a single state (counted). */
+  bool isValid(const ompl::base::State* s);
+  /** Lazy check at sparse level L (reverse search). */
+  bool sparseValid(VertexId a, VertexId b, std::uint32_t level);
+  /** Full check at the space's resolution (forward search); reuses sparse checks. */
+  bool fullValid(VertexId a, VertexId b);
+  /** Full check of a straight motion between raw states (not recorded). */
+  bool motionValid(const ompl::base::State* a, const ompl::base::State* b);
+  /** Sparse check of a straight motion between raw states (not recorded). */
+  bool sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,
+                         std::uint32_t level);
+  /** Records that the edge passed the sparse check at this level. */
+  void markSparse(VertexId a, VertexId b, std::uint32_t level);
+
+  /** Collision checks still needed to validate the edge (0 when known valid). */
+  double effort(VertexId a, VertexId b) const;
+  /** Checks on the straight segment between two states, none done (d^ of the keys). */
+  double segmentEffort(const ompl::base::State* a, const ompl::base::State* b) const;
+  bool knownInvalid(VertexId a, VertexId b) const;
+  bool knownValid(VertexId a, VertexId b) const;
+  void markValid(VertexId a, VertexId b);
+
+  /** Forgets records of edges that touch a vertex for which dead(id) is true. */
+  template <typename Pred>
+  void forgetIf(Pred&& dead) {
+    for (auto it = records_.begin(); it != records_.end();) {
+      const auto a = static_cast<VertexId>(it->first >> 32);
+      const auto b = static_cast<VertexId>(it->first & 0xffffffffu);
+      it = (dead(a) || dead(b)) ? records_.erase(it) : std::next(it);
+    }
+  }
+
+  const Counters& counters() const { return counters_; }
+  void resetCounters() { counters_ = Counters{}; }
+
+ private:
+  struct Record {
+    std::uint32_t level{0};  ///< sparse interior points checked: multiples of 1/(level+1)
+    bool valid{false};
+    bool invalid{false};
+  };
+  unsigned int segments(const ompl::base::State* a, const ompl::base::State* b) const;
+  bool checkPoint(const ompl::base::State* a, const ompl::base::State* b, double t);
+
+  ompl::base::SpaceInformationPtr si_;
+  Graph& graph_;
+  std::unordered_map<std::uint64_t, Record> records_;
+  ompl::base::State* scratch_{nullptr};
+  Counters counters_;
+};
+
+}  // namespace jitstar::planner

@@ -1,0 +1,112 @@
+#include "graph/Graph.h"
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <algorithm>
+#include <boost/math/constants/constants.hpp>
+#include <cmath>
+
+namespace jitstar::planner {
+
+Graph::Graph(ompl::base::SpaceInformationPtr si) : si_(std::move(si)) {
+  nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<VertexId>>();
+  nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) { return distance(a, b); });
+}
+
+Graph::~Graph() { clear(); }
+
+void Graph::clear() {
+  for (auto& v : vertices_)
+    if (v.state != nullptr) si_->freeState(v.state);
+  vertices_.clear();
+  free_.clear();
+  ids_.clear();
+  idsDirty_ = true;
+  alive_ = 0;
+  nn_->clear();
+  ++version_;
+}
+
+VertexId Graph::add(const ompl::base::State* state) {
+  VertexId id;
+  if (!free_.empty()) {
+    id = free_.back();
+    free_.pop_back();
+  } else {
+    id = static_cast<VertexId>(vertices_.size());
+    vertices_.emplace_back();
+  }
+  Vertex& v = vertices_[id];
+  v = Vertex{};
+  v.state = si_->cloneState(state);
+  v.alive = true;
+  ++alive_;
+  idsDirty_ = true;
+  nn_->add(id);
+  return id;
+}
+
+VertexId Graph::addNow(const ompl::base::State* state) {
+  const VertexId id = add(state);
+  const auto& mine = neighbours(id);
+  for (VertexId n : mine) {
+    Vertex& u = vertices_[n];
+    if (u.neighboursVersion == version_) u.neighbours.push_back(id);
+  }
+  return id;
+}
+
+const std::vector<VertexId>& Graph::ids() const {
+  if (idsDirty_) {
+    ids_.clear();
+    for (VertexId id = 0; id < vertices_.size(); ++id)
+      if (vertices_[id].alive) ids_.push_back(id);
+    idsDirty_ = false;
+  }
+  return ids_;
+}
+
+void Graph::setNeighbourhood(bool useKNearest, double rewireFactor, double informedMeasure) {
+  useKNearest_ = useKNearest;
+  rewireFactor_ = rewireFactor;
+  startBatch(informedMeasure);
+}
+
+void Graph::startBatch(double informedMeasure) {
+  ++version_;
+  computeNeighbourhoodSize(informedMeasure);
+}
+
+void Graph::computeNeighbourhoodSize(double informedMeasure) {
+  const double n = static_cast<double>(si_->getStateDimension());
+  const double q = std::max<double>(2.0, static_cast<double>(alive_));
+  const double e = boost::math::constants::e<double>();
+  // EIT*'s k-nearest RGG: k = ceil(eta * (e + e/n) * ln q).
+  k_ = static_cast<std::size_t>(std::ceil(rewireFactor_ * (e + e / n) * std::log(q)));
+  // r-disc: r = eta * (2 (1 + 1/n) lambda(X_f) / zeta_n * ln q / q)^(1/n).
+  const double zeta = std::pow(boost::math::constants::pi<double>(), n / 2.0) / std::tgamma(n / 2.0 + 1.0);
+  const double measure = std::isfinite(informedMeasure) ? informedMeasure : si_->getSpaceMeasure();
+  radius_ = rewireFactor_ * std::pow(2.0 * (1.0 + 1.0 / n) * (measure / zeta) * std::log(q) / q, 1.0 / n);
+}
+
+const std::vector<VertexId>& Graph::neighbours(VertexId id) {
+  Vertex& v = vertices_[id];
+  if (v.neighboursVersion == version_) return v.neighbours;
+  v.neighbours.clear();
+  if (useKNearest_) {
+    nn_->nearestK(id, k_ + 1, v.neighbours);
+  } else {
+    nn_->nearestR(id, radius_, v.neighbours);
+  }
+  v.neighbours.erase(std::remove(v.neighbours.begin(), v.neighbours.end(), id), v.neighbours.end());
+  v.neighboursVersion = version_;
+  return v.neighbours;
+}
+
+void Graph::rebuildIndex() {
+  nn_->clear();
+  nn_->add(ids());
+  ++version_;
+}
+
+}  // namespace jitstar::planner

@@ -1,0 +1,89 @@
+// The random geometric graph of JIT*: vertices with reusable ids, a nearest-neighbour
+// structure, and cached k-nearest or r-disc neighbourhoods.
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+
+#include <memory>
+#include <vector>
+
+#include "graph/Vertex.h"
+
+namespace jitstar::planner {
+
+class Graph {
+ public:
+  explicit Graph(ompl::base::SpaceInformationPtr si);
+  ~Graph();
+  Graph(const Graph&) = delete;
+  Graph& operator=(const Graph&) = delete;
+
+  /** Frees every state and forgets every vertex. */
+  void clear();
+
+  /** Adds a vertex owning a copy of the state (the graph frees it). */
+  VertexId add(const ompl::base::State* state);
+  /** Adds a vertex and links it into the current neighbourhoods at once (used for
+   *  states added between batches: JIT Edge surrogates and JIT Sample states). */
+  VertexId addNow(const ompl::base::State* state);
+  /** Removes vertices for which drop(id) is true and rebuilds the neighbour structure. */
+  template <typename Pred>
+  std::size_t removeIf(Pred&& drop);
+
+  Vertex& operator[](VertexId id) { return vertices_[id]; }
+  const Vertex& operator[](VertexId id) const { return vertices_[id]; }
+  std::size_t capacity() const { return vertices_.size(); }
+  std::size_t size() const { return alive_; }
+  const std::vector<VertexId>& ids() const;
+
+  /** Neighbour parameters; call startBatch() after changing the sample set. */
+  void setNeighbourhood(bool useKNearest, double rewireFactor, double informedMeasure);
+  /** Invalidates cached neighbourhoods and recomputes k or r for the current size. */
+  void startBatch(double informedMeasure);
+  const std::vector<VertexId>& neighbours(VertexId id);
+
+  double distance(VertexId a, VertexId b) const {
+    return si_->distance(vertices_[a].state, vertices_[b].state);
+  }
+  std::size_t k() const { return k_; }
+  double radius() const { return radius_; }
+
+ private:
+  void rebuildIndex();
+  void computeNeighbourhoodSize(double informedMeasure);
+
+  ompl::base::SpaceInformationPtr si_;
+  std::vector<Vertex> vertices_;
+  std::vector<VertexId> free_;
+  mutable std::vector<VertexId> ids_;
+  mutable bool idsDirty_{true};
+  std::size_t alive_{0};
+  std::unique_ptr<ompl::NearestNeighbors<VertexId>> nn_;
+  std::uint64_t version_{1};
+  bool useKNearest_{true};
+  double rewireFactor_{1.001};
+  std::size_t k_{1};
+  double radius_{kInf};
+};
+
+template <typename Pred>
+std::size_t Graph::removeIf(Pred&& drop) {
+  std::size_t removed = 0;
+  for (VertexId id = 0; id < vertices_.size(); ++id) {
+    Vertex& v = vertices_[id];
+    if (!v.alive || !drop(id)) continue;
+    si_->freeState(v.state);
+    v = Vertex{};
+    free_.push_back(id);
+    --alive_;
+    ++removed;
+  }
+  if (removed > 0) {
+    idsDirty_ = true;
+    rebuildIndex();
+  }
+  return removed;
+}
+
+}  // namespace jitstar::planner

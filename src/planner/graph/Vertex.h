@@ -1,0 +1,55 @@
+// A state of JIT*'s random geometric graph, with its place in both search trees.
+#pragma once
+
+#include <ompl/base/State.h>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace jitstar::planner {
+
+using VertexId = std::uint32_t;
+inline constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/** Packs an ordered edge (source, target) into one key. */
+inline std::uint64_t directedKey(VertexId s, VertexId t) {
+  return (static_cast<std::uint64_t>(s) << 32) | t;
+}
+/** Packs an undirected edge into one key (validity does not depend on direction). */
+inline std::uint64_t undirectedKey(VertexId a, VertexId b) {
+  return a < b ? directedKey(a, b) : directedKey(b, a);
+}
+
+struct Vertex {
+  ompl::base::State* state{nullptr};
+  bool alive{false};
+  bool isStart{false};
+  bool isGoal{false};
+  double costToComeHeuristic{kInf};  ///< g^: admissible cost from the start
+  double costToGoHeuristic{kInf};    ///< h^: admissible cost to the nearest goal
+  double effortToComeHeuristic{kInf};  ///< d^: checks on the straight line from the start
+  double penalty{0.0};               ///< motion-performance term of the keys (0 without model)
+
+  // Forward tree (valid only while forwardTag matches the search's tag).
+  std::uint64_t forwardTag{0};
+  VertexId forwardParent{kNoVertex};
+  double costToCome{kInf};  ///< g: true cost from the start through the forward tree
+  double forwardEdgeCost{kInf};  ///< true cost of the edge from forwardParent
+  std::vector<VertexId> forwardChildren;
+  std::vector<VertexId> queuedIncoming;  ///< sources of forward-queue edges into this vertex
+
+  // Reverse tree (valid only while reverseTag matches the search's tag).
+  std::uint64_t reverseTag{0};
+  VertexId reverseParent{kNoVertex};
+  double costToGo{kInf};         ///< h: admissible cost-to-go through the lazy reverse tree
+  double costToGoEstimate{kInf};  ///< h~: inadmissible estimate
+  double effortToGo{kInf};       ///< e: collision checks still needed to reach the goal
+
+  // Cached RGG neighbours (valid while neighboursVersion matches the graph's version).
+  std::uint64_t neighboursVersion{0};
+  std::vector<VertexId> neighbours;
+};
+
+}  // namespace jitstar::planner

@@ -1,0 +1,59 @@
+// Batches of informed samples and graph pruning.
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "JITstarImpl.h"
+
+namespace jitstar {
+
+using planner::kInf;
+
+bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
+  ++samplesDrawn_;
+  if (!realVector_) {
+    uniformSampler_->sampleUniform(out);
+    return inInformedSet(out);
+  }
+  using RV = ompl::base::RealVectorStateSpace::StateType;
+  auto* values = out->as<RV>()->values;
+  const auto& bounds = si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
+  const bool usePhs = phs_ && bestCost_ < kInf &&
+                      sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_) <
+                          si_->getSpaceMeasure();
+  if (usePhs) {
+    phs_->sample(rng_, bestCost_, point_.data());
+    std::copy(point_.begin(), point_.end(), values);
+    return si_->satisfiesBounds(out);
+  }
+  for (std::size_t i = 0; i < dimension_; ++i) values[i] = rng_.uniformReal(bounds.low[i], bounds.high[i]);
+  return inInformedSet(out);
+}
+
+void JITstar::Impl::prune() {
+  if (!(bestCost_ < kInf)) return;
+  const std::size_t removed = graph_.removeIf([this](VertexId id) {
+    const auto& v = graph_[id];
+    return !v.isStart && !v.isGoal && v.costToComeHeuristic + v.costToGoHeuristic >= bestCost_;
+  });
+  if (removed > 0) validator_.forgetIf([this](VertexId id) { return !graph_[id].alive; });
+}
+
+void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
+  if (owner_.useGraphPruning_) prune();
+  const unsigned int batch = owner_.batchSize_;
+  unsigned int added = 0;
+  for (std::uint64_t draw = 1; added < batch; ++draw) {
+    // Valid samples can be scarce: never let a batch outlive the time budget.
+    if (draw % 256 == 0 && ptc()) break;
+    if (!sampleInformed(scratch_)) continue;
+    if (!validator_.isValid(scratch_)) continue;
+    addVertex(scratch_, false);
+    ++added;
+  }
+  ++batches_;
+  graph_.startBatch(informedMeasure());
+  sparseLevel_ = owner_.initialSparseChecks_;
+  restartForwardSearch();
+  restartReverseSearch();
+}
+
+}  // namespace jitstar

@@ -1,0 +1,166 @@
+// The exact forward search of JIT* (EIT*'s forward search): from the start over edges
+// ordered by effort before the first solution (suboptimality factor infinity) and by
+// the admissible cost bound after it (factor 1). Every edge it uses is fully checked.
+#include <ompl/geometric/PathGeometric.h>
+
+#include "JITstarImpl.h"
+
+namespace jitstar {
+
+using planner::EdgeKey;
+using planner::kInf;
+using planner::kNoVertex;
+
+EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
+  const auto& vt = graph_[t];
+  const bool reached = reverseValid(t);
+  const double gs = g(s);
+  const double edge = costHeuristic(s, t);
+  EdgeKey key;
+  key.costBound = gs + edge + (reached ? vt.costToGo : kInf);
+  const double estimate = gs + edge + (reached ? vt.costToGoEstimate : kInf);
+  const double effort = (reached ? vt.effortToGo : kInf) + validator_.effort(s, t);
+  if (costOrdered_) {
+    const double alpha = owner_.alpha_;
+    key.primary = alpha >= 1.0 ? key.costBound : alpha * key.costBound + (1.0 - alpha) * vt.penalty;
+    key.secondary = estimate;
+    key.tertiary = effort;
+  } else {
+    key.primary = effort;
+    key.secondary = estimate;
+    key.tertiary = key.costBound;
+  }
+  return key;
+}
+
+void JITstar::Impl::queueForward(VertexId s, VertexId t) {
+  if (graph_[t].isStart || graph_[s].forwardParent == t) return;
+  if (validator_.knownInvalid(s, t)) return;
+  if (!forwardQueue_.contains(s, t)) graph_[t].queuedIncoming.push_back(s);
+  forwardQueue_.pushOrUpdate(s, t, forwardKey(s, t));
+}
+
+void JITstar::Impl::updateForwardKeysInto(VertexId t) {
+  auto& incoming = graph_[t].queuedIncoming;
+  std::size_t kept = 0;
+  for (VertexId s : incoming) {
+    if (!forwardQueue_.contains(s, t)) continue;
+    forwardQueue_.pushOrUpdate(s, t, forwardKey(s, t));
+    incoming[kept++] = s;
+  }
+  incoming.resize(kept);
+}
+
+void JITstar::Impl::expandForward(VertexId v) {
+  if (graph_[v].isGoal) return;
+  for (VertexId n : graph_.neighbours(v)) queueForward(v, n);
+  if (reverseValid(v) && graph_[v].reverseParent != kNoVertex) queueForward(v, graph_[v].reverseParent);
+}
+
+void JITstar::Impl::restartForwardSearch() {
+  ++forwardTag_;
+  forwardQueue_.clear();
+  for (VertexId id : graph_.ids()) graph_[id].queuedIncoming.clear();
+  closestToGoal_ = kNoVertex;
+  closestDistance_ = kInf;
+  for (VertexId start : starts_) {
+    auto& v = graph_[start];
+    v.forwardTag = forwardTag_;
+    v.forwardParent = kNoVertex;
+    v.costToCome = 0.0;
+    v.forwardEdgeCost = 0.0;
+    v.forwardChildren.clear();
+  }
+  for (VertexId start : starts_) expandForward(start);
+}
+
+bool JITstar::Impl::continueForwardSearch() const {
+  if (forwardQueue_.empty()) return false;
+  const auto& key = forwardQueue_.top().key;
+  if (costOrdered_) return key.costBound < bestCost_;
+  return key.primary < kInf;
+}
+
+void JITstar::Impl::setCostOrdered(bool on) {
+  if (costOrdered_ == on) return;
+  costOrdered_ = on;
+  forwardQueue_.rekeyAll([this](VertexId s, VertexId t) { return forwardKey(s, t); });
+}
+
+void JITstar::Impl::connectForward(VertexId child, VertexId parent, double edgeCost) {
+  auto& c = graph_[child];
+  if (forwardValid(child)) {
+    if (c.forwardParent != kNoVertex) {
+      auto& siblings = graph_[c.forwardParent].forwardChildren;
+      siblings.erase(std::remove(siblings.begin(), siblings.end(), child), siblings.end());
+    }
+  } else {
+    c.forwardChildren.clear();
+  }
+  c.forwardTag = forwardTag_;
+  c.forwardParent = parent;
+  c.forwardEdgeCost = edgeCost;
+  c.costToCome = graph_[parent].costToCome + edgeCost;
+  graph_[parent].forwardChildren.push_back(child);
+
+  // Propagate the new cost-to-come through the subtree.
+  std::vector<VertexId> stack{child};
+  while (!stack.empty()) {
+    const VertexId v = stack.back();
+    stack.pop_back();
+    auto& vv = graph_[v];
+    if (v != child) vv.costToCome = graph_[vv.forwardParent].costToCome + vv.forwardEdgeCost;
+    if (vv.isGoal) handleSolution(v);
+    if (vv.costToGoHeuristic < closestDistance_) {
+      closestDistance_ = vv.costToGoHeuristic;
+      closestToGoal_ = v;
+    }
+    for (VertexId ch : vv.forwardChildren) stack.push_back(ch);
+  }
+}
+
+void JITstar::Impl::handleSolution(VertexId goal) {
+  const double cost = graph_[goal].costToCome;
+  if (!(cost < bestCost_)) return;
+  bestCost_ = cost;
+  for (auto* s : bestPath_) si_->freeState(s);
+  bestPath_.clear();
+  for (VertexId v = goal; v != kNoVertex; v = graph_[v].forwardParent)
+    bestPath_.push_back(si_->cloneState(graph_[v].state));
+  std::reverse(bestPath_.begin(), bestPath_.end());
+  owner_.bestCostAtomic_.store(bestCost_, std::memory_order_relaxed);
+  if (const auto& callback = pdef_->getIntermediateSolutionCallback()) {
+    std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
+    callback(&owner_, states, ompl::base::Cost(bestCost_));
+  }
+  setCostOrdered(true);
+}
+
+void JITstar::Impl::iterateForwardSearch() {
+  const auto edge = forwardQueue_.pop();
+  const VertexId s = edge.source;
+  const VertexId t = edge.target;
+  auto& vt = graph_[t];
+  if (!forwardValid(s) || vt.isStart || !reverseValid(t)) return;
+  if (graph_[s].forwardParent == t || (forwardValid(t) && vt.forwardParent == s)) return;
+  const double gs = g(s);
+  const double lower = gs + costHeuristic(s, t);
+  if (lower + vt.costToGoHeuristic >= bestCost_ || lower >= g(t)) return;
+
+  if (!validator_.fullValid(s, t)) {
+    // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
+    if (reverseValid(s) && graph_[s].reverseParent == t) {
+      if (owner_.useJitSample_) jitSample(s, t);
+      sparseLevel_ = 2 * sparseLevel_ + 1;
+      restartReverseSearch();
+    }
+    return;
+  }
+  const double c = cost(s, t);
+  if (gs + c + vt.costToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
+  connectForward(t, s, c);
+  expandForward(t);
+  if (owner_.useJitEdge_) jitEdgeForward(s, t);
+}
+
+}  // namespace jitstar

@@ -1,0 +1,88 @@
+// The lazy reverse search of JIT* (EIT*'s reverse search): from the goals toward the
+// start over RGG edges checked only sparsely. It yields, per state, the admissible
+// cost-to-go h, the estimate h~ and the effort-to-go e that order the forward search.
+#include "JITstarImpl.h"
+
+namespace jitstar {
+
+using planner::EdgeKey;
+using planner::kInf;
+using planner::kNoVertex;
+
+EdgeKey JITstar::Impl::reverseKey(VertexId s, VertexId t) const {
+  const auto& vs = graph_[s];
+  const auto& vt = graph_[t];
+  EdgeKey key;
+  key.costBound = vs.costToGo + costHeuristic(s, t) + vt.costToComeHeuristic;
+  const double alpha = owner_.alpha_;
+  key.primary = alpha >= 1.0 ? key.costBound : alpha * key.costBound + (1.0 - alpha) * vt.penalty;
+  key.secondary = vs.effortToGo + validator_.effort(s, t) + vt.effortToComeHeuristic;
+  key.tertiary = 0.0;
+  return key;
+}
+
+void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double costToGo) {
+  auto& c = graph_[child];
+  const auto& p = graph_[parent];
+  c.reverseTag = reverseTag_;
+  c.reverseParent = parent;
+  c.costToGo = costToGo;
+  c.costToGoEstimate = p.costToGoEstimate + costHeuristic(parent, child);
+  c.effortToGo = p.effortToGo + validator_.effort(parent, child);
+}
+
+void JITstar::Impl::restartReverseSearch() {
+  ++reverseTag_;
+  ++reverseRestarts_;
+  reverseQueue_.clear();
+  for (VertexId goal : goals_) {
+    auto& v = graph_[goal];
+    v.reverseTag = reverseTag_;
+    v.reverseParent = kNoVertex;
+    v.costToGo = 0.0;
+    v.costToGoEstimate = 0.0;
+    v.effortToGo = 0.0;
+  }
+  for (VertexId goal : goals_) expandReverse(goal);
+  // Every forward key depends on the reverse values, which are unknown again.
+  forwardQueue_.rekeyAll([this](VertexId s, VertexId t) { return forwardKey(s, t); });
+}
+
+void JITstar::Impl::expandReverse(VertexId v) {
+  const double hv = h(v);
+  const VertexId parent = graph_[v].reverseParent;
+  for (VertexId n : graph_.neighbours(v)) {
+    if (n == parent || graph_[n].isGoal) continue;
+    if (hv + costHeuristic(v, n) >= h(n)) continue;
+    if (validator_.knownInvalid(v, n)) continue;
+    reverseQueue_.pushOrUpdate(v, n, reverseKey(v, n));
+  }
+}
+
+bool JITstar::Impl::continueReverseSearch() const {
+  if (reverseQueue_.empty()) return false;
+  const auto& top = reverseQueue_.top();
+  if (top.key.costBound >= bestCost_) return false;
+  if (forwardQueue_.empty()) return true;
+  // Continue until the target of the best forward edge has its final reverse values.
+  const VertexId t = forwardQueue_.top().target;
+  if (!reverseValid(t)) return true;
+  return top.key.costBound < graph_[t].costToGo + graph_[t].costToComeHeuristic;
+}
+
+void JITstar::Impl::iterateReverseSearch() {
+  const auto edge = reverseQueue_.pop();
+  const VertexId s = edge.source;
+  const VertexId t = edge.target;
+  if (!reverseValid(s) || graph_[t].isGoal) return;
+  if (edge.key.costBound >= bestCost_) return;
+  const double costToGo = h(s) + costHeuristic(s, t);
+  if (costToGo >= h(t)) return;
+  if (!validator_.sparseValid(s, t, sparseLevel_)) return;
+  setReverseParent(t, s, costToGo);
+  updateForwardKeysInto(t);
+  expandReverse(t);
+  if (owner_.useJitEdge_) jitEdgeReverse(s, t);
+}
+
+}  // namespace jitstar
