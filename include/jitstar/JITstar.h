@@ -53,6 +53,7 @@ class JITstar : public ompl::base::Planner {
   void setup() override;
   void clear() override;
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
+  using ompl::base::Planner::solve;  // solve(double seconds) as well
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 

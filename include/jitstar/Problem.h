@@ -59,7 +59,14 @@ nlohmann::json toJson(const Problem& p);
 /** Parses and validates; throws ProblemError with the field at fault. */
 Problem problemFromJson(const nlohmann::json& j);
 Problem loadProblem(const std::string& path);
+/** Writes the problem file atomically (FILE.tmp, then renamed). */
 void saveProblem(const Problem& p, const std::string& path);
+/** toJson with the fields in the documented order (type, seed, bounds, start, goal,
+ *  boxes, resolution, optimal_cost). */
+nlohmann::ordered_json toOrderedJson(const Problem& p);
+/** JSON text for files: objects one field per line, arrays of arrays or objects one
+ *  element per line, and everything below that compact (a box, a waypoint per line). */
+std::string formatJson(const nlohmann::ordered_json& j);
 
 /** OMPL objects for planning on a problem: a RealVectorStateSpace with its bounds, a
  *  box validity checker, the resolution, start and goal, path-length objective. */

@@ -116,6 +116,7 @@ class JITstar::Impl {
   // Just-in-Time module (jit/JitEdge.cpp, jit/JitSample.cpp).
   void jitEdgeReverse(VertexId s, VertexId t);
   void jitEdgeForward(VertexId s, VertexId t);
+  bool surrogateAllowed(VertexId a, VertexId b) const;
   /** Densifies the lens around the blocked edge; returns the number of states added. */
   std::size_t jitSample(VertexId s, VertexId t);
 

@@ -27,6 +27,7 @@ struct Vertex {
   bool alive{false};
   bool isStart{false};
   bool isGoal{false};
+  bool isSurrogate{false};  ///< placed on a tree edge by JIT Edge
   double costToComeHeuristic{kInf};  ///< g^: admissible cost from the start
   double costToGoHeuristic{kInf};    ///< h^: admissible cost to the nearest goal
   double effortToComeHeuristic{kInf};  ///< d^: checks on the straight line from the start

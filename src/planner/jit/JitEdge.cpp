@@ -16,8 +16,19 @@ using planner::kNoVertex;
 namespace {
 // Surrogate candidates on the blocked tree edge, as fractions from a_k toward a_{k-1}.
 constexpr std::array<double, 3> kSurrogateFractions{0.5, 0.25, 0.75};
-constexpr double kGainTolerance = 1e-12;
+constexpr double kGainTolerance = 1e-9;
+// A surrogate is only placed on a tree edge of at least this many collision-check
+// segments, and never on an edge that ends in a surrogate: this rules out chains of
+// ever-shorter surrogates that pile up at a vertex (and would crowd its k-neighbourhood).
+constexpr unsigned int kMinSurrogateEdgeSegments = 8;
 }  // namespace
+
+bool JITstar::Impl::surrogateAllowed(VertexId a, VertexId b) const {
+  const auto& va = graph_[a];
+  const auto& vb = graph_[b];
+  if (va.isSurrogate || vb.isSurrogate) return false;
+  return si_->getStateSpace()->validSegmentCount(va.state, vb.state) >= kMinSurrogateEdgeSegments;
+}
 
 void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
   unsigned int budget = owner_.ancestorThreshold_;
@@ -42,6 +53,7 @@ void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
       }
     }
     // a is blocked from t: look for a surrogate on the tree edge (a, previous).
+    if (!surrogateAllowed(a, previous)) break;
     for (double f : kSurrogateFractions) {
       if (budget == 0) break;
       space->interpolate(graph_[a].state, graph_[previous].state, f, scratch_);
@@ -52,6 +64,7 @@ void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
       --budget;
       if (!validator_.motionValid(scratch_, graph_[t].state)) continue;
       const VertexId p = addVertex(scratch_, true);
+      graph_[p].isSurrogate = true;
       validator_.markValid(a, p);  // both halves lie on a validated tree edge
       validator_.markValid(p, previous);
       validator_.markValid(p, t);
@@ -87,6 +100,7 @@ void JITstar::Impl::jitEdgeReverse(VertexId s, VertexId t) {
         continue;
       }
     }
+    if (!surrogateAllowed(a, previous)) break;
     for (double f : kSurrogateFractions) {
       if (budget == 0) break;
       space->interpolate(graph_[a].state, graph_[previous].state, f, scratch_);
@@ -97,6 +111,7 @@ void JITstar::Impl::jitEdgeReverse(VertexId s, VertexId t) {
       --budget;
       if (!validator_.sparseMotionValid(scratch_, graph_[t].state, sparseLevel_)) continue;
       const VertexId p = addVertex(scratch_, true);
+      graph_[p].isSurrogate = true;
       validator_.markSparse(a, p, sparseLevel_);
       validator_.markSparse(p, t, sparseLevel_);
       setReverseParent(p, a, h(a) + costHeuristic(a, p));
