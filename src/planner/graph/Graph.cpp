@@ -92,15 +92,27 @@ void Graph::computeNeighbourhoodSize(double informedMeasure) {
 const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   Vertex& v = vertices_[id];
   if (v.neighboursVersion == version_) return v.neighbours;
-  v.neighbours.clear();
+  auto& out = v.neighbours;
+  out.clear();
   if (useKNearest_) {
-    nn_->nearestK(id, k_ + 1, v.neighbours);
+    nn_->nearestK(id, k_ + 2, out);
+    // Exact distance ties (collinear JIT Edge surrogates make them) would let the
+    // neighbour structure's internal randomness pick the set: take the whole tie group.
+    if (out.size() == k_ + 2 && distance(id, out[k_]) == distance(id, out[k_ + 1]))
+      nn_->nearestR(id, distance(id, out[k_ + 1]), out);
   } else {
-    nn_->nearestR(id, radius_, v.neighbours);
+    nn_->nearestR(id, radius_, out);
   }
-  v.neighbours.erase(std::remove(v.neighbours.begin(), v.neighbours.end(), id), v.neighbours.end());
+  out.erase(std::remove(out.begin(), out.end(), id), out.end());
+  std::vector<std::pair<double, VertexId>> ranked;
+  ranked.reserve(out.size());
+  for (VertexId n : out) ranked.emplace_back(distance(id, n), n);
+  std::sort(ranked.begin(), ranked.end());
+  if (useKNearest_ && ranked.size() > k_) ranked.resize(k_);
+  out.clear();
+  for (const auto& r : ranked) out.push_back(r.second);
   v.neighboursVersion = version_;
-  return v.neighbours;
+  return out;
 }
 
 void Graph::rebuildIndex() {
