@@ -28,6 +28,7 @@ TEST(JITstarBenchmark, RunsInOmplBenchmarkWithProgressProperties) {
   request.timeBetweenUpdates = 0.002;
   request.displayProgress = false;
   request.simplify = false;
+  request.saveConsoleOutput = false;
   benchmark.benchmark(request);
 
   const auto& experiment = benchmark.getRecordedExperimentData();
