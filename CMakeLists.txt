@@ -24,9 +24,15 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Threads REQUIRED)
 
+# Debian's OMPL 1.5 exports variables only; newer OMPL (1.7, 2.0) exports ompl::ompl.
 add_library(ompl_external INTERFACE)
-target_include_directories(ompl_external SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(ompl_external INTERFACE ${OMPL_LIBRARIES} Threads::Threads)
+if(TARGET ompl::ompl)
+  target_link_libraries(ompl_external INTERFACE ompl::ompl Threads::Threads)
+else()
+  target_include_directories(ompl_external SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(ompl_external INTERFACE ${OMPL_LIBRARIES} Threads::Threads)
+endif()
+message(STATUS "Building against OMPL ${OMPL_VERSION}")
 
 set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
 

@@ -1,6 +1,8 @@
 // The lazy reverse search of JIT* (EIT*'s reverse search): from the goals toward the
 // start over RGG edges checked only sparsely. It yields, per state, the admissible
 // cost-to-go h, the estimate h~ and the effort-to-go e that order the forward search.
+#include <ompl/config.h>
+
 #include "JITstarImpl.h"
 
 namespace jitstar {
@@ -27,7 +29,13 @@ void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double cos
   c.reverseTag = reverseTag_;
   c.reverseParent = parent;
   c.costToGo = costToGo;
+#if OMPL_VERSION_VALUE >= 1007000
+  // h~ uses the objective's best estimate where OMPL offers one (1.7 and later).
+  c.costToGoEstimate =
+      p.costToGoEstimate + objective_->motionCostBestEstimate(p.state, c.state).value();
+#else
   c.costToGoEstimate = p.costToGoEstimate + costHeuristic(parent, child);
+#endif
   c.effortToGo = p.effortToGo + validator_.effort(parent, child);
 }
 
