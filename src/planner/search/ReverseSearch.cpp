@@ -3,6 +3,8 @@
 // cost-to-go h, the estimate h~ and the effort-to-go e that order the forward search.
 #include <ompl/config.h>
 
+#include <algorithm>
+
 #include "JITstarImpl.h"
 
 namespace jitstar {
@@ -30,9 +32,11 @@ void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double cos
   c.reverseParent = parent;
   c.costToGo = costToGo;
 #if OMPL_VERSION_VALUE >= 1007000
-  // h~ uses the objective's best estimate where OMPL offers one (1.7 and later).
+  // h~ uses the objective's best estimate where OMPL offers one (1.7 and later); its
+  // default is the identity cost, so never let it fall below the admissible heuristic.
   c.costToGoEstimate =
-      p.costToGoEstimate + objective_->motionCostBestEstimate(p.state, c.state).value();
+      p.costToGoEstimate + std::max(costHeuristic(parent, child),
+                                    objective_->motionCostBestEstimate(p.state, c.state).value());
 #else
   c.costToGoEstimate = p.costToGoEstimate + costHeuristic(parent, child);
 #endif
