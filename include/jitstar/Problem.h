@@ -35,7 +35,7 @@ struct Problem {
   std::vector<double> start;
   std::vector<double> goal;
   std::vector<Box> boxes;
-  double resolution{5e-6};  ///< OMPL's state validity checking resolution (fraction)
+  double resolution{5e-6};            ///< OMPL's state validity checking resolution (fraction)
   std::optional<double> optimalCost;  ///< known optimum, if any (NP: 0.423607)
 
   std::size_t dimension() const { return bounds.size(); }

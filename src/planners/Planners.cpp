@@ -1,0 +1,201 @@
+// The planner registry: JIT* variants and OMPL's baselines with PDT's default parameters
+// (shared/design/benchmarks.md).
+#include "jitstar/Planners.h"
+
+#include <ompl/config.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+#include "jitstar/JITstar.h"
+
+// Planners of newer OMPL releases. The version test keeps Debian's 1.5.2 on the plain
+// path; __has_include protects against a release that moved a header.
+#if OMPL_VERSION_VALUE >= 1007000
+#if __has_include(<ompl/geometric/planners/informedtrees/EITstar.h>)
+#include <ompl/geometric/planners/informedtrees/EITstar.h>
+#define JITSTAR_HAVE_EITSTAR 1
+#endif
+#endif
+#if OMPL_VERSION_VALUE >= 2000000
+#if __has_include(<ompl/geometric/planners/lazyinformedtrees/BLITstar.h>)
+#include <ompl/geometric/planners/lazyinformedtrees/BLITstar.h>
+#define JITSTAR_HAVE_BLITSTAR 1
+#elif __has_include(<ompl/geometric/planners/informedtrees/BLITstar.h>)
+#include <ompl/geometric/planners/informedtrees/BLITstar.h>
+#define JITSTAR_HAVE_BLITSTAR 1
+#endif
+#if __has_include(<ompl/geometric/planners/rrt/AORRTC.h>)
+#include <ompl/geometric/planners/rrt/AORRTC.h>
+#define JITSTAR_HAVE_AORRTC 1
+#endif
+#endif
+
+namespace og = ompl::geometric;
+namespace ob = ompl::base;
+
+namespace jitstar {
+namespace {
+
+/** The RRTs' maximum edge length in R^n. PDT uses 0.5 / 1.25 / 3.0 in R^4 / R^8 / R^16;
+ *  other dimensions interpolate linearly in (log n, log length) between these points and
+ *  extrapolate with the slope of the nearest segment (R^2: 0.2, R^32: 7.2 before the cap).
+ *  The result is capped at the space's maximum extent, beyond which a range means nothing. */
+double maxEdgeLength(const ob::SpaceInformationPtr& si) {
+  const double n = static_cast<double>(si->getStateDimension());
+  static const std::pair<double, double> kPoints[] = {{4.0, 0.5}, {8.0, 1.25}, {16.0, 3.0}};
+  const auto segment = [&](const std::pair<double, double>& a, const std::pair<double, double>& b) {
+    const double slope = std::log(b.second / a.second) / std::log(b.first / a.first);
+    return a.second * std::pow(n / a.first, slope);
+  };
+  const double length =
+      n <= kPoints[1].first ? segment(kPoints[0], kPoints[1]) : segment(kPoints[1], kPoints[2]);
+  return std::min(length, si->getMaximumExtent());
+}
+
+ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name, bool edge,
+                       bool sample, std::uint32_t seed) {
+  auto p = std::make_shared<JITstar>(si, name);
+  p->setUseJitEdge(edge);
+  p->setUseJitSample(sample);
+  if (seed != 0) p->setSeed(seed);
+  return p;
+}
+
+void setBitParameters(og::BITstar& p) {
+  p.setUseKNearest(true);
+  p.setRewireFactor(1.001);
+  p.setSamplesPerBatch(100);
+  p.setPruning(true);
+}
+
+using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
+
+const std::vector<std::pair<std::string, Factory>>& registry() {
+  static const std::vector<std::pair<std::string, Factory>> kRegistry = {
+      {"JITstar", [](const ob::SpaceInformationPtr& si,
+                     std::uint32_t seed) { return makeJit(si, "JITstar", true, true, seed); }},
+      {"JITstar-noJIT",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-noJIT", false, false, seed);
+       }},
+      {"JITstar-edge",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-edge", true, false, seed);
+       }},
+      {"JITstar-sample",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-sample", false, true, seed);
+       }},
+      {"RRTConnect",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::RRTConnect>(si);
+         p->setRange(maxEdgeLength(si));
+         return p;
+       }},
+      {"RRTsharp",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::RRTsharp>(si);
+         p->setRange(maxEdgeLength(si));
+         p->setGoalBias(0.05);
+         p->setSampleRejection(true);
+         return p;
+       }},
+      {"InformedRRTstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::InformedRRTstar>(si);
+         p->setRange(maxEdgeLength(si));
+         p->setGoalBias(0.05);
+         p->setRewireFactor(1.001);
+         p->setKNearest(false);
+         return p;
+       }},
+      {"BITstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         // OMPL reserves "BITstar" for the r-disc version; start with the k-nearest name.
+         auto p = std::make_shared<og::BITstar>(si, "kBITstar");
+         setBitParameters(*p);
+         return p;
+       }},
+      {"ABITstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::ABITstar>(si, "kABITstar");
+         setBitParameters(*p);
+         p->setInitialInflationFactor(1e6);
+         p->setInflationScalingParameter(10.0);
+         p->setTruncationScalingParameter(5.0);
+         return p;
+       }},
+      {"AITstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::AITstar>(si);
+         p->setBatchSize(100);
+         p->setRewireFactor(1.001);
+         p->setUseKNearest(true);
+         p->enablePruning(true);
+         return p;
+       }},
+#ifdef JITSTAR_HAVE_EITSTAR
+      {"EITstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::EITstar>(si);
+         p->setBatchSize(100);
+         p->setRadiusFactor(1.001);
+         p->setUseKNearest(true);
+         p->enablePruning(true);
+         p->setInitialNumberOfSparseCollisionChecks(1);
+         return p;
+       }},
+#endif
+#ifdef JITSTAR_HAVE_BLITSTAR
+      {"BLITstar",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::BLITstar>(si);
+         p->setBatchSize(100);
+         p->setRewireFactor(1.001);
+         p->setUseKNearest(true);
+         p->enablePruning(true);
+         return p;
+       }},
+#endif
+#ifdef JITSTAR_HAVE_AORRTC
+      {"AORRTC",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::AORRTC>(si);
+         p->setRange(maxEdgeLength(si));
+         return p;
+       }},
+#endif
+  };
+  return kRegistry;
+}
+
+}  // namespace
+
+std::vector<std::string> plannerNames() {
+  std::vector<std::string> names;
+  for (const auto& entry : registry()) names.push_back(entry.first);
+  return names;
+}
+
+ompl::base::PlannerPtr makePlanner(const std::string& name,
+                                   const ompl::base::SpaceInformationPtr& si, std::uint32_t seed) {
+  for (const auto& [entryName, factory] : registry()) {
+    if (entryName == name) return factory(si, seed);
+  }
+  std::string valid;
+  for (const auto& entry : registry()) valid += (valid.empty() ? "" : ", ") + entry.first;
+  throw std::invalid_argument("unknown planner '" + name + "' (valid planners: " + valid + ")");
+}
+
+}  // namespace jitstar

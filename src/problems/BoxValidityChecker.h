@@ -1,0 +1,44 @@
+// A fast state validity checker for box worlds: bounds test plus axis-aligned boxes stored
+// as flat lo/hi arrays (box-major), with early exit on the first separating coordinate.
+#pragma once
+
+#include <ompl/base/StateValidityChecker.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "jitstar/Problem.h"
+
+namespace jitstar {
+
+class BoxValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  BoxValidityChecker(const ompl::base::SpaceInformationPtr& si, const Problem& problem);
+
+  bool isValid(const ompl::base::State* state) const override;
+
+  /** The same test on raw coordinates (dimension() values). */
+  bool isValid(const double* x) const {
+    for (std::size_t d = 0; d < n_; ++d) {
+      if (!(x[d] >= boundsLo_[d] && x[d] <= boundsHi_[d])) return false;
+    }
+    const double* lo = lo_.data();
+    const double* hi = hi_.data();
+    for (std::size_t k = 0; k < numBoxes_; ++k, lo += n_, hi += n_) {
+      std::size_t d = 0;
+      while (d < n_ && x[d] >= lo[d] && x[d] <= hi[d]) ++d;
+      if (d == n_) return false;  // inside every slab: inside the (closed) box
+    }
+    return true;
+  }
+
+  std::size_t dimension() const { return n_; }
+
+ private:
+  std::size_t n_;
+  std::size_t numBoxes_;
+  std::vector<double> boundsLo_, boundsHi_;
+  std::vector<double> lo_, hi_;  ///< box k's corner coordinates at [k * n, (k + 1) * n)
+};
+
+}  // namespace jitstar

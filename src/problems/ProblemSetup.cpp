@@ -1,0 +1,159 @@
+// OMPL setup for a box-world problem, and independent path re-validation.
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "jitstar/Problem.h"
+#include "problems/BoxValidityChecker.h"
+
+namespace ob = ompl::base;
+
+namespace jitstar {
+
+BoxValidityChecker::BoxValidityChecker(const ob::SpaceInformationPtr& si, const Problem& problem)
+    : ob::StateValidityChecker(si), n_(problem.dimension()), numBoxes_(problem.boxes.size()) {
+  boundsLo_.reserve(n_);
+  boundsHi_.reserve(n_);
+  for (const auto& [lo, hi] : problem.bounds) {
+    boundsLo_.push_back(lo);
+    boundsHi_.push_back(hi);
+  }
+  lo_.reserve(n_ * numBoxes_);
+  hi_.reserve(n_ * numBoxes_);
+  for (const Box& b : problem.boxes) {
+    for (std::size_t d = 0; d < n_; ++d) {
+      // Same expressions as Problem::isValid, so both tests agree bit for bit.
+      const double half = 0.5 * b.widths[d];
+      lo_.push_back(b.center[d] - half);
+      hi_.push_back(b.center[d] + half);
+    }
+  }
+}
+
+bool BoxValidityChecker::isValid(const ob::State* state) const {
+  return isValid(state->as<ob::RealVectorStateSpace::StateType>()->values);
+}
+
+ProblemSetup makeSetup(const Problem& p) {
+  p.validate();
+  const auto n = static_cast<unsigned int>(p.dimension());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (unsigned int d = 0; d < n; ++d) {
+    bounds.setLow(d, p.bounds[d].first);
+    bounds.setHigh(d, p.bounds[d].second);
+  }
+  space->setBounds(bounds);
+
+  ProblemSetup setup;
+  setup.si = std::make_shared<ob::SpaceInformation>(space);
+  setup.si->setStateValidityChecker(std::make_shared<BoxValidityChecker>(setup.si, p));
+  setup.si->setStateValidityCheckingResolution(p.resolution);
+  setup.si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (unsigned int d = 0; d < n; ++d) {
+    start[d] = p.start[d];
+    goal[d] = p.goal[d];
+  }
+  setup.pdef = std::make_shared<ob::ProblemDefinition>(setup.si);
+  setup.pdef->setStartAndGoalStates(start, goal);
+  setup.pdef->setOptimizationObjective(
+      std::make_shared<ob::PathLengthOptimizationObjective>(setup.si));
+  return setup;
+}
+
+namespace {
+
+std::string pointString(const std::vector<double>& x) {
+  std::ostringstream os;
+  os.precision(9);
+  os << '[';
+  for (std::size_t d = 0; d < x.size(); ++d) os << (d ? ", " : "") << x[d];
+  os << ']';
+  return os.str();
+}
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t d = 0; d < a.size(); ++d) s += (a[d] - b[d]) * (a[d] - b[d]);
+  return std::sqrt(s);
+}
+
+PathCheck fail(std::string reason) {
+  PathCheck c;
+  c.valid = false;
+  c.reason = std::move(reason);
+  return c;
+}
+
+}  // namespace
+
+PathCheck validatePath(const Problem& p, const std::vector<std::vector<double>>& path, double tol) {
+  const std::size_t n = p.dimension();
+  if (path.empty()) return fail("the path is empty");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::string name = "waypoint " + std::to_string(i);
+    if (path[i].size() != n) {
+      return fail(name + " has " + std::to_string(path[i].size()) + " coordinates, expected " +
+                  std::to_string(n));
+    }
+    for (std::size_t d = 0; d < n; ++d) {
+      if (!std::isfinite(path[i][d])) return fail(name + " has a non-finite coordinate");
+      if (path[i][d] < p.bounds[d].first || path[i][d] > p.bounds[d].second) {
+        return fail(name + " " + pointString(path[i]) + " is out of bounds in coordinate " +
+                    std::to_string(d));
+      }
+    }
+  }
+  if (const double e = distance(path.front(), p.start); !(e <= tol)) {
+    return fail("the path starts at " + pointString(path.front()) + ", not at the start " +
+                pointString(p.start) + " (distance " + std::to_string(e) + ")");
+  }
+  if (const double e = distance(path.back(), p.goal); !(e <= tol)) {
+    return fail("the path ends at " + pointString(path.back()) + ", not at the goal " +
+                pointString(p.goal) + " (distance " + std::to_string(e) + ")");
+  }
+
+  // OMPL's resolution is a fraction of the space's maximum extent.
+  double extent2 = 0.0;
+  for (const auto& [lo, hi] : p.bounds) extent2 += (hi - lo) * (hi - lo);
+  const double step = p.resolution * std::sqrt(extent2);
+
+  PathCheck result;
+  std::vector<double> x(n);
+  if (!p.isValid(path.front().data())) {
+    return fail("waypoint 0 " + pointString(path.front()) + " is in collision");
+  }
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const auto& a = path[i];
+    const auto& b = path[i + 1];
+    const double length = distance(a, b);
+    result.length += length;
+    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
+    for (std::size_t s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(steps);
+      if (s == steps) {
+        x = b;
+      } else {
+        for (std::size_t d = 0; d < n; ++d) x[d] = a[d] + t * (b[d] - a[d]);
+      }
+      if (!p.isValid(x.data())) {
+        std::ostringstream os;
+        os << "segment " << i << " (waypoint " << i << " to " << i + 1 << ") is in collision at "
+           << pointString(x) << " (fraction " << t << " of the segment)";
+        return fail(os.str());
+      }
+    }
+  }
+  result.valid = true;
+  return result;
+}
+
+}  // namespace jitstar
