@@ -181,6 +181,20 @@ TEST(CliPlan, IterationLimitedRunsAreRepeatable) {
   EXPECT_EQ(ja["problem"], jb["problem"]);
 }
 
+TEST(CliPlan, JitStarIterationLimitedRunsAreRepeatable) {
+  TempDir dir;
+  const std::string a = dir.file("a.json"), b = dir.file("b.json");
+  const std::string args =
+      "plan --planner JITstar --type rr --dim 4 --seed 5 --max-iterations 3000";
+  ASSERT_EQ(runCli(args + " --out " + shellQuote(a)).status, 0);
+  ASSERT_EQ(runCli(args + " --out " + shellQuote(b)).status, 0);
+  const json ja = json::parse(readFile(a)), jb = json::parse(readFile(b));
+  EXPECT_EQ(ja["path"], jb["path"]);
+  EXPECT_EQ(ja["final_cost"], jb["final_cost"]);
+  EXPECT_EQ(ja["state_collision_checks"], jb["state_collision_checks"]);
+  EXPECT_EQ(ja["samples"], jb["samples"]);
+}
+
 TEST(CliPlan, LoadsProblemFile) {
   TempDir dir;
   const std::string problem = problemFile(dir, "rr.json", toJson(makeRandomRectangles(4, 5)));
