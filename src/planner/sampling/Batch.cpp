@@ -34,7 +34,13 @@ void JITstar::Impl::prune() {
     const auto& v = graph_[id];
     return !v.isStart && !v.isGoal && v.costToComeHeuristic + v.costToGoHeuristic >= bestCost_;
   });
-  if (removed > 0) validator_.forgetIf([this](VertexId id) { return !graph_[id].alive; });
+  if (removed == 0) return;
+  validator_.forgetIf([this](VertexId id) { return !graph_[id].alive; });
+  // Both trees may point at removed vertices: they are invalid from here on.
+  ++forwardTag_;
+  ++reverseTag_;
+  forwardQueue_.clear();
+  reverseQueue_.clear();
 }
 
 void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
@@ -52,8 +58,8 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   ++batches_;
   graph_.startBatch(informedMeasure());
   sparseLevel_ = owner_.initialSparseChecks_;
-  restartForwardSearch();
   restartReverseSearch();
+  restartForwardSearch();
 }
 
 }  // namespace jitstar
