@@ -30,6 +30,8 @@ struct Case {
   unsigned int iterations;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.type << c.dim << " (" << c.iterations << " iterations)"; }
+
 class SolvesAbstractProblems : public ::testing::TestWithParam<Case> {};
 
 TEST_P(SolvesAbstractProblems, WithinIterationBudget) {
@@ -39,7 +41,9 @@ TEST_P(SolvesAbstractProblems, WithinIterationBudget) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     const PlanRun run = solve(problem, c.iterations, seed);
     expectSolvedAndValid(problem, run);
-    EXPECT_GE(run.cost, std::sqrt(0.0) + validatePath(problem, {problem.start, problem.goal}).length - 1e-9);
+    // No path is shorter than the straight line from start to goal.
+    const std::vector<std::vector<double>> line{problem.start, problem.goal};
+    EXPECT_GE(run.cost, validatePath(problem, line).length - 1e-9);
   }
 }
 
