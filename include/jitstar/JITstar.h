@@ -39,9 +39,9 @@ struct JITstarStatistics {
   std::uint64_t vertices{0};
   std::uint64_t batches{0};
   std::uint64_t reverseRestarts{0};
-  std::uint64_t jitEdgeShortcuts{0};  ///< ancestor shortcuts found collision-free
+  std::uint64_t jitEdgeShortcuts{0};   ///< ancestor shortcuts found collision-free
   std::uint64_t jitEdgeSurrogates{0};  ///< surrogate vertices inserted on blocked tree edges
-  std::uint64_t jitSamples{0};  ///< samples added in lens regions
+  std::uint64_t jitSamples{0};         ///< samples added in lens regions
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 

@@ -25,21 +25,25 @@ JITstar::JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& n
 JITstar::~JITstar() = default;
 
 void JITstar::declareParameters() {
-  declareParam<unsigned int>("batch_size", this, &JITstar::setBatchSize, &JITstar::getBatchSize, "1:1:100000");
-  declareParam<double>("rewire_factor", this, &JITstar::setRewireFactor, &JITstar::getRewireFactor, "0.1:0.1:10.0");
-  declareParam<bool>("use_k_nearest", this, &JITstar::setUseKNearest, &JITstar::getUseKNearest, "0,1");
-  declareParam<bool>("use_graph_pruning", this, &JITstar::setUseGraphPruning, &JITstar::getUseGraphPruning,
+  declareParam<unsigned int>("batch_size", this, &JITstar::setBatchSize, &JITstar::getBatchSize,
+                             "1:1:100000");
+  declareParam<double>("rewire_factor", this, &JITstar::setRewireFactor, &JITstar::getRewireFactor,
+                       "0.1:0.1:10.0");
+  declareParam<bool>("use_k_nearest", this, &JITstar::setUseKNearest, &JITstar::getUseKNearest,
                      "0,1");
+  declareParam<bool>("use_graph_pruning", this, &JITstar::setUseGraphPruning,
+                     &JITstar::getUseGraphPruning, "0,1");
   declareParam<unsigned int>("initial_sparse_checks", this, &JITstar::setInitialSparseChecks,
                              &JITstar::getInitialSparseChecks, "1:1:1000");
   declareParam<bool>("use_jit_edge", this, &JITstar::setUseJitEdge, &JITstar::getUseJitEdge, "0,1");
   declareParam<unsigned int>("ancestor_threshold", this, &JITstar::setAncestorThreshold,
                              &JITstar::getAncestorThreshold, "0:1:100");
-  declareParam<bool>("use_jit_sample", this, &JITstar::setUseJitSample, &JITstar::getUseJitSample, "0,1");
+  declareParam<bool>("use_jit_sample", this, &JITstar::setUseJitSample, &JITstar::getUseJitSample,
+                     "0,1");
   declareParam<double>("jit_sample_density", this, &JITstar::setJitSampleDensity,
                        &JITstar::getJitSampleDensity, "1.0:0.5:100.0");
-  declareParam<unsigned int>("max_jit_samples", this, &JITstar::setMaxJitSamples, &JITstar::getMaxJitSamples,
-                             "1:1:10000");
+  declareParam<unsigned int>("max_jit_samples", this, &JITstar::setMaxJitSamples,
+                             &JITstar::getMaxJitSamples, "1:1:10000");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
@@ -65,7 +69,8 @@ void JITstar::setBatchSize(unsigned int n) {
 }
 
 void JITstar::setRewireFactor(double f) {
-  if (!(f > 0.0) || !std::isfinite(f)) throw ompl::Exception(getName(), "rewire_factor must be positive");
+  if (!(f > 0.0) || !std::isfinite(f))
+    throw ompl::Exception(getName(), "rewire_factor must be positive");
   rewireFactor_ = f;
 }
 
@@ -75,7 +80,8 @@ void JITstar::setInitialSparseChecks(unsigned int n) {
 }
 
 void JITstar::setJitSampleDensity(double rho) {
-  if (!(rho >= 1.0) || !std::isfinite(rho)) throw ompl::Exception(getName(), "jit_sample_density must be >= 1");
+  if (!(rho >= 1.0) || !std::isfinite(rho))
+    throw ompl::Exception(getName(), "jit_sample_density must be >= 1");
   jitSampleDensity_ = rho;
 }
 
@@ -103,9 +109,10 @@ JITstarStatistics JITstar::statistics() const {
 }
 
 void JITstar::resetCounters() {
-  for (auto* c : {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
-                  &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
-                  &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples})
+  for (auto* c :
+       {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
+        &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
+        &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples})
     c->store(0, std::memory_order_relaxed);
   bestCostAtomic_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }
@@ -114,7 +121,8 @@ void JITstar::setup() {
   ompl::base::Planner::setup();
   if (pdef_ && !pdef_->hasOptimizationObjective()) {
     OMPL_INFORM("%s: no optimization objective given, using path length.", getName().c_str());
-    pdef_->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_));
+    pdef_->setOptimizationObjective(
+        std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_));
   }
 }
 
@@ -150,8 +158,9 @@ ompl::base::PlannerStatus JITstar::solve(const ompl::base::PlannerTerminationCon
     for (const auto* s : impl_->bestPath()) path->append(s);
     ompl::base::PlannerSolution solution(path);
     solution.setPlannerName(getName());
-    solution.setOptimized(pdef_->getOptimizationObjective(), ompl::base::Cost(impl_->bestCost()),
-                          pdef_->getOptimizationObjective()->isSatisfied(ompl::base::Cost(impl_->bestCost())));
+    solution.setOptimized(
+        pdef_->getOptimizationObjective(), ompl::base::Cost(impl_->bestCost()),
+        pdef_->getOptimizationObjective()->isSatisfied(ompl::base::Cost(impl_->bestCost())));
     pdef_->addSolutionPath(solution);
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
   }

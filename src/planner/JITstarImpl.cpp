@@ -47,7 +47,8 @@ double JITstar::Impl::cost(VertexId a, VertexId b) const {
 double JITstar::Impl::informedMeasure() const {
   const double space = si_->getSpaceMeasure();
   if (!(bestCost_ < kInf) || !phs_) return space;
-  return std::min(space, sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_));
+  return std::min(space,
+                  sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_));
 }
 
 bool JITstar::Impl::inInformedSet(const ompl::base::State* s) const {
@@ -55,7 +56,8 @@ bool JITstar::Impl::inInformedSet(const ompl::base::State* s) const {
   double toGoal = kInf;
   for (VertexId goal : goals_)
     toGoal = std::min(toGoal, objective_->motionCostHeuristic(s, graph_[goal].state).value());
-  const double fromStart = objective_->motionCostHeuristic(graph_[starts_.front()].state, s).value();
+  const double fromStart =
+      objective_->motionCostHeuristic(graph_[starts_.front()].state, s).value();
   return fromStart + toGoal < bestCost_;
 }
 
@@ -68,8 +70,8 @@ JITstar::Impl::VertexId JITstar::Impl::addVertex(const ompl::base::State* s, boo
     v.effortToComeHeuristic = validator_.segmentEffort(start, v.state);
   }
   for (VertexId goal : goals_)
-    v.costToGoHeuristic =
-        std::min(v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
+    v.costToGoHeuristic = std::min(
+        v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
   if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
   ++sampleCount_;
   return id;
@@ -93,8 +95,8 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
     status = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
-  for (const ompl::base::State* goal = pis.nextGoal(ptc); goal != nullptr && goals_.size() < kMaxGoals;
-       goal = pis.nextGoal()) {
+  for (const ompl::base::State* goal = pis.nextGoal(ptc);
+       goal != nullptr && goals_.size() < kMaxGoals; goal = pis.nextGoal()) {
     const VertexId id = graph_.add(goal);
     graph_[id].isGoal = true;
     goals_.push_back(id);

@@ -1,6 +1,5 @@
 // JIT* inside ompl::tools::Benchmark, with progress properties read while it solves.
 #include <gtest/gtest.h>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -15,7 +14,8 @@ TEST(JITstarBenchmark, RunsInOmplBenchmarkWithProgressProperties) {
   const Problem problem = makeNarrowPassage(4);
   auto setup = makeSetup(problem);
   ompl::geometric::SimpleSetup ss(setup.si);
-  ss.setStartState(ompl::base::ScopedState<>(setup.si->getStateSpace(), setup.pdef->getStartState(0)));
+  ss.setStartState(
+      ompl::base::ScopedState<>(setup.si->getStateSpace(), setup.pdef->getStartState(0)));
   ss.setGoalState(ompl::base::ScopedState<>(
       setup.si->getStateSpace(), setup.pdef->getGoal()->as<ompl::base::GoalState>()->getState()));
   ss.setOptimizationObjective(setup.pdef->getOptimizationObjective());
@@ -41,8 +41,9 @@ TEST(JITstarBenchmark, RunsInOmplBenchmarkWithProgressProperties) {
   for (const auto& progress : planner.runsProgressData) {
     ASSERT_FALSE(progress.empty());
     const auto& last = progress.back();
-    for (const char* key : {"best cost DOUBLE", "iterations INTEGER", "state collision checks INTEGER",
-                            "edge collision checks INTEGER", "samples INTEGER", "vertices INTEGER"})
+    for (const char* key :
+         {"best cost DOUBLE", "iterations INTEGER", "state collision checks INTEGER",
+          "edge collision checks INTEGER", "samples INTEGER", "vertices INTEGER"})
       EXPECT_EQ(last.count(key), 1u) << key;
     EXPECT_LT(std::stod(last.at("best cost DOUBLE")), 1.0);
     EXPECT_GT(std::stoull(last.at("iterations INTEGER")), 0u);

@@ -1,6 +1,5 @@
 // End-to-end properties of the JIT* planner on the abstract problems.
 #include <gtest/gtest.h>
-
 #include <ompl/base/goals/GoalState.h>
 
 #include <cmath>
@@ -30,7 +29,9 @@ struct Case {
   unsigned int iterations;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.type << c.dim << " (" << c.iterations << " iterations)"; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.type << c.dim << " (" << c.iterations << " iterations)";
+}
 
 class SolvesAbstractProblems : public ::testing::TestWithParam<Case> {};
 
@@ -48,8 +49,9 @@ TEST_P(SolvesAbstractProblems, WithinIterationBudget) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Problems, SolvesAbstractProblems,
-                         ::testing::Values(Case{"np", 4, 5000}, Case{"np", 8, 5000}, Case{"np", 16, 5000},
-                                           Case{"rr", 4, 5000}, Case{"rr", 8, 5000}, Case{"rr", 16, 5000}),
+                         ::testing::Values(Case{"np", 4, 5000}, Case{"np", 8, 5000},
+                                           Case{"np", 16, 5000}, Case{"rr", 4, 5000},
+                                           Case{"rr", 8, 5000}, Case{"rr", 16, 5000}),
                          [](const auto& info) {
                            return std::string(info.param.type) + std::to_string(info.param.dim);
                          });
@@ -85,7 +87,8 @@ TEST(JITstar, ClearKeepsParametersResetsCountersAndRepeats) {
   planner.setup();
   ASSERT_EQ(planner.solve(ompl::base::IterationTerminationCondition(8000)),
             ompl::base::PlannerStatus::EXACT_SOLUTION);
-  const auto first = testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
+  const auto first =
+      testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
   const auto firstStats = planner.statistics();
 
   planner.clear();
@@ -100,7 +103,8 @@ TEST(JITstar, ClearKeepsParametersResetsCountersAndRepeats) {
 
   ASSERT_EQ(planner.solve(ompl::base::IterationTerminationCondition(8000)),
             ompl::base::PlannerStatus::EXACT_SOLUTION);
-  const auto second = testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
+  const auto second =
+      testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
   EXPECT_EQ(first, second);
   EXPECT_EQ(planner.statistics().stateCollisionChecks, firstStats.stateCollisionChecks);
 }
@@ -120,7 +124,8 @@ TEST(JITstar, SolveAgainWithoutClearContinuesImproving) {
             ompl::base::PlannerStatus::EXACT_SOLUTION);
   EXPECT_LE(planner.bestCost(), before);
   EXPECT_GT(planner.statistics().iterations, itersBefore);
-  const auto path = testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
+  const auto path =
+      testing::toPoints(*setup.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
   EXPECT_TRUE(pathIsValid(problem, path));
 }
 
@@ -149,7 +154,8 @@ TEST(JITstar, NewProblemDefinitionOnTheSamePlanner) {
   planner.setup();
   ASSERT_EQ(planner.solve(ompl::base::IterationTerminationCondition(5000)),
             ompl::base::PlannerStatus::EXACT_SOLUTION);
-  const auto path = testing::toPoints(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
+  const auto path =
+      testing::toPoints(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>(), 4);
   EXPECT_TRUE(pathIsValid(other, path));
 }
 
@@ -191,7 +197,9 @@ TEST(JITstar, InvalidStartIsReported) {
 TEST(JITstar, InvalidGoalIsReported) {
   Problem problem = makeNarrowPassage(4);
   auto setup = makeSetup(problem);
-  auto* goal = setup.pdef->getGoal()->as<ompl::base::GoalState>()->getState()
+  auto* goal = setup.pdef->getGoal()
+                   ->as<ompl::base::GoalState>()
+                   ->getState()
                    ->as<ompl::base::RealVectorStateSpace::StateType>();
   goal->values[0] = 0.0;
   JITstar planner(setup.si);

@@ -2,7 +2,6 @@
 // free space, places a valid surrogate on the tree edge when the ancestor is blocked, and
 // never spends more than tau edge checks.
 #include <gtest/gtest.h>
-
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -40,7 +39,8 @@ class JitEdgeTest : public ::testing::Test {
     for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
       for (std::size_t d = 0; d < 2; ++d) s[d] = chain[i][d];
       ids_.push_back(impl_->addVertex(s.get(), true));
-      impl_->connectForward(ids_.back(), ids_[ids_.size() - 2], impl_->cost(ids_[ids_.size() - 2], ids_.back()));
+      impl_->connectForward(ids_.back(), ids_[ids_.size() - 2],
+                            impl_->cost(ids_[ids_.size() - 2], ids_.back()));
     }
     ids_.push_back(impl_->goals_.front());
   }
@@ -96,7 +96,8 @@ TEST_F(JitEdgeTest, BlockedAncestorGetsAValidSurrogateOnTheTreeEdge) {
   ASSERT_NE(surrogate, planner::kNoVertex);
   const auto& v = impl_->graph_[surrogate];
   EXPECT_EQ(v.forwardParent, start);
-  const double along = impl_->graph_.distance(start, surrogate) + impl_->graph_.distance(surrogate, c1);
+  const double along =
+      impl_->graph_.distance(start, surrogate) + impl_->graph_.distance(surrogate, c1);
   EXPECT_NEAR(along, impl_->graph_.distance(start, c1), 1e-12);  // on the tree edge
   EXPECT_TRUE(setup_.si->isValid(v.state));
   EXPECT_TRUE(impl_->forwardQueue_.contains(surrogate, goal));
@@ -124,8 +125,9 @@ TEST_F(JitEdgeTest, NeverMoreThanTauChecksPerWalk) {
 TEST_F(JitEdgeTest, BlockedWalkSpendsAtMostTauChecks) {
   tau_ = 3;
   // A box blocks every ancestor; surrogate attempts count toward the budget too.
-  build({{{0.3, -0.3}, {0.1, 1.2}}},
-        {{-0.8, -0.8}, {-0.6, 0.8}, {-0.4, -0.8}, {-0.2, 0.8}, {0.1, 0.75}, {0.5, 0.8}, {0.8, 0.0}});
+  build(
+      {{{0.3, -0.3}, {0.1, 1.2}}},
+      {{-0.8, -0.8}, {-0.6, 0.8}, {-0.4, -0.8}, {-0.2, 0.8}, {0.1, 0.75}, {0.5, 0.8}, {0.8, 0.0}});
   EXPECT_LE(connectGoalAndWalk(), tau_);
 }
 

@@ -1,7 +1,6 @@
 // JIT Sample: states added around a blocked edge lie in the lens X_R, in the informed
 // set, inside the bounds, and are collision-free.
 #include <gtest/gtest.h>
-
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <cmath>
@@ -48,7 +47,8 @@ TEST(JitSample, AddsValidStatesInsideTheLensAndTheInformedSet) {
     std::size_t checked = 0;
     for (auto id : impl.graph_.ids()) {
       if (id == s || id == t || impl.graph_[id].isStart || impl.graph_[id].isGoal) continue;
-      const auto* x = impl.graph_[id].state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+      const auto* x =
+          impl.graph_[id].state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
       EXPECT_TRUE(jit::inLens(x, xs, xt, c, dim));
       const std::vector<double> p(x, x + dim);
       EXPECT_TRUE(problem.isValid(p.data()));

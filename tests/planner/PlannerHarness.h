@@ -30,8 +30,8 @@ inline std::vector<std::vector<double>> toPoints(ompl::geometric::PathGeometric&
   return pts;
 }
 
-inline PlanRun collect(JITstar& planner, const ProblemSetup& setup, ompl::base::PlannerStatus status,
-                   std::size_t dim) {
+inline PlanRun collect(JITstar& planner, const ProblemSetup& setup,
+                       ompl::base::PlannerStatus status, std::size_t dim) {
   PlanRun run;
   run.status = status;
   run.stats = planner.statistics();
@@ -45,7 +45,7 @@ inline PlanRun collect(JITstar& planner, const ProblemSetup& setup, ompl::base::
 
 /** Solves the problem for a fixed number of iterations with a seeded JIT*. */
 inline PlanRun solve(const Problem& problem, unsigned int iterations, std::uint32_t seed,
-                 const std::function<void(JITstar&)>& configure = {}) {
+                     const std::function<void(JITstar&)>& configure = {}) {
   auto setup = makeSetup(problem);
   JITstar planner(setup.si);
   planner.setSeed(seed);

@@ -84,9 +84,11 @@ void Graph::computeNeighbourhoodSize(double informedMeasure) {
   // EIT*'s k-nearest RGG: k = ceil(eta * (e + e/n) * ln q).
   k_ = static_cast<std::size_t>(std::ceil(rewireFactor_ * (e + e / n) * std::log(q)));
   // r-disc: r = eta * (2 (1 + 1/n) lambda(X_f) / zeta_n * ln q / q)^(1/n).
-  const double zeta = std::pow(boost::math::constants::pi<double>(), n / 2.0) / std::tgamma(n / 2.0 + 1.0);
+  const double zeta =
+      std::pow(boost::math::constants::pi<double>(), n / 2.0) / std::tgamma(n / 2.0 + 1.0);
   const double measure = std::isfinite(informedMeasure) ? informedMeasure : si_->getSpaceMeasure();
-  radius_ = rewireFactor_ * std::pow(2.0 * (1.0 + 1.0 / n) * (measure / zeta) * std::log(q) / q, 1.0 / n);
+  radius_ =
+      rewireFactor_ * std::pow(2.0 * (1.0 + 1.0 / n) * (measure / zeta) * std::log(q) / q, 1.0 / n);
 }
 
 const std::vector<VertexId>& Graph::neighbours(VertexId id) {

@@ -27,16 +27,16 @@ struct Vertex {
   bool alive{false};
   bool isStart{false};
   bool isGoal{false};
-  bool isSurrogate{false};  ///< placed on a tree edge by JIT Edge
-  double costToComeHeuristic{kInf};  ///< g^: admissible cost from the start
-  double costToGoHeuristic{kInf};    ///< h^: admissible cost to the nearest goal
+  bool isSurrogate{false};             ///< placed on a tree edge by JIT Edge
+  double costToComeHeuristic{kInf};    ///< g^: admissible cost from the start
+  double costToGoHeuristic{kInf};      ///< h^: admissible cost to the nearest goal
   double effortToComeHeuristic{kInf};  ///< d^: checks on the straight line from the start
-  double penalty{0.0};               ///< motion-performance term of the keys (0 without model)
+  double penalty{0.0};                 ///< motion-performance term of the keys (0 without model)
 
   // Forward tree (valid only while forwardTag matches the search's tag).
   std::uint64_t forwardTag{0};
   VertexId forwardParent{kNoVertex};
-  double costToCome{kInf};  ///< g: true cost from the start through the forward tree
+  double costToCome{kInf};       ///< g: true cost from the start through the forward tree
   double forwardEdgeCost{kInf};  ///< true cost of the edge from forwardParent
   std::vector<VertexId> forwardChildren;
   std::vector<VertexId> queuedIncoming;  ///< sources of forward-queue edges into this vertex
@@ -44,9 +44,9 @@ struct Vertex {
   // Reverse tree (valid only while reverseTag matches the search's tag).
   std::uint64_t reverseTag{0};
   VertexId reverseParent{kNoVertex};
-  double costToGo{kInf};         ///< h: admissible cost-to-go through the lazy reverse tree
+  double costToGo{kInf};          ///< h: admissible cost-to-go through the lazy reverse tree
   double costToGoEstimate{kInf};  ///< h~: inadmissible estimate
-  double effortToGo{kInf};       ///< e: collision checks still needed to reach the goal
+  double effortToGo{kInf};        ///< e: collision checks still needed to reach the goal
 
   // Cached RGG neighbours (valid while neighboursVersion matches the graph's version).
   std::uint64_t neighboursVersion{0};

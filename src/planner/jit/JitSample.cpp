@@ -29,7 +29,8 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
   // Bound the draws: the lens takes a known fraction of its bounding ball; allow for
   // states rejected by the informed set and by collisions as well.
   const double acceptance = jit::lensAcceptanceRatio(dimension_);
-  const auto maxDraws = static_cast<std::size_t>(std::ceil(10.0 * static_cast<double>(m) / acceptance));
+  const auto maxDraws =
+      static_cast<std::size_t>(std::ceil(10.0 * static_cast<double>(m) / acceptance));
   std::size_t added = 0;
   auto* values = scratch_->as<RV>()->values;
   for (std::size_t draw = 0; draw < maxDraws && added < m; ++draw) {

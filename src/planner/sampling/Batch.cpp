@@ -17,14 +17,15 @@ bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
   auto* values = out->as<RV>()->values;
   const auto& bounds = si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
   const bool usePhs = phs_ && bestCost_ < kInf &&
-                      sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_) <
-                          si_->getSpaceMeasure();
+                      sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(),
+                                                            bestCost_) < si_->getSpaceMeasure();
   if (usePhs) {
     phs_->sample(rng_, bestCost_, point_.data());
     std::copy(point_.begin(), point_.end(), values);
     return si_->satisfiesBounds(out);
   }
-  for (std::size_t i = 0; i < dimension_; ++i) values[i] = rng_.uniformReal(bounds.low[i], bounds.high[i]);
+  for (std::size_t i = 0; i < dimension_; ++i)
+    values[i] = rng_.uniformReal(bounds.low[i], bounds.high[i]);
   return inInformedSet(out);
 }
 

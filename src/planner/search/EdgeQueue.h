@@ -78,8 +78,10 @@ class EdgeQueue {
   template <typename KeyFn>
   void rekeyAll(KeyFn&& keyOf) {
     for (auto& e : heap_) e.key = keyOf(e.source, e.target);
-    std::make_heap(heap_.begin(), heap_.end(), [](const Entry& a, const Entry& b) { return b.key < a.key; });
-    for (std::size_t i = 0; i < heap_.size(); ++i) index_[directedKey(heap_[i].source, heap_[i].target)] = i;
+    std::make_heap(heap_.begin(), heap_.end(),
+                   [](const Entry& a, const Entry& b) { return b.key < a.key; });
+    for (std::size_t i = 0; i < heap_.size(); ++i)
+      index_[directedKey(heap_[i].source, heap_[i].target)] = i;
   }
 
   /** Removes every edge for which drop(source, target) is true. */
@@ -91,8 +93,10 @@ class EdgeQueue {
       if (!drop(e.source, e.target)) kept.push_back(e);
     heap_.swap(kept);
     index_.clear();
-    std::make_heap(heap_.begin(), heap_.end(), [](const Entry& a, const Entry& b) { return b.key < a.key; });
-    for (std::size_t i = 0; i < heap_.size(); ++i) index_[directedKey(heap_[i].source, heap_[i].target)] = i;
+    std::make_heap(heap_.begin(), heap_.end(),
+                   [](const Entry& a, const Entry& b) { return b.key < a.key; });
+    for (std::size_t i = 0; i < heap_.size(); ++i)
+      index_[directedKey(heap_[i].source, heap_[i].target)] = i;
   }
 
  private:

@@ -54,7 +54,8 @@ void JITstar::Impl::updateForwardKeysInto(VertexId t) {
 void JITstar::Impl::expandForward(VertexId v) {
   if (graph_[v].isGoal) return;
   for (VertexId n : graph_.neighbours(v)) queueForward(v, n);
-  if (reverseValid(v) && graph_[v].reverseParent != kNoVertex) queueForward(v, graph_[v].reverseParent);
+  if (reverseValid(v) && graph_[v].reverseParent != kNoVertex)
+    queueForward(v, graph_[v].reverseParent);
 }
 
 void JITstar::Impl::restartForwardSearch() {
