@@ -117,6 +117,8 @@ class JITstar::Impl {
   void jitEdgeReverse(VertexId s, VertexId t);
   void jitEdgeForward(VertexId s, VertexId t);
   bool surrogateAllowed(VertexId a, VertexId b) const;
+  template <typename Tree>
+  void jitEdgeWalk(VertexId s, VertexId t, Tree&& tree);
   /** Densifies the lens around the blocked edge; returns the number of states added. */
   std::size_t jitSample(VertexId s, VertexId t);
 

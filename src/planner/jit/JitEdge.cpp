@@ -12,6 +12,7 @@
 namespace jitstar {
 
 using planner::kNoVertex;
+using VertexId = planner::VertexId;
 
 namespace {
 // Surrogate candidates on the blocked tree edge, as fractions from a_k toward a_{k-1}.
@@ -30,25 +31,75 @@ bool JITstar::Impl::surrogateAllowed(VertexId a, VertexId b) const {
   return si_->getStateSpace()->validSegmentCount(va.state, vb.state) >= kMinSurrogateEdgeSegments;
 }
 
-void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
+namespace {
+
+/** One search's view of JIT Edge: its tree, its cost values and its kind of check. */
+struct ForwardTree {
+  JITstar::Impl& impl;
+  VertexId parent(VertexId v) const { return impl.graph_[v].forwardParent; }
+  double value(VertexId v) const { return impl.g(v); }
+  bool edgeValid(VertexId a, VertexId t) { return impl.validator_.fullValid(a, t); }
+  bool motionValid(const ompl::base::State* p, VertexId t) {
+    return impl.validator_.motionValid(p, impl.graph_[t].state);
+  }
+  void offer(VertexId a, VertexId t) { impl.queueForward(a, t); }
+  void adopt(VertexId p, VertexId a, VertexId previous, VertexId t) {
+    impl.validator_.markValid(a, p);  // both halves lie on a validated tree edge
+    impl.validator_.markValid(p, previous);
+    impl.validator_.markValid(p, t);
+    impl.connectForward(p, a, impl.cost(a, p));
+    impl.queueForward(p, t);
+    impl.expandForward(p);
+  }
+};
+
+struct ReverseTree {
+  JITstar::Impl& impl;
+  VertexId parent(VertexId v) const { return impl.graph_[v].reverseParent; }
+  double value(VertexId v) const { return impl.h(v); }
+  bool edgeValid(VertexId a, VertexId t) {
+    return impl.validator_.sparseValid(a, t, impl.sparseLevel_);
+  }
+  bool motionValid(const ompl::base::State* p, VertexId t) {
+    return impl.validator_.sparseMotionValid(p, impl.graph_[t].state, impl.sparseLevel_);
+  }
+  void offer(VertexId a, VertexId t) {
+    impl.reverseQueue_.pushOrUpdate(a, t, impl.reverseKey(a, t));
+  }
+  void adopt(VertexId p, VertexId a, VertexId /*previous*/, VertexId t) {
+    impl.validator_.markSparse(a, p, impl.sparseLevel_);
+    impl.validator_.markSparse(p, t, impl.sparseLevel_);
+    impl.setReverseParent(p, a, impl.h(a) + impl.costHeuristic(a, p));
+    offer(p, t);
+    impl.expandReverse(p);
+  }
+};
+
+bool improves(double candidate, double current) {
+  return candidate < current - kGainTolerance * (1.0 + current);
+}
+
+}  // namespace
+
+template <typename Tree>
+void JITstar::Impl::jitEdgeWalk(VertexId s, VertexId t, Tree&& tree) {
   unsigned int budget = owner_.ancestorThreshold_;
   VertexId previous = s;
-  VertexId a = graph_[s].forwardParent;
+  VertexId a = tree.parent(s);
   const auto space = si_->getStateSpace();
   while (a != kNoVertex && budget > 0) {
-    const double gt = g(t);
-    if (g(a) + costHeuristic(a, t) >= gt - kGainTolerance * (1.0 + gt)) {
+    if (!improves(tree.value(a) + costHeuristic(a, t), tree.value(t))) {
       previous = a;  // collinear: no gain, no check spent
-      a = graph_[a].forwardParent;
+      a = tree.parent(a);
       continue;
     }
     if (!validator_.knownInvalid(a, t)) {
       --budget;
-      if (validator_.fullValid(a, t)) {
+      if (tree.edgeValid(a, t)) {
         ++jitShortcuts_;
-        queueForward(a, t);
+        tree.offer(a, t);
         previous = a;
-        a = graph_[a].forwardParent;
+        a = tree.parent(a);
         continue;
       }
     }
@@ -57,71 +108,28 @@ void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
     for (double f : kSurrogateFractions) {
       if (budget == 0) break;
       space->interpolate(graph_[a].state, graph_[previous].state, f, scratch_);
-      const double toSurrogate = si_->distance(graph_[a].state, scratch_);
-      const double viaSurrogate = g(a) + toSurrogate + si_->distance(scratch_, graph_[t].state);
-      if (viaSurrogate >= g(t) - kGainTolerance * (1.0 + g(t))) continue;
+      const double via = tree.value(a) + si_->distance(graph_[a].state, scratch_) +
+                         si_->distance(scratch_, graph_[t].state);
+      if (!improves(via, tree.value(t))) continue;
       if (!validator_.isValid(scratch_)) continue;
       --budget;
-      if (!validator_.motionValid(scratch_, graph_[t].state)) continue;
+      if (!tree.motionValid(scratch_, t)) continue;
       const VertexId p = addVertex(scratch_, true);
       graph_[p].isSurrogate = true;
-      validator_.markValid(a, p);  // both halves lie on a validated tree edge
-      validator_.markValid(p, previous);
-      validator_.markValid(p, t);
-      connectForward(p, a, cost(a, p));
       ++jitSurrogates_;
-      queueForward(p, t);
-      expandForward(p);
+      tree.adopt(p, a, previous, t);
       break;
     }
     break;
   }
 }
 
+void JITstar::Impl::jitEdgeForward(VertexId s, VertexId t) {
+  jitEdgeWalk(s, t, ForwardTree{*this});
+}
+
 void JITstar::Impl::jitEdgeReverse(VertexId s, VertexId t) {
-  unsigned int budget = owner_.ancestorThreshold_;
-  VertexId previous = s;
-  VertexId a = graph_[s].reverseParent;
-  const auto space = si_->getStateSpace();
-  while (a != kNoVertex && budget > 0) {
-    const double ht = h(t);
-    if (h(a) + costHeuristic(a, t) >= ht - kGainTolerance * (1.0 + ht)) {
-      previous = a;
-      a = graph_[a].reverseParent;
-      continue;
-    }
-    if (!validator_.knownInvalid(a, t)) {
-      --budget;
-      if (validator_.sparseValid(a, t, sparseLevel_)) {
-        ++jitShortcuts_;
-        reverseQueue_.pushOrUpdate(a, t, reverseKey(a, t));
-        previous = a;
-        a = graph_[a].reverseParent;
-        continue;
-      }
-    }
-    if (!surrogateAllowed(a, previous)) break;
-    for (double f : kSurrogateFractions) {
-      if (budget == 0) break;
-      space->interpolate(graph_[a].state, graph_[previous].state, f, scratch_);
-      const double toSurrogate = si_->distance(graph_[a].state, scratch_);
-      const double viaSurrogate = h(a) + toSurrogate + si_->distance(scratch_, graph_[t].state);
-      if (viaSurrogate >= h(t) - kGainTolerance * (1.0 + h(t))) continue;
-      if (!validator_.isValid(scratch_)) continue;
-      --budget;
-      if (!validator_.sparseMotionValid(scratch_, graph_[t].state, sparseLevel_)) continue;
-      const VertexId p = addVertex(scratch_, true);
-      graph_[p].isSurrogate = true;
-      validator_.markSparse(a, p, sparseLevel_);
-      validator_.markSparse(p, t, sparseLevel_);
-      setReverseParent(p, a, h(a) + costHeuristic(a, p));
-      ++jitSurrogates_;
-      reverseQueue_.pushOrUpdate(p, t, reverseKey(p, t));
-      expandReverse(p);
-      break;
-    }
-    break;
-  }
+  jitEdgeWalk(s, t, ReverseTree{*this});
 }
 
 }  // namespace jitstar
