@@ -28,7 +28,7 @@ problem="$out/problem.json"
 for ((run = 1; run <= runs; ++run)); do
   for planner in $(printf '%s\n' "${planners[@]}" | shuf --random-source=<(yes "$run")); do
     "$cli" plan --problem "$problem" --planner "$planner" --time "$seconds" --seed "$((1000 + run))" \
-      --out "$out/$planner-$run.json" >/dev/null
+      --out "$out/$planner@$run.json" >/dev/null
   done
 done
 
@@ -40,7 +40,7 @@ def median(values):
     return values[math.ceil(0.5 * (len(values) - 1))]
 print(f"{'planner':16s} {'runs':>4s} {'success':>7s} {'t_init med [s]':>14s} {'c_init med':>10s} {'c_final med':>11s}")
 for planner in planners:
-    runs = [json.load(open(f)) for f in glob.glob(os.path.join(out, f"{planner}-*.json"))]
+    runs = [json.load(open(f)) for f in glob.glob(os.path.join(out, f"{planner}@*.json"))]
     exact = [r for r in runs if r["exact"]]
     inf = math.inf
     t = median([r["initial_solution_time"] if r["exact"] else inf for r in runs])
