@@ -1,0 +1,95 @@
+// Micro-benchmarks of JIT*'s hot paths: state checks, full edge checks, neighbour
+// queries, and whole solves with an iteration budget.
+//   cmake -S . -B build -DJITSTAR_BUILD_BENCHMARKS=ON && cmake --build build -j2
+//   build/benchmarks/jitstar_benchmarks
+#include <benchmark/benchmark.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include "graph/EdgeValidator.h"
+#include "graph/Graph.h"
+#include "jitstar/JITstar.h"
+#include "jitstar/Problem.h"
+
+namespace {
+
+jitstar::Problem problemFor(const benchmark::State& state) {
+  const auto dim = static_cast<std::size_t>(state.range(0));
+  return state.range(1) == 0 ? jitstar::makeNarrowPassage(dim)
+                             : jitstar::makeRandomRectangles(dim, 1);
+}
+
+void BM_StateCheck(benchmark::State& state) {
+  const auto setup = jitstar::makeSetup(problemFor(state));
+  ompl::RNG rng(3);
+  std::vector<ompl::base::ScopedState<>> states;
+  for (int i = 0; i < 1024; ++i) {
+    states.emplace_back(setup.si);
+    states.back().random();
+  }
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(setup.si->isValid(states[i++ & 1023].get()));
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_StateCheck)->Args({4, 0})->Args({16, 0})->Args({4, 1})->Args({16, 1});
+
+void BM_FullEdgeCheck(benchmark::State& state) {
+  const auto setup = jitstar::makeSetup(problemFor(state));
+  jitstar::planner::Graph graph(setup.si);
+  ompl::base::ScopedState<> a(setup.si), b(setup.si);
+  for (std::size_t d = 0; d < setup.si->getStateDimension(); ++d) {
+    a[d] = -0.4;
+    b[d] = -0.3;  // a short free edge of length 0.1 sqrt(n)
+  }
+  const auto ia = graph.add(a.get());
+  const auto ib = graph.add(b.get());
+  std::uint64_t checks = 0;
+  for (auto _ : state) {
+    jitstar::planner::EdgeValidator validator(setup.si, graph);  // no cached records
+    benchmark::DoNotOptimize(validator.fullValid(ia, ib));
+    checks += validator.counters().stateChecks;
+  }
+  state.counters["states/edge"] =
+      static_cast<double>(checks) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_FullEdgeCheck)->Args({4, 0})->Args({16, 0});
+
+void BM_NeighbourQuery(benchmark::State& state) {
+  const auto setup =
+      jitstar::makeSetup(jitstar::makeNarrowPassage(static_cast<std::size_t>(state.range(0))));
+  jitstar::planner::Graph graph(setup.si);
+  ompl::base::ScopedState<> s(setup.si);
+  const auto n = static_cast<std::size_t>(state.range(1));
+  for (std::size_t i = 0; i < n; ++i) {
+    s.random();
+    graph.add(s.get());
+  }
+  graph.setNeighbourhood(true, 1.001, setup.si->getSpaceMeasure());
+  jitstar::planner::VertexId id = 0;
+  for (auto _ : state) {
+    graph.startBatch(setup.si->getSpaceMeasure());  // drop the cache: a real query each time
+    benchmark::DoNotOptimize(graph.neighbours(id));
+    id = static_cast<jitstar::planner::VertexId>((id + 1) % n);
+  }
+}
+BENCHMARK(BM_NeighbourQuery)->Args({4, 1000})->Args({4, 10000})->Args({16, 10000});
+
+void BM_Solve(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto problem = problemFor(state);
+  for (auto _ : state) {
+    auto setup = jitstar::makeSetup(problem);
+    jitstar::JITstar planner(setup.si);
+    planner.setSeed(1);
+    planner.setProblemDefinition(setup.pdef);
+    planner.setup();
+    benchmark::DoNotOptimize(planner.solve(ompl::base::IterationTerminationCondition(20000)));
+    state.counters["cost"] = planner.bestCost();
+  }
+}
+BENCHMARK(BM_Solve)->Args({4, 0})->Args({8, 1})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
