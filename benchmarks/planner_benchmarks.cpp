@@ -59,6 +59,8 @@ void BM_NeighbourQuery(benchmark::State& state) {
   const auto setup =
       jitstar::makeSetup(jitstar::makeNarrowPassage(static_cast<std::size_t>(state.range(0))));
   jitstar::planner::Graph graph(setup.si);
+  graph.setSearch(state.range(2) == 0 ? jitstar::planner::Graph::Search::Gnat
+                                      : jitstar::planner::Graph::Search::Scan);
   ompl::base::ScopedState<> s(setup.si);
   const auto n = static_cast<std::size_t>(state.range(1));
   for (std::size_t i = 0; i < n; ++i) {
@@ -73,7 +75,8 @@ void BM_NeighbourQuery(benchmark::State& state) {
     id = static_cast<jitstar::planner::VertexId>((id + 1) % n);
   }
 }
-BENCHMARK(BM_NeighbourQuery)->Args({4, 1000})->Args({4, 10000})->Args({16, 10000});
+// Args: dimension, vertices, search (0 = GNAT, 1 = scan of packed coordinates).
+BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{4, 8, 16}, {1000, 10000, 50000, 200000}, {0, 1}});
 
 void BM_Solve(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);

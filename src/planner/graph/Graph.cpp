@@ -1,5 +1,6 @@
 #include "graph/Graph.h"
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include <algorithm>
@@ -8,7 +9,18 @@
 
 namespace jitstar::planner {
 
+namespace {
+// When a scan of packed coordinates beats GNAT (benchmarks/planner_benchmarks.cpp,
+// BM_NeighbourQuery, k-nearest): from R^8 up at every graph size measured (1,000 to
+// 200,000 vertices; 3.6x faster at 10,000 in R^16, 19x at 50,000), in R^4 only up to
+// about 1,000 vertices (GNAT is 3.7x faster at 50,000).
+constexpr std::size_t kScanFromDimension = 6;
+constexpr std::size_t kScanUpToVertices = 1500;
+}  // namespace
+
 Graph::Graph(ompl::base::SpaceInformationPtr si) : si_(std::move(si)) {
+  realVector_ = si_->getStateSpace()->getType() == ompl::base::STATE_SPACE_REAL_VECTOR;
+  dimension_ = si_->getStateDimension();
   nn_ = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<VertexId>>();
   nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) { return distance(a, b); });
 }
@@ -19,6 +31,7 @@ void Graph::clear() {
   for (auto& v : vertices_)
     if (v.state != nullptr) si_->freeState(v.state);
   vertices_.clear();
+  coords_.clear();
   free_.clear();
   ids_.clear();
   idsDirty_ = true;
@@ -41,8 +54,15 @@ VertexId Graph::add(const ompl::base::State* state) {
   v.state = si_->cloneState(state);
   v.alive = true;
   ++alive_;
-  idsDirty_ = true;
+  if (!idsDirty_) ids_.push_back(id);
   nn_->add(id);
+  if (realVector_) {
+    if (coords_.size() < vertices_.size() * dimension_)
+      coords_.resize(vertices_.size() * dimension_);
+    const auto* values = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    std::copy(values, values + dimension_,
+              coords_.begin() + static_cast<std::ptrdiff_t>(id * dimension_));
+  }
   return id;
 }
 
@@ -96,6 +116,11 @@ const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   if (v.neighboursVersion == version_) return v.neighbours;
   auto& out = v.neighbours;
   out.clear();
+  if (scanning()) {
+    scanNeighbours(id, out);
+    v.neighboursVersion = version_;
+    return out;
+  }
   if (useKNearest_) {
     nn_->nearestK(id, k_ + 2, out);
     // Exact distance ties (collinear JIT Edge surrogates make them) would let the
@@ -115,6 +140,36 @@ const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   for (const auto& r : ranked) out.push_back(r.second);
   v.neighboursVersion = version_;
   return out;
+}
+
+bool Graph::scanning() const {
+  if (!realVector_ || search_ == Search::Gnat) return false;
+  return search_ == Search::Scan || dimension_ >= kScanFromDimension || alive_ <= kScanUpToVertices;
+}
+
+void Graph::scanNeighbours(VertexId id, std::vector<VertexId>& out) {
+  // Squared distances to every other vertex, then the k smallest (or those within r),
+  // ordered by (distance, id): exact and independent of any randomness.
+  const double* x = coords_.data() + id * dimension_;
+  ranked_.clear();
+  const double r2 = useKNearest_ ? kInf : radius_ * radius_;
+  for (VertexId other : ids()) {
+    if (other == id) continue;
+    const double* y = coords_.data() + other * dimension_;
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < dimension_; ++i) {
+      const double d = x[i] - y[i];
+      d2 += d * d;
+    }
+    if (d2 <= r2) ranked_.emplace_back(d2, other);
+  }
+  if (useKNearest_ && ranked_.size() > k_) {
+    std::nth_element(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(k_),
+                     ranked_.end());
+    ranked_.resize(k_);
+  }
+  std::sort(ranked_.begin(), ranked_.end());
+  for (const auto& r : ranked_) out.push_back(r.second);
 }
 
 void Graph::rebuildIndex() {

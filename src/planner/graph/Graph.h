@@ -5,7 +5,9 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 
+#include <algorithm>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "graph/Vertex.h"
@@ -49,7 +51,13 @@ class Graph {
   std::size_t k() const { return k_; }
   double radius() const { return radius_; }
 
+  /** How neighbours are found: GNAT, or a scan of packed coordinates (R^n only). */
+  enum class Search { Auto, Gnat, Scan };
+  void setSearch(Search s) { search_ = s; }
+
  private:
+  bool scanning() const;
+  void scanNeighbours(VertexId id, std::vector<VertexId>& out);
   void rebuildIndex();
   void computeNeighbourhoodSize(double informedMeasure);
 
@@ -60,6 +68,12 @@ class Graph {
   mutable bool idsDirty_{true};
   std::size_t alive_{0};
   std::unique_ptr<ompl::NearestNeighbors<VertexId>> nn_;
+  // Packed coordinates (id-major) of real vector states, for scanning.
+  bool realVector_{false};
+  std::size_t dimension_{0};
+  std::vector<double> coords_;
+  std::vector<std::pair<double, VertexId>> ranked_;
+  Search search_{Search::Auto};
   std::uint64_t version_{1};
   bool useKNearest_{true};
   double rewireFactor_{1.001};
@@ -75,6 +89,8 @@ std::size_t Graph::removeIf(Pred&& drop) {
     if (!v.alive || !drop(id)) continue;
     si_->freeState(v.state);
     v = Vertex{};
+    if (realVector_)
+      std::fill_n(coords_.begin() + static_cast<std::ptrdiff_t>(id * dimension_), dimension_, 0.0);
     free_.push_back(id);
     --alive_;
     ++removed;
