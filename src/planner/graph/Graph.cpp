@@ -55,7 +55,7 @@ VertexId Graph::add(const ompl::base::State* state) {
   v.alive = true;
   ++alive_;
   if (!idsDirty_) ids_.push_back(id);
-  nn_->add(id);
+  if (usesGnat()) nn_->add(id);
   if (realVector_) {
     if (coords_.size() < vertices_.size() * dimension_)
       coords_.resize(vertices_.size() * dimension_);
@@ -142,6 +142,17 @@ const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   return out;
 }
 
+bool Graph::usesGnat() const {
+  // GNAT is only kept up to date where a query may need it.
+  return !realVector_ || search_ == Search::Gnat ||
+         (search_ == Search::Auto && dimension_ < kScanFromDimension);
+}
+
+void Graph::setSearch(Search s) {
+  search_ = s;
+  rebuildIndex();
+}
+
 bool Graph::scanning() const {
   if (!realVector_ || search_ == Search::Gnat) return false;
   return search_ == Search::Scan || dimension_ >= kScanFromDimension || alive_ <= kScanUpToVertices;
@@ -174,7 +185,7 @@ void Graph::scanNeighbours(VertexId id, std::vector<VertexId>& out) {
 
 void Graph::rebuildIndex() {
   nn_->clear();
-  nn_->add(ids());
+  if (usesGnat()) nn_->add(ids());
   ++version_;
 }
 

@@ -53,10 +53,11 @@ class Graph {
 
   /** How neighbours are found: GNAT, or a scan of packed coordinates (R^n only). */
   enum class Search { Auto, Gnat, Scan };
-  void setSearch(Search s) { search_ = s; }
+  void setSearch(Search s);
 
  private:
   bool scanning() const;
+  bool usesGnat() const;
   void scanNeighbours(VertexId id, std::vector<VertexId>& out);
   void rebuildIndex();
   void computeNeighbourhoodSize(double informedMeasure);
