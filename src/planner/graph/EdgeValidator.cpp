@@ -39,14 +39,14 @@ bool EdgeValidator::sparseValid(VertexId a, VertexId b, std::uint32_t level) {
   if (r.valid || r.level >= level) return true;
   const auto* sa = graph_[std::min(a, b)].state;
   const auto* sb = graph_[std::max(a, b)].state;
-  const unsigned int n = segments(sa, sb);
-  if (level + 1 >= n) return fullValid(a, b);
+  const std::uint64_t n = segments(sa, sb);
+  const std::uint64_t m = static_cast<std::uint64_t>(level) + 1;
+  if (m >= n) return fullValid(a, b);
   ++counters_.edgeChecks;
-  const std::uint32_t m = level + 1;
   const std::uint64_t previous = r.level + 1;
-  for (std::uint32_t i = 1; i < m; ++i) {
+  for (std::uint64_t i = 1; i < m; ++i) {
     if (r.level > 0 && (i * previous) % m == 0) continue;  // checked at the lower level
-    if (!checkPoint(sa, sb, static_cast<double>(i) / m)) {
+    if (!checkPoint(sa, sb, static_cast<double>(i) / static_cast<double>(m))) {
       r.invalid = true;
       return false;
     }
@@ -97,11 +97,12 @@ bool EdgeValidator::motionValid(const ompl::base::State* a, const ompl::base::St
 
 bool EdgeValidator::sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,
                                       std::uint32_t level) {
-  const unsigned int n = segments(a, b);
-  if (level + 1 >= n) return motionValid(a, b);
+  const std::uint64_t n = segments(a, b);
+  const std::uint64_t m = static_cast<std::uint64_t>(level) + 1;
+  if (m >= n) return motionValid(a, b);
   ++counters_.edgeChecks;
-  for (std::uint32_t i = 1; i <= level; ++i)
-    if (!checkPoint(a, b, static_cast<double>(i) / (level + 1))) return false;
+  for (std::uint64_t i = 1; i < m; ++i)
+    if (!checkPoint(a, b, static_cast<double>(i) / static_cast<double>(m))) return false;
   return true;
 }
 

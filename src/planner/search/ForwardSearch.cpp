@@ -3,6 +3,8 @@
 // the admissible cost bound after it (factor 1). Every edge it uses is fully checked.
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
+
 #include "JITstarImpl.h"
 
 namespace jitstar {
@@ -152,7 +154,9 @@ void JITstar::Impl::iterateForwardSearch() {
     // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
     if (reverseValid(s) && graph_[s].reverseParent == t) {
       if (owner_.useJitSample_) jitSample(s, t);
-      sparseLevel_ = 2 * sparseLevel_ + 1;
+      // Grow the sparse level (2L + 1); beyond 2^30 points every edge is fully checked
+      // anyway, and the cap keeps the level far from overflow.
+      sparseLevel_ = std::min<std::uint32_t>(2 * sparseLevel_ + 1, (1u << 30) - 1);
       restartReverseSearch();
     }
     return;
