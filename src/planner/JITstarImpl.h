@@ -82,6 +82,12 @@ class JITstar::Impl {
   std::uint64_t batches_{0}, reverseRestarts_{0}, jitShortcuts_{0}, jitSurrogates_{0},
       jitSamples_{0}, sampleCount_{0};
 
+  /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty. */
+  double mixKey(double cost, double penalty) const {
+    const double alpha = owner_.alpha_;
+    return alpha >= 1.0 ? cost : alpha * cost + (1.0 - alpha) * penalty;
+  }
+
   // Heuristics and costs (additive costs, doubles).
   double costHeuristic(VertexId a, VertexId b) const;
   double cost(VertexId a, VertexId b) const;

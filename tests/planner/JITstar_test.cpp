@@ -238,3 +238,26 @@ TEST(JITstar, RDiscGraphAlsoSolves) {
 
 }  // namespace
 }  // namespace jitstar
+
+namespace jitstar {
+namespace {
+
+TEST(JITstarMotionHook, PenaltyIsANoOpAtAlphaOneAndKeepsPathsValidBelowIt) {
+  const Problem problem = makeNarrowPassage(4);
+  // A penalty that grows with |y|: with alpha < 1 it biases the keys, at alpha = 1 it is
+  // ignored.
+  const auto penalty = [](const ompl::base::State* s) {
+    return 10.0 * std::abs(s->as<ompl::base::RealVectorStateSpace::StateType>()->values[1]);
+  };
+  const PlanRun plain = solve(problem, 20000, 8);
+  const PlanRun ignored = solve(problem, 20000, 8, [&](JITstar& p) { p.setStatePenalty(penalty); });
+  EXPECT_EQ(plain.path, ignored.path);
+  const PlanRun mixed = solve(problem, 20000, 8, [&](JITstar& p) {
+    p.setStatePenalty(penalty);
+    p.setAlpha(0.5);
+  });
+  expectSolvedAndValid(problem, mixed);
+}
+
+}  // namespace
+}  // namespace jitstar

@@ -23,8 +23,7 @@ EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
   const double estimate = gs + edge + (reached ? vt.costToGoEstimate : kInf);
   const double effort = (reached ? vt.effortToGo : kInf) + validator_.effort(s, t);
   if (costOrdered_) {
-    const double alpha = owner_.alpha_;
-    key.primary = alpha >= 1.0 ? key.costBound : alpha * key.costBound + (1.0 - alpha) * vt.penalty;
+    key.primary = mixKey(key.costBound, vt.penalty);
     key.secondary = estimate;
     key.tertiary = effort;
   } else {

@@ -18,8 +18,7 @@ EdgeKey JITstar::Impl::reverseKey(VertexId s, VertexId t) const {
   const auto& vt = graph_[t];
   EdgeKey key;
   key.costBound = vs.costToGo + costHeuristic(s, t) + vt.costToComeHeuristic;
-  const double alpha = owner_.alpha_;
-  key.primary = alpha >= 1.0 ? key.costBound : alpha * key.costBound + (1.0 - alpha) * vt.penalty;
+  key.primary = mixKey(key.costBound, vt.penalty);
   key.secondary = vs.effortToGo + validator_.effort(s, t) + vt.effortToComeHeuristic;
   key.tertiary = 0.0;
   return key;
