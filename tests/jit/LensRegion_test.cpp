@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/sampling/InformedSampling.h"
+#include "support/Statistics.h"
 
 namespace jitstar::jit {
 namespace {
@@ -16,10 +17,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Binomial tolerance: k sigma of an estimated proportion with expected value p from N draws.
-double binomialTolerance(double p, std::size_t samples, double k = 5.0) {
-  return k * std::sqrt(p * (1.0 - p) / static_cast<double>(samples));
-}
+using jitstar::testing::binomialTolerance;
 
 double circularSegment(double r, double h) {
   return r * r * std::acos((r - h) / r) - (r - h) * std::sqrt(2.0 * r * h - h * h);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/jit/LensRegion.h"
+#include "support/Statistics.h"
 
 namespace jitstar::sampling {
 namespace {
@@ -18,9 +19,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-double binomialTolerance(double p, std::size_t samples, double k = 5.0) {
-  return k * std::sqrt(p * (1.0 - p) / static_cast<double>(samples));
-}
+using jitstar::testing::binomialTolerance;
 
 std::vector<double> randomPoint(ompl::RNG& rng, std::size_t n, double lo, double hi) {
   std::vector<double> x(n);
