@@ -61,7 +61,6 @@ class JITstar::Impl {
   std::unique_ptr<sampling::PhsSampler> phs_;   // R^n, one start, one goal
   ompl::base::State* scratch_{nullptr};
   std::vector<double> point_;
-  std::uint64_t samplesDrawn_{0};
 
   // Searches.
   planner::EdgeQueue reverseQueue_;

@@ -35,7 +35,6 @@ class Graph {
 
   Vertex& operator[](VertexId id) { return vertices_[id]; }
   const Vertex& operator[](VertexId id) const { return vertices_[id]; }
-  std::size_t capacity() const { return vertices_.size(); }
   std::size_t size() const { return alive_; }
   const std::vector<VertexId>& ids() const;
 

@@ -8,7 +8,6 @@ namespace jitstar {
 using planner::kInf;
 
 bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
-  ++samplesDrawn_;
   if (!realVector_) {
     uniformSampler_->sampleUniform(out);
     return inInformedSet(out);

@@ -64,11 +64,6 @@ class EdgeQueue {
     return e;
   }
 
-  void erase(VertexId s, VertexId t) {
-    auto it = index_.find(directedKey(s, t));
-    if (it != index_.end()) removeAt(it->second);
-  }
-
   void clear() {
     heap_.clear();
     index_.clear();
@@ -78,21 +73,6 @@ class EdgeQueue {
   template <typename KeyFn>
   void rekeyAll(KeyFn&& keyOf) {
     for (auto& e : heap_) e.key = keyOf(e.source, e.target);
-    std::make_heap(heap_.begin(), heap_.end(),
-                   [](const Entry& a, const Entry& b) { return b.key < a.key; });
-    for (std::size_t i = 0; i < heap_.size(); ++i)
-      index_[directedKey(heap_[i].source, heap_[i].target)] = i;
-  }
-
-  /** Removes every edge for which drop(source, target) is true. */
-  template <typename Pred>
-  void removeIf(Pred&& drop) {
-    std::vector<Entry> kept;
-    kept.reserve(heap_.size());
-    for (auto& e : heap_)
-      if (!drop(e.source, e.target)) kept.push_back(e);
-    heap_.swap(kept);
-    index_.clear();
     std::make_heap(heap_.begin(), heap_.end(),
                    [](const Entry& a, const Entry& b) { return b.key < a.key; });
     for (std::size_t i = 0; i < heap_.size(); ++i)
