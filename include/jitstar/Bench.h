@@ -1,0 +1,137 @@
+// Benchmarks: one timed planning run, and campaigns of runs over problems and planners
+// with PDT's protocol (shared/design/benchmarks.md): the budget includes setup, the
+// best cost is logged on a separate thread at a fixed frequency, the planner order is
+// shuffled per run, and every planner sees the same problem instances and seeds.
+#pragma once
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "jitstar/Problem.h"
+
+namespace jitstar::bench {
+
+/** Bad benchmark input (config, names, output folder); what() says what is wrong. */
+class BenchError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** What one run does. */
+struct RunRequest {
+  std::string planner;                        ///< a name of plannerNames()
+  std::uint32_t seed{1};                      ///< planner seed (and OMPL's global seed)
+  double timeLimit{1.0};                      ///< seconds, setup included
+  std::optional<std::uint64_t> maxIterations; ///< also stop after this many iterations
+  double logFrequency{1000.0};                ///< best-cost polling rate in Hz
+};
+
+/** What one run did. Costs are path lengths; a run without an exact solution has none. */
+struct RunRecord {
+  std::string problem;  ///< problem name in the campaign
+  std::string planner;
+  std::size_t run{0};   ///< index in the seed series
+  std::uint32_t seed{1};
+  std::string status;   ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
+  bool exact{false};    ///< an exact solution whose path re-validated
+  double timeLimit{0.0};
+  double elapsed{0.0};  ///< wall time of setup + solve
+  std::optional<double> initialTime, initialCost, finalCost;
+  std::vector<std::pair<double, double>> costHistory;  ///< (time, best cost) improvements
+  std::optional<std::uint64_t> stateChecks, edgeChecks, samples;
+  std::vector<std::vector<double>> path;  ///< solution waypoints (not kept in campaigns)
+};
+
+nlohmann::json toJson(const RunRecord& record, bool withPath = false);
+RunRecord runRecordFromJson(const nlohmann::json& j);
+
+/** Checks a returned path independently of the planner; empty string when valid. */
+using PathValidator = std::function<std::string(const std::vector<std::vector<double>>&)>;
+
+/** One timed run on an OMPL problem. The state validity checker of si is wrapped to
+ *  count checks; a path that validate() rejects makes the run a failure. */
+RunRecord runPlanner(const ompl::base::SpaceInformationPtr& si,
+                     const ompl::base::ProblemDefinitionPtr& pdef, const RunRequest& request,
+                     const PathValidator& validate);
+
+/** One timed run on an abstract problem (fresh OMPL objects, re-validated path). */
+RunRecord runPlanner(const Problem& problem, const RunRequest& request);
+
+/** A campaign: problems x planners x runs. */
+struct BenchConfig {
+  std::vector<std::string> problems;  ///< "np4", "rr8@7", "rr-pdt16", or problem files
+  std::vector<std::string> planners;
+  std::size_t runs{0};
+  std::optional<double> time;         ///< budget for every problem; default: the paper's
+  std::optional<std::uint64_t> maxIterations;
+  double logFrequency{1000.0};
+  std::uint32_t seed{1};              ///< run r uses seed + r, for every planner
+  double warmupTime{0.25};            ///< one warm-up solve per planner (0: none)
+};
+
+/** The names of the presets: "quick" and "paper". */
+std::vector<std::string> presetNames();
+BenchConfig preset(const std::string& name);
+
+BenchConfig configFromJson(const nlohmann::json& j);  ///< throws BenchError
+nlohmann::ordered_json toJson(const BenchConfig& config);
+
+/** A resolved problem of a campaign. */
+struct NamedProblem {
+  std::string name;
+  Problem problem;
+  double timeLimit{0.0};
+};
+
+/** The paper's budget for a generated problem (NP/RR in R^4, R^8, R^16), if any. */
+std::optional<double> paperBudget(const Problem& problem);
+
+/** Resolves problem names (and checks planner names); throws BenchError listing the
+ *  valid ones. */
+std::vector<NamedProblem> resolveProblems(const BenchConfig& config);
+
+/** The campaign's run list in execution order: per problem and run index, the planners in
+ *  an order shuffled by a seeded generator. */
+struct RunKey {
+  std::string problem;
+  std::string planner;
+  std::size_t run{0};
+  bool operator==(const RunKey& o) const {
+    return problem == o.problem && planner == o.planner && run == o.run;
+  }
+};
+std::vector<RunKey> runList(const BenchConfig& config);
+
+/** How a campaign is executed. */
+struct RunnerOptions {
+  std::string outDir;
+  std::size_t jobs{1};         ///< concurrent timed runs (each pinned to its own core)
+  std::size_t shard{1};        ///< this is shard `shard` of `shards` (1-based)
+  std::size_t shards{1};
+  bool resume{false};
+  bool progress{false};        ///< a progress line on stderr
+  bool figures{true};          ///< render figures with python3 + matplotlib if present
+};
+
+/** Runs (or resumes) a campaign and writes results.json, kpi.md, kpi.csv, figures and
+ *  OMPL logs into outDir. Returns the process exit status (0, or 130 if interrupted). */
+int runCampaign(const BenchConfig& config, const RunnerOptions& options);
+
+/** Joins shard folders into one report in outDir. */
+void mergeCampaigns(const std::vector<std::string>& inputs, const std::string& outDir,
+                    bool figures);
+
+/** Writes every report of a folder whose runs are complete or partial. */
+void writeReports(const std::string& outDir, const BenchConfig& config,
+                  const std::vector<RunRecord>& records, bool figures);
+
+}  // namespace jitstar::bench

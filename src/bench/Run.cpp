@@ -1,0 +1,206 @@
+// One timed planning run (see include/jitstar/Bench.h).
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bench/CostLogger.h"
+#include "jitstar/Bench.h"
+#include "jitstar/JITstar.h"
+#include "jitstar/Planners.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace jitstar::bench {
+namespace {
+
+/** Counts every state validity check of the wrapped checker (thread-safe). */
+class CountingValidityChecker : public ob::StateValidityChecker {
+ public:
+  CountingValidityChecker(const ob::SpaceInformationPtr& si, ob::StateValidityCheckerPtr inner)
+      : ob::StateValidityChecker(si), inner_(std::move(inner)) {}
+  bool isValid(const ob::State* state) const override {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return inner_->isValid(state);
+  }
+  std::uint64_t count() const { return count_.load(std::memory_order_relaxed); }
+
+ private:
+  ob::StateValidityCheckerPtr inner_;
+  mutable std::atomic<std::uint64_t> count_{0};
+};
+
+std::optional<std::uint64_t> progressInteger(const ob::PlannerPtr& planner, const char* key) {
+  const auto& props = planner->getPlannerProgressProperties();
+  const auto it = props.find(key);
+  if (it == props.end()) return std::nullopt;
+  try {
+    return std::stoull(it->second());
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+template <typename T>
+nlohmann::json orNull(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+template <typename T>
+std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || it->is_null()) return std::nullopt;
+  return it->get<T>();
+}
+
+}  // namespace
+
+RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                     const RunRequest& request, const PathValidator& validate) {
+  auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
+  si->setStateValidityChecker(counter);
+
+  ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
+  planner->setProblemDefinition(pdef);
+
+  RunRecord r;
+  r.planner = request.planner;
+  r.seed = request.seed;
+  r.timeLimit = request.timeLimit;
+
+  // The clock and the time limit start before the planner's setup: setup is part of
+  // the budget, as in PDT.
+  const auto t0 = std::chrono::steady_clock::now();
+  CostHistory history(t0);
+  pdef->setIntermediateSolutionCallback(
+      [&history](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
+        history.record(cost.value(), true);
+      });
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.timeLimit);
+  std::optional<ob::IterationTerminationCondition> iterations;
+  if (request.maxIterations) {
+    iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
+    ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
+  }
+  planner->setup();
+
+  ob::PlannerStatus status;
+  {
+    CostPoller poller(history, bestCostReader(planner), request.logFrequency);
+    status = planner->solve(ptc);
+  }
+  r.elapsed = history.now();
+  r.status = status.asString();
+
+  const auto type = static_cast<ob::PlannerStatus::StatusType>(status);
+  if (status && pdef->hasSolution()) {
+    if (auto pg = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath())) {
+      const auto n = si->getStateDimension();
+      for (const ob::State* s : pg->getStates()) {
+        const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        r.path.emplace_back(v, v + n);
+      }
+      if (type == ob::PlannerStatus::EXACT_SOLUTION && !r.path.empty()) {
+        const std::string problem = validate ? validate(r.path) : std::string();
+        if (problem.empty()) {
+          r.exact = true;
+          r.finalCost = pg->cost(pdef->getOptimizationObjective()).value();
+          history.recordAt(r.elapsed, *r.finalCost, true);
+        } else {
+          r.status = "invalid path: " + problem;
+        }
+      }
+    }
+  }
+  if (r.exact) {
+    r.costHistory = history.points();
+    if (!r.costHistory.empty()) {
+      r.initialTime = r.costHistory.front().first;
+      r.initialCost = r.costHistory.front().second;
+    }
+  }
+
+  if (auto jit = std::dynamic_pointer_cast<JITstar>(planner)) {
+    const auto stats = jit->statistics();
+    r.stateChecks = progressInteger(planner, "state collision checks INTEGER")
+                        .value_or(stats.stateCollisionChecks);
+    r.edgeChecks = progressInteger(planner, "edge collision checks INTEGER")
+                       .value_or(stats.edgeCollisionChecks);
+    r.samples = progressInteger(planner, "samples INTEGER").value_or(stats.samples);
+  } else {
+    r.stateChecks = counter->count();
+  }
+  return r;
+}
+
+RunRecord runPlanner(const Problem& problem, const RunRequest& request) {
+  ProblemSetup setup = makeSetup(problem);
+  return runPlanner(setup.si, setup.pdef, request,
+                    [&problem](const std::vector<std::vector<double>>& path) {
+                      const PathCheck check = validatePath(problem, path);
+                      return check.valid ? std::string() : check.reason;
+                    });
+}
+
+nlohmann::json toJson(const RunRecord& r, bool withPath) {
+  nlohmann::json j;
+  j["problem"] = r.problem;
+  j["planner"] = r.planner;
+  j["run"] = r.run;
+  j["seed"] = r.seed;
+  j["status"] = r.status;
+  j["exact"] = r.exact;
+  j["time_limit"] = r.timeLimit;
+  j["elapsed"] = r.elapsed;
+  j["initial_solution_time"] = orNull(r.initialTime);
+  j["initial_solution_cost"] = orNull(r.initialCost);
+  j["final_cost"] = orNull(r.finalCost);
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
+  j["cost_history"] = history;
+  j["state_collision_checks"] = orNull(r.stateChecks);
+  j["edge_collision_checks"] = orNull(r.edgeChecks);
+  j["samples"] = orNull(r.samples);
+  if (withPath) j["path"] = r.path;
+  return j;
+}
+
+RunRecord runRecordFromJson(const nlohmann::json& j) {
+  try {
+    RunRecord r;
+    r.problem = j.at("problem").get<std::string>();
+    r.planner = j.at("planner").get<std::string>();
+    r.run = j.at("run").get<std::size_t>();
+    r.seed = j.at("seed").get<std::uint32_t>();
+    r.status = j.at("status").get<std::string>();
+    r.exact = j.at("exact").get<bool>();
+    r.timeLimit = j.at("time_limit").get<double>();
+    r.elapsed = j.at("elapsed").get<double>();
+    r.initialTime = optionalField<double>(j, "initial_solution_time");
+    r.initialCost = optionalField<double>(j, "initial_solution_cost");
+    r.finalCost = optionalField<double>(j, "final_cost");
+    for (const auto& p : j.at("cost_history")) {
+      r.costHistory.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());
+    }
+    r.stateChecks = optionalField<std::uint64_t>(j, "state_collision_checks");
+    r.edgeChecks = optionalField<std::uint64_t>(j, "edge_collision_checks");
+    r.samples = optionalField<std::uint64_t>(j, "samples");
+    if (const auto it = j.find("path"); it != j.end() && it->is_array()) {
+      r.path = it->get<std::vector<std::vector<double>>>();
+    }
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw BenchError(std::string("malformed run record: ") + e.what());
+  }
+}
+
+}  // namespace jitstar::bench
