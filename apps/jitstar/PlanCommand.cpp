@@ -24,7 +24,6 @@
 #include "jitstar/Problem.h"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 
 namespace jitstar::cli {
 namespace {
