@@ -23,6 +23,16 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Boost REQUIRED)
 find_package(Threads REQUIRED)
+# Robots and scenes: URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp); FCL
+# only for the collision checker's cross-check in the tests.
+find_package(urdfdom REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(fcl REQUIRED)
+find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+find_library(TINYXML_LIBRARY tinyxml REQUIRED)
+# Shared robots and benchmark problems (not part of the repository), beside the clone.
+set(JITSTAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Directory of the shared robot and MotionBenchMaker data")
 
 # Debian's OMPL 1.5 exports variables only; newer OMPL (1.7, 2.0) exports ompl::ompl.
 add_library(ompl_external INTERFACE)
@@ -42,6 +52,10 @@ add_subdirectory(apps/jitstar)
 if(JITSTAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  target_link_libraries(jitstar_tests PRIVATE fcl)
+  target_compile_definitions(jitstar_tests PRIVATE
+    JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}"
+    JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 endif()
 if(JITSTAR_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -1,0 +1,147 @@
+// Kinematic robot models (URDF or DH tables): the state coordinates, forward kinematics,
+// Jacobians and manipulability of one or more arms, and the collision spheres per link.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jitstar {
+
+/** Thrown for a malformed or inconsistent robot description; what() names the fault. */
+class RobotError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** One arm: the kinematic chain from baseLink to tipLink (the end effector). */
+struct ArmSpec {
+  std::string baseLink;
+  std::string tipLink;
+};
+
+/** A collision sphere fixed to a link, centre in the link frame. */
+struct LinkSphere {
+  Eigen::Vector3d center;
+  double radius{0.0};
+};
+
+/** A kinematic tree: links joined by fixed, revolute, continuous or prismatic joints.
+ *  The state coordinates are the movable joints of the arms, arm by arm in chain order;
+ *  movable joints on no arm stay at a fixed value (0 unless set). Several robots (each
+ *  with a base pose) can form one model and one state space. */
+class RobotModel {
+ public:
+  enum class JointType { Fixed, Revolute, Prismatic };
+
+  /** A link and the joint that attaches it to its parent (parent < own index). */
+  struct Link {
+    std::string name;
+    std::string jointName;  ///< empty for a root link
+    int parent{-1};         ///< -1: attached to the world at `origin`
+    Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  ///< joint frame in parent
+    JointType type{JointType::Fixed};
+    Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< unit, in the joint frame
+    int coordinate{-1};             ///< index into q, -1 when not a state coordinate
+    double fixedValue{0.0};         ///< joint value used when coordinate == -1
+    double lower{0.0}, upper{0.0};  ///< joint limits (movable joints)
+    std::vector<LinkSphere> spheres;
+  };
+
+  /** Loads a URDF (urdfdom) and optionally its SRDF (disabled collision pairs).
+   *  arms empty: one arm per distinct chain of movable joints from the root to a leaf,
+   *  ordered by first joint name; the tip is the last joint's child followed along
+   *  single fixed children (Panda: panda_link0 -> panda_hand; Baxter: left_arm_mount ->
+   *  left_gripper_base, then right). Collision spheres are the URDF's <sphere>s. */
+  static RobotModel fromUrdf(const std::string& urdfPath, const std::string& srdfPath = "",
+                             std::vector<ArmSpec> arms = {});
+  /** A serial arm from a DH table in YAML or JSON:
+   *  {convention: modified|standard, joints: [{a, d, alpha, theta?, type?, lower, upper,
+   *  name?}], flange?: {a, d, alpha, theta}}. Joints revolute unless type: prismatic. */
+  static RobotModel fromDh(const std::string& path);
+
+  /** Presets from the shared data directory (env JITSTAR_DATA_DIR, else the configured
+   *  default ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
+   *  apart along x (14 DOF, joint names prefixed left_/right_), Baxter (14 DOF). */
+  static RobotModel panda();
+  static RobotModel twoPandas(double separation = 0.8);
+  static RobotModel baxter();
+  /** The shared data directory the presets read. */
+  static std::string dataDirectory();
+
+  /** Several models side by side, each with a base pose and a name prefix for its links
+   *  and joints; one state space (coordinates of model 0 first). Disabled pairs and arms
+   *  are kept per model; links of different models are all checked against each other. */
+  static RobotModel combine(const std::vector<RobotModel>& models,
+                            const std::vector<Eigen::Isometry3d>& basePoses,
+                            const std::vector<std::string>& prefixes);
+
+  std::size_t dof() const { return jointNames_.size(); }
+  std::size_t numArms() const { return arms_.size(); }
+  const std::string& name() const { return name_; }
+  const std::vector<std::string>& jointNames() const { return jointNames_; }  ///< q order
+  const Eigen::VectorXd& lowerLimits() const { return lower_; }
+  const Eigen::VectorXd& upperLimits() const { return upper_; }
+  const ArmSpec& arm(std::size_t arm) const;
+  /** Indices into q of the arm's joints, base to tip. */
+  std::vector<std::size_t> armJoints(std::size_t arm) const;
+  /** True when every coordinate is finite and within [lower, upper]. */
+  bool withinLimits(const Eigen::VectorXd& q) const;
+
+  Eigen::Isometry3d endEffectorPose(std::size_t arm, const Eigen::VectorXd& q) const;
+  /** Geometric Jacobian of the arm's tip, world frame; rows: linear then angular
+   *  velocity; columns: the arm's joints (armJoints order). */
+  Eigen::Matrix<double, 6, Eigen::Dynamic> jacobian(std::size_t arm,
+                                                    const Eigen::VectorXd& q) const;
+  /** Smallest singular value of jacobian(arm, q) (JacobiSVD). */
+  double sigmaMin(std::size_t arm, const Eigen::VectorXd& q) const;
+  /** Points base -> flange in the world frame: the arm's base link origin, the origin of
+   *  each arm joint in chain order, and the tip origin (numJoints + 2 points; consecutive
+   *  points may coincide). Consecutive points bound the link segments. */
+  std::vector<Eigen::Vector3d> armJointOrigins(std::size_t arm, const Eigen::VectorXd& q) const;
+
+  // ---- Links and collision geometry ----
+  const std::vector<Link>& links() const { return links_; }
+  /** Index of a link by name; throws RobotError when unknown. */
+  std::size_t linkIndex(const std::string& name) const;
+  /** World poses of all links (links() order). */
+  std::vector<Eigen::Isometry3d> linkPoses(const Eigen::VectorXd& q) const;
+  void linkPoses(const Eigen::VectorXd& q, std::vector<Eigen::Isometry3d>& out) const;
+  /** Link pairs (i < j) excluded from self-collision checks: joined by a joint (adjacent)
+   *  or disabled in the SRDF. */
+  const std::vector<std::pair<std::size_t, std::size_t>>& disabledCollisionPairs() const {
+    return disabled_;
+  }
+  bool collisionDisabled(std::size_t a, std::size_t b) const;
+  /** Sets the value of a joint that is not a state coordinate (e.g. a finger). Returns
+   *  false when the joint is fixed in the model; throws for unknown or state joints. */
+  bool setFixedJointValue(const std::string& jointName, double value);
+  /** True when the name is a joint of the model (state coordinate or not). */
+  bool hasJoint(const std::string& jointName) const;
+
+ private:
+  struct ArmChain {
+    ArmSpec spec;
+    std::size_t tip{0};
+    std::size_t base{0};
+    std::vector<std::size_t> jointLinks;  ///< links whose joint is an arm joint, base->tip
+    std::vector<std::size_t> path;        ///< links from the root to the tip, ascending
+  };
+  friend class RobotBuilder;
+
+  void checkState(const Eigen::VectorXd& q) const;
+  const ArmChain& chain(std::size_t arm) const;
+
+  std::string name_;
+  std::vector<Link> links_;
+  std::vector<ArmChain> arms_;
+  std::vector<std::string> jointNames_;
+  Eigen::VectorXd lower_, upper_;
+  std::vector<std::pair<std::size_t, std::size_t>> disabled_;
+  std::vector<unsigned char> disabledMatrix_;  ///< links x links
+};
+
+}  // namespace jitstar

@@ -1,0 +1,52 @@
+// Preset robots from the shared data directory.
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+#include "jitstar/Robot.h"
+
+#ifndef JITSTAR_SHARED_DATA_DIR
+#define JITSTAR_SHARED_DATA_DIR "../shared/data"
+#endif
+
+namespace jitstar {
+
+namespace {
+
+std::string robotFile(const std::string& relative) {
+  const std::string path = RobotModel::dataDirectory() + "/robots/" + relative;
+  if (!std::ifstream(path)) {
+    throw RobotError("robot file '" + path +
+                     "' not found (set JITSTAR_DATA_DIR to the shared data directory)");
+  }
+  return path;
+}
+
+}  // namespace
+
+std::string RobotModel::dataDirectory() {
+  const char* env = std::getenv("JITSTAR_DATA_DIR");
+  return env && *env ? std::string(env) : std::string(JITSTAR_SHARED_DATA_DIR);
+}
+
+RobotModel RobotModel::panda() {
+  return fromUrdf(robotFile("panda/panda_spherized.urdf"), robotFile("panda/panda.srdf"));
+}
+
+RobotModel RobotModel::twoPandas(double separation) {
+  if (!(std::isfinite(separation) && separation > 0.0)) {
+    throw RobotError("two-Panda separation must be a positive distance");
+  }
+  const RobotModel p = panda();
+  Eigen::Isometry3d left = Eigen::Isometry3d::Identity();
+  left.translation().x() = -0.5 * separation;
+  Eigen::Isometry3d right(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  right.translation().x() = 0.5 * separation;
+  return combine({p, p}, {left, right}, {"left_", "right_"});
+}
+
+RobotModel RobotModel::baxter() {
+  return fromUrdf(robotFile("baxter/baxter_spherized.urdf"), robotFile("baxter/baxter.srdf"));
+}
+
+}  // namespace jitstar
