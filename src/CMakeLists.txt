@@ -6,3 +6,6 @@ target_include_directories(jitstar
 target_link_libraries(jitstar PUBLIC ompl_external Eigen3::Eigen nlohmann_json::nlohmann_json
                               PRIVATE Boost::boost)
 target_compile_options(jitstar PRIVATE ${JITSTAR_WARNINGS})
+# The benchmark reports render figures with this script (python3 + matplotlib).
+target_compile_definitions(jitstar PRIVATE
+  JITSTAR_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py")

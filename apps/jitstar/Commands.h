@@ -28,6 +28,7 @@ struct Command {
 
 Command addProblemCommand(CLI::App& parent);
 Command addPlanCommand(CLI::App& parent);
+Command addBenchCommand(CLI::App& parent);
 
 /** Parses a seed: decimal digits only, at most max. */
 inline std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {

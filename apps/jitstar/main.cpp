@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "Commands.h"
+#include "jitstar/Bench.h"
 #include "jitstar/Problem.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     const Command problem = addProblemCommand(app);
     const Command plan = addPlanCommand(app);
+    const Command bench = addBenchCommand(app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -28,9 +30,13 @@ int main(int argc, char** argv) {
     }
     if (problem.app->parsed()) return problem.run();
     if (plan.app->parsed()) return plan.run();
+    if (bench.app->parsed()) return bench.run();
     std::cout << app.help();
     return 0;
   } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const jitstar::bench::BenchError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   } catch (const jitstar::ProblemError& e) {

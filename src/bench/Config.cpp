@@ -1,0 +1,236 @@
+// Benchmark configurations: presets, JSON, problem names and the run list.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+
+#include "jitstar/Bench.h"
+#include "jitstar/Planners.h"
+
+namespace jitstar::bench {
+namespace {
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+/** "np4", "rr-pdt16@3": type, dimension and optional seed. */
+struct ParsedName {
+  std::string type;
+  std::size_t dimension{0};
+  std::uint64_t seed{1};
+};
+
+std::optional<ParsedName> parseGeneratedName(const std::string& name) {
+  ParsedName p;
+  std::string body = name;
+  if (const auto at = name.find('@'); at != std::string::npos) {
+    const std::string seed = name.substr(at + 1);
+    if (seed.empty() || seed.size() > 19 ||
+        !std::all_of(seed.begin(), seed.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      return std::nullopt;
+    }
+    p.seed = std::stoull(seed);
+    body = name.substr(0, at);
+  }
+  for (const char* type : {"rr-pdt", "np", "rr"}) {
+    const std::string t = type;
+    if (body.rfind(t, 0) != 0) continue;
+    const std::string dim = body.substr(t.size());
+    if (dim.empty() || dim.size() > 4 ||
+        !std::all_of(dim.begin(), dim.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+      return std::nullopt;
+    }
+    p.type = t;
+    p.dimension = std::stoul(dim);
+    return p;
+  }
+  return std::nullopt;
+}
+
+bool looksLikeFile(const std::string& name) {
+  return name.find('/') != std::string::npos ||
+         (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0);
+}
+
+const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
+
+std::vector<std::string> allPlanners() {
+  // Our four variants first, then every baseline the OMPL in use has.
+  return plannerNames();
+}
+
+}  // namespace
+
+std::vector<std::string> presetNames() { return {"quick", "paper"}; }
+
+BenchConfig preset(const std::string& name) {
+  BenchConfig c;
+  c.problems = kPaperProblems;
+  c.planners = allPlanners();
+  if (name == "paper") {
+    c.runs = 100;
+  } else if (name == "quick") {
+    c.runs = 5;
+  } else {
+    throw BenchError("unknown preset '" + name + "' (valid presets: " + joinNames(presetNames()) +
+                     ")");
+  }
+  return c;
+}
+
+BenchConfig configFromJson(const nlohmann::json& j) {
+  if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
+  static const std::set<std::string> kKeys = {
+      "preset", "problems", "planners", "runs", "time", "max_iterations",
+      "log_frequency", "seed", "warmup_time"};
+  for (const auto& [key, value] : j.items()) {
+    (void)value;
+    if (!kKeys.count(key)) {
+      throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
+                       "planners, runs, time, max_iterations, log_frequency, seed, warmup_time, " +
+                       "preset)");
+    }
+  }
+  BenchConfig c;
+  try {
+    if (j.contains("preset")) c = preset(j.at("preset").get<std::string>());
+    if (j.contains("problems")) c.problems = j.at("problems").get<std::vector<std::string>>();
+    if (j.contains("planners")) c.planners = j.at("planners").get<std::vector<std::string>>();
+    if (j.contains("runs")) {
+      const auto& runs = j.at("runs");
+      if (!runs.is_number_integer() || runs.get<std::int64_t>() < 1) {
+        throw BenchError("benchmark config: 'runs' must be a positive integer");
+      }
+      c.runs = runs.get<std::size_t>();
+    }
+    if (j.contains("time") && !j.at("time").is_null()) c.time = j.at("time").get<double>();
+    if (j.contains("max_iterations") && !j.at("max_iterations").is_null()) {
+      const auto& it = j.at("max_iterations");
+      if (!it.is_number_integer() || it.get<std::int64_t>() < 1) {
+        throw BenchError("benchmark config: 'max_iterations' must be a positive integer");
+      }
+      c.maxIterations = it.get<std::uint64_t>();
+    }
+    if (j.contains("log_frequency")) c.logFrequency = j.at("log_frequency").get<double>();
+    if (j.contains("seed")) c.seed = j.at("seed").get<std::uint32_t>();
+    if (j.contains("warmup_time")) c.warmupTime = j.at("warmup_time").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw BenchError(std::string("benchmark config: ") + e.what());
+  }
+  return c;
+}
+
+nlohmann::ordered_json toJson(const BenchConfig& c) {
+  nlohmann::ordered_json j;
+  j["problems"] = c.problems;
+  j["planners"] = c.planners;
+  j["runs"] = c.runs;
+  j["time"] = c.time ? nlohmann::ordered_json(*c.time) : nlohmann::ordered_json(nullptr);
+  j["max_iterations"] =
+      c.maxIterations ? nlohmann::ordered_json(*c.maxIterations) : nlohmann::ordered_json(nullptr);
+  j["log_frequency"] = c.logFrequency;
+  j["seed"] = c.seed;
+  j["warmup_time"] = c.warmupTime;
+  return j;
+}
+
+std::optional<double> paperBudget(const Problem& problem) {
+  const std::size_t n = problem.dimension();
+  if (problem.type == "np") {
+    if (n == 4) return 0.3;
+    if (n == 8) return 2.3;
+    if (n == 16) return 2.5;
+  }
+  if (problem.type == "rr" || problem.type == "rr-pdt") {
+    if (n == 4) return 1.6;
+    if (n == 8) return 2.0;
+    if (n == 16) return 4.0;
+  }
+  return std::nullopt;
+}
+
+std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
+  if (c.runs == 0) throw BenchError("the number of runs must be at least 1");
+  if (c.problems.empty()) throw BenchError("no problems given");
+  if (c.planners.empty()) throw BenchError("no planners given");
+  if (c.time && !(std::isfinite(*c.time) && *c.time > 0.0)) {
+    throw BenchError("the time budget must be a positive number of seconds");
+  }
+  if (!(std::isfinite(c.logFrequency) && c.logFrequency > 0.0 && c.logFrequency <= 1e5)) {
+    throw BenchError("the cost-logging frequency must be in (0, 100000] Hz");
+  }
+  if (!(std::isfinite(c.warmupTime) && c.warmupTime >= 0.0)) {
+    throw BenchError("the warm-up time must be zero or a positive number of seconds");
+  }
+  const auto valid = plannerNames();
+  std::set<std::string> seenPlanners;
+  for (const auto& p : c.planners) {
+    if (std::find(valid.begin(), valid.end(), p) == valid.end()) {
+      throw BenchError("unknown planner '" + p + "' (valid planners: " + joinNames(valid) + ")");
+    }
+    if (!seenPlanners.insert(p).second) throw BenchError("planner '" + p + "' is listed twice");
+  }
+  std::vector<NamedProblem> out;
+  std::set<std::string> seen;
+  for (const auto& name : c.problems) {
+    NamedProblem np;
+    if (looksLikeFile(name)) {
+      np.problem = loadProblem(name);
+      np.name = std::filesystem::path(name).stem().string();
+    } else if (const auto parsed = parseGeneratedName(name)) {
+      if (parsed->dimension < 2) {
+        throw BenchError("problem '" + name + "': the dimension must be at least 2");
+      }
+      np.problem = makeProblem(parsed->type, parsed->dimension, parsed->seed);
+      np.name = name;
+    } else {
+      throw BenchError("unknown problem '" + name +
+                       "' (valid: npN, rrN, rr-pdtN for a dimension N >= 2, optionally "
+                       "followed by @SEED, e.g. np4, rr8@3, rr-pdt16; or a problem JSON file)");
+    }
+    if (!seen.insert(np.name).second) {
+      throw BenchError("problem '" + np.name + "' is listed twice");
+    }
+    if (c.time) {
+      np.timeLimit = *c.time;
+    } else if (const auto budget = paperBudget(np.problem)) {
+      np.timeLimit = *budget;
+    } else if (c.maxIterations) {
+      np.timeLimit = 1e6;  // iterations only: no wall-clock limit
+    } else {
+      throw BenchError("problem '" + name +
+                       "' has no paper budget (only NP and RR in R^4, R^8, R^16 do): give a time "
+                       "budget");
+    }
+    out.push_back(std::move(np));
+  }
+  return out;
+}
+
+std::vector<RunKey> runList(const BenchConfig& c) {
+  std::vector<RunKey> keys;
+  for (std::size_t p = 0; p < c.problems.size(); ++p) {
+    const std::string name = looksLikeFile(c.problems[p])
+                                 ? std::filesystem::path(c.problems[p]).stem().string()
+                                 : c.problems[p];
+    for (std::size_t r = 0; r < c.runs; ++r) {
+      std::vector<std::string> order = c.planners;
+      // A portable shuffle (Fisher-Yates on mt19937_64), seeded by campaign, problem and run.
+      std::mt19937_64 rng(static_cast<std::uint64_t>(c.seed) * 1000003ULL + p * 7919ULL + r);
+      for (std::size_t i = order.size(); i > 1; --i) {
+        const std::size_t k = static_cast<std::size_t>(rng() % i);
+        std::swap(order[i - 1], order[k]);
+      }
+      for (auto& planner : order) keys.push_back({name, std::move(planner), r});
+    }
+  }
+  return keys;
+}
+
+}  // namespace jitstar::bench

@@ -1,0 +1,263 @@
+#include "bench/Report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace jitstar::bench {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kConfidence = 0.99;
+
+std::string num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (std::isnan(v)) return "nan";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.6g", v);
+  return buf;
+}
+
+std::string cell(double v, bool best) {
+  const std::string s = std::isinf(v) ? "∞" : num(v);
+  return best ? "**" + s + "**" : s;
+}
+
+std::vector<const RunRecord*> select(const std::vector<RunRecord>& records,
+                                     const std::string& problem, const std::string& planner) {
+  std::vector<const RunRecord*> out;
+  for (const auto& r : records) {
+    if (r.problem == problem && r.planner == planner) out.push_back(&r);
+  }
+  return out;
+}
+
+nlohmann::ordered_json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+Spread spreadOf(std::vector<double> values) {
+  Spread s;
+  if (values.empty()) return {kInf, kInf, kInf};
+  std::sort(values.begin(), values.end());
+  s.median = values[stats::percentileIndex(0.5, values.size())];
+  s.min = values.front();
+  s.max = values.back();
+  return s;
+}
+
+bool isJitAblation(const std::string& planner) {
+  return planner == "JITstar-edge" || planner == "JITstar-sample";
+}
+
+std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
+                            const std::vector<std::string>& problems,
+                            const std::vector<std::string>& planners) {
+  std::vector<KpiRow> rows;
+  for (const auto& problem : problems) {
+    for (const auto& planner : planners) {
+      const auto runs = select(records, problem, planner);
+      if (runs.empty()) continue;
+      KpiRow row;
+      row.problem = problem;
+      row.planner = planner;
+      row.runs = runs.size();
+      row.timeLimit = runs.front()->timeLimit;
+      std::vector<double> t, ci, cf;
+      for (const RunRecord* r : runs) {
+        const bool ok = r->exact && r->initialTime && r->finalCost;
+        row.successes += ok ? 1 : 0;
+        t.push_back(ok ? *r->initialTime : kInf);
+        ci.push_back(ok && r->initialCost ? *r->initialCost : kInf);
+        cf.push_back(ok ? *r->finalCost : kInf);
+      }
+      row.tInit = spreadOf(t);
+      row.cInit = spreadOf(ci);
+      row.cFinal = spreadOf(cf);
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::string kpiCsv(const std::vector<KpiRow>& rows) {
+  std::ostringstream os;
+  os << "problem,planner,runs,success_rate,t_init_median,t_init_min,t_init_max,c_init_median,"
+        "c_init_min,c_init_max,c_final_median,c_final_min,c_final_max\n";
+  for (const auto& r : rows) {
+    os << r.problem << ',' << r.planner << ',' << r.runs << ',' << num(r.successRate());
+    for (const Spread* s : {&r.tInit, &r.cInit, &r.cFinal}) {
+      os << ',' << num(s->median) << ',' << num(s->min) << ',' << num(s->max);
+    }
+    os << '\n';
+  }
+  return os.str();
+}
+
+std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
+                        const std::vector<std::string>& planners) {
+  (void)planners;
+  std::ostringstream os;
+  os << "# Benchmark results\n\n"
+     << "Medians over all runs with [min, max]; a run without a solution counts as ∞. "
+     << "Best value per column in bold. t_init in seconds, costs are path lengths.\n";
+  struct Summary {
+    std::string problem, versus[3];
+    double gain[3]{};
+    bool valid[3]{};
+  };
+  std::vector<Summary> summaries;
+  for (const auto& problem : problems) {
+    std::vector<const KpiRow*> mine;
+    for (const auto& r : rows) {
+      if (r.problem == problem) mine.push_back(&r);
+    }
+    if (mine.empty()) continue;
+    os << "\n## " << problem << " (budget " << num(mine.front()->timeLimit) << " s, "
+       << mine.front()->runs << " runs)\n\n"
+       << "| planner | success | t_init median [min, max] | c_init median [min, max] | "
+          "c_final median [min, max] |\n|---|---|---|---|---|\n";
+    double bestSuccess = 0.0;
+    double best[3] = {kInf, kInf, kInf};
+    for (const KpiRow* r : mine) {
+      bestSuccess = std::max(bestSuccess, r->successRate());
+      best[0] = std::min(best[0], r->tInit.median);
+      best[1] = std::min(best[1], r->cInit.median);
+      best[2] = std::min(best[2], r->cFinal.median);
+    }
+    for (const KpiRow* r : mine) {
+      os << "| " << r->planner << " | "
+         << (r->successRate() == bestSuccess ? "**" : "") << r->successes << "/" << r->runs
+         << (r->successRate() == bestSuccess ? "**" : "") << " |";
+      const Spread* spreads[3] = {&r->tInit, &r->cInit, &r->cFinal};
+      for (int k = 0; k < 3; ++k) {
+        const Spread& s = *spreads[k];
+        const bool isBest = std::isfinite(s.median) && s.median == best[k];
+        os << ' ' << cell(s.median, isBest) << " [" << cell(s.min, false) << ", "
+           << cell(s.max, false) << "] |";
+      }
+      os << '\n';
+    }
+    // JIT*'s improvement over the best other planner, per median column.
+    const auto jit = std::find_if(mine.begin(), mine.end(),
+                                  [](const KpiRow* r) { return r->planner == "JITstar"; });
+    if (jit == mine.end()) continue;
+    Summary s;
+    s.problem = problem;
+    for (int k = 0; k < 3; ++k) {
+      double other = kInf;
+      for (const KpiRow* r : mine) {
+        if (r->planner == "JITstar" || isJitAblation(r->planner)) continue;
+        const double v = k == 0 ? r->tInit.median : k == 1 ? r->cInit.median : r->cFinal.median;
+        if (v < other) {
+          other = v;
+          s.versus[k] = r->planner;
+        }
+      }
+      const Spread* js[3] = {&(*jit)->tInit, &(*jit)->cInit, &(*jit)->cFinal};
+      if (std::isfinite(other) && other > 0.0 && std::isfinite(js[k]->median)) {
+        s.gain[k] = 100.0 * (other - js[k]->median) / other;
+        s.valid[k] = true;
+      }
+    }
+    summaries.push_back(s);
+  }
+  if (!summaries.empty()) {
+    os << "\n## JIT* against the best other planner\n\n"
+       << "Improvement of JITstar's median over the best median of the other planners "
+          "(JIT*'s own ablations JITstar-edge and JITstar-sample excluded; JITstar-noJIT, our "
+          "EIT*, included), in percent; negative: JIT* is worse. The planner compared with is "
+          "named.\n\n| problem | t_init | c_init | c_final |\n|---|---|---|---|\n";
+    for (const auto& s : summaries) {
+      os << "| " << s.problem << " |";
+      for (int k = 0; k < 3; ++k) {
+        if (s.valid[k]) {
+          char buf[64];
+          std::snprintf(buf, sizeof(buf), " %+.1f %% (vs %s) |", s.gain[k], s.versus[k].c_str());
+          os << buf;
+        } else {
+          os << " n/a |";
+        }
+      }
+      os << '\n';
+    }
+  }
+  return os.str();
+}
+
+nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records,
+                                  const std::string& problem,
+                                  const std::vector<std::string>& planners, double logPeriod) {
+  double budget = 0.0;
+  double first = kInf;
+  for (const auto& r : records) {
+    if (r.problem != problem) continue;
+    budget = std::max(budget, std::min(r.timeLimit, std::max(r.elapsed, 1e-3)));
+    if (r.exact && r.initialTime) first = std::min(first, *r.initialTime);
+  }
+  if (budget <= 0.0) budget = 1.0;
+  const double tMin = std::clamp(std::isfinite(first) ? 0.5 * first : budget / 1000.0,
+                                 budget * 1e-5, budget / 2.0);
+  constexpr int kPoints = 120;
+  std::vector<double> times(kPoints);
+  for (int i = 0; i < kPoints; ++i) {
+    times[i] = tMin * std::pow(budget / tMin, double(i) / (kPoints - 1));
+  }
+  nlohmann::ordered_json j;
+  j["problem"] = problem;
+  j["budget"] = budget;
+  j["confidence"] = kConfidence;
+  j["times"] = times;
+  nlohmann::ordered_json series = nlohmann::ordered_json::object();
+  for (const auto& planner : planners) {
+    const auto runs = select(records, problem, planner);
+    if (runs.empty()) continue;
+    std::vector<stats::CostCurve> curves;
+    std::vector<double> solvedAt;
+    for (const RunRecord* r : runs) {
+      curves.emplace_back(r->exact ? r->costHistory : std::vector<std::pair<double, double>>{},
+                          logPeriod);
+      solvedAt.push_back(r->exact && r->initialTime ? *r->initialTime : kInf);
+    }
+    nlohmann::ordered_json s;
+    s["runs"] = runs.size();
+    // (Filled locally: references into an ordered_json die when it grows.)
+    auto median = nlohmann::ordered_json::array();
+    auto lower = nlohmann::ordered_json::array();
+    auto upper = nlohmann::ordered_json::array();
+    auto success = nlohmann::ordered_json::array();
+    auto successLower = nlohmann::ordered_json::array();
+    auto successUpper = nlohmann::ordered_json::array();
+    for (const double t : times) {
+      std::vector<double> costs;
+      costs.reserve(curves.size());
+      for (const auto& c : curves) costs.push_back(c.at(t));
+      const auto m = stats::medianWithInterval(costs, kConfidence);
+      median.push_back(finiteOrNull(m.median));
+      lower.push_back(m.lower ? finiteOrNull(*m.lower) : nlohmann::ordered_json(nullptr));
+      upper.push_back(m.upper ? finiteOrNull(*m.upper) : nlohmann::ordered_json(nullptr));
+      const auto k = static_cast<std::size_t>(
+          std::count_if(solvedAt.begin(), solvedAt.end(), [t](double s) { return s <= t; }));
+      const auto [lo, hi] = stats::clopperPearson(k, runs.size(), kConfidence);
+      success.push_back(double(k) / double(runs.size()));
+      successLower.push_back(lo);
+      successUpper.push_back(hi);
+    }
+    s["median"] = std::move(median);
+    s["median_lower"] = std::move(lower);
+    s["median_upper"] = std::move(upper);
+    s["success"] = std::move(success);
+    s["success_lower"] = std::move(successLower);
+    s["success_upper"] = std::move(successUpper);
+    series[planner] = std::move(s);
+  }
+  j["planners"] = series;
+  return j;
+}
+
+}  // namespace jitstar::bench

@@ -1,0 +1,45 @@
+// Benchmark statistics per problem and planner: the KPI table (PDT/paper Table I) and
+// cost/success curves over time (paper Fig. 3).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "jitstar/Bench.h"
+#include "jitstar/Statistics.h"
+
+namespace jitstar::bench {
+
+/** min / median / max of values that may be infinite (a run without a solution). */
+struct Spread {
+  double median{0.0}, min{0.0}, max{0.0};
+};
+Spread spreadOf(std::vector<double> values);
+
+struct KpiRow {
+  std::string problem, planner;
+  std::size_t runs{0}, successes{0};
+  double timeLimit{0.0};
+  Spread tInit, cInit, cFinal;
+  double successRate() const { return runs ? double(successes) / double(runs) : 0.0; }
+};
+
+/** Rows in the order of problems and planners given. */
+std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
+                            const std::vector<std::string>& problems,
+                            const std::vector<std::string>& planners);
+
+std::string kpiCsv(const std::vector<KpiRow>& rows);
+std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
+                        const std::vector<std::string>& planners);
+
+/** Cost and success over time of one problem, every planner, on a log-spaced grid. */
+nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records,
+                                  const std::string& problem,
+                                  const std::vector<std::string>& planners, double logPeriod);
+
+/** The planners JIT* is compared with in the improvement column: all but JIT*'s own
+ *  ablations (JITstar-noJIT, our EIT*, is a baseline). */
+bool isJitAblation(const std::string& planner);
+
+}  // namespace jitstar::bench

@@ -1,0 +1,39 @@
+// A benchmark's output folder: its identity file, one file per finished run (written
+// atomically, so an interrupted campaign loses nothing that finished), and reports.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "jitstar/Bench.h"
+
+namespace jitstar::bench {
+
+/** Writes PATH.tmp, then renames it to PATH: readers never see a partial file. */
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+/** The folder of a campaign. */
+class Storage {
+ public:
+  explicit Storage(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  const std::filesystem::path& dir() const { return dir_; }
+
+  /** Creates the folder or checks that it holds this very benchmark (identity = config
+   *  and shard). Throws BenchError, touching nothing, if it holds another benchmark, or
+   *  results of this one without `resume`, or unrelated files. */
+  void open(const nlohmann::ordered_json& identity, bool resume) const;
+
+  std::filesystem::path runFile(const RunKey& key) const;
+  void writeRun(const RunRecord& record) const;
+  /** Finished runs of the folder; unreadable run files are skipped (and so run again). */
+  std::vector<RunRecord> readRuns() const;
+  /** The identity written by open(), or an empty object. */
+  nlohmann::ordered_json identity() const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace jitstar::bench
