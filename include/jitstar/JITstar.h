@@ -10,8 +10,10 @@
 //    bottleneck), the lens X_R = B(x_s, c) ∩ B(x_t, c) ∩ X_f around it is densified.
 // With both JIT modules switched off the planner is our EIT*.
 //
-// The motion-performance terms (manipulability in the keys) are hooks: with no
-// MotionPerformance model attached they are a no-op and alpha = 1.
+// The motion-performance module (MotionPerformance.h) attaches through two hooks: a
+// per-state penalty mixed into the keys (D_tanh of a robot model, or any function), and
+// a sample filter (the self-collision danger field). Without a penalty alpha has no
+// effect; without a filter every valid sample enters the graph.
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -30,6 +32,10 @@ namespace jitstar {
  *  s1 = alpha * C_sum + (1 - alpha) * penalty(x_t). A robot model supplies D_tanh. */
 using StatePenaltyFn = std::function<double(const ompl::base::State*)>;
 
+/** Optional filter of new samples (batch and JIT Sample draws): false rejects the
+ *  sample before its collision check; it never enters the graph. */
+using SampleFilterFn = std::function<bool(const ompl::base::State*)>;
+
 /** Counters of one solve, also exposed as OMPL progress properties. */
 struct JITstarStatistics {
   std::uint64_t iterations{0};
@@ -42,6 +48,7 @@ struct JITstarStatistics {
   std::uint64_t jitEdgeShortcuts{0};   ///< ancestor shortcuts found collision-free
   std::uint64_t jitEdgeSurrogates{0};  ///< surrogate vertices inserted on blocked tree edges
   std::uint64_t jitSamples{0};         ///< samples added in lens regions
+  std::uint64_t filteredSamples{0};    ///< samples rejected by the sample filter
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
@@ -96,8 +103,20 @@ class JITstar : public ompl::base::Planner {
   void setSeed(std::uint32_t seed);
   std::uint32_t getSeed() const { return seed_; }
 
+  /** eta of D_tanh = tanh(eta / (sigma_min + eps)) / (sigma_min + eps) (0.1). */
+  void setManipulabilityEta(double eta);
+  double getManipulabilityEta() const { return manipulabilityEta_; }
+  /** eps of D_tanh (0.01): D_tanh <= 1 / eps. */
+  void setManipulabilityEps(double eps);
+  double getManipulabilityEps() const { return manipulabilityEps_; }
+  /** D_tanh of several arms: "sum" (default) or "max". */
+  void setManipulabilityAggregate(const std::string& mode);
+  std::string getManipulabilityAggregate() const;
+
   /** Motion-performance hook (section 3 of the spec); empty = none. */
   void setStatePenalty(StatePenaltyFn fn) { statePenalty_ = std::move(fn); }
+  /** Sample filter hook (bias sampling, e.g. the danger field); empty = none. */
+  void setSampleFilter(SampleFilterFn fn) { sampleFilter_ = std::move(fn); }
 
   /** Counters of the current (or last) solve. Safe to call from another thread. */
   JITstarStatistics statistics() const;
@@ -125,7 +144,11 @@ class JITstar : public ompl::base::Planner {
   unsigned int maxJitSamples_{50};
   double alpha_{1.0};
   std::uint32_t seed_{0};
+  double manipulabilityEta_{0.1};
+  double manipulabilityEps_{0.01};
+  bool manipulabilityMax_{false};
   StatePenaltyFn statePenalty_;
+  SampleFilterFn sampleFilter_;
 
   std::unique_ptr<Impl> impl_;
 
@@ -133,7 +156,7 @@ class JITstar : public ompl::base::Planner {
   struct AtomicCounters {
     std::atomic<std::uint64_t> iterations{0}, stateChecks{0}, edgeChecks{0}, samples{0},
         vertices{0}, batches{0}, reverseRestarts{0}, jitEdgeShortcuts{0}, jitEdgeSurrogates{0},
-        jitSamples{0};
+        jitSamples{0}, filteredSamples{0};
   };
   AtomicCounters counters_;
   std::atomic<double> bestCostAtomic_{std::numeric_limits<double>::infinity()};

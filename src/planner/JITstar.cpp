@@ -45,6 +45,12 @@ void JITstar::declareParameters() {
   declareParam<unsigned int>("max_jit_samples", this, &JITstar::setMaxJitSamples,
                              &JITstar::getMaxJitSamples, "1:1:10000");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
+  declareParam<double>("manipulability_eta", this, &JITstar::setManipulabilityEta,
+                       &JITstar::getManipulabilityEta, "0.001:0.001:10.0");
+  declareParam<double>("manipulability_eps", this, &JITstar::setManipulabilityEps,
+                       &JITstar::getManipulabilityEps, "0.0001:0.0001:1.0");
+  declareParam<std::string>("manipulability_aggregate", this, &JITstar::setManipulabilityAggregate,
+                            &JITstar::getManipulabilityAggregate, "sum,max");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
 
@@ -92,6 +98,29 @@ void JITstar::setAlpha(double a) {
 
 void JITstar::setSeed(std::uint32_t seed) { seed_ = seed; }
 
+void JITstar::setManipulabilityEta(double eta) {
+  if (!(eta > 0.0) || !std::isfinite(eta))
+    throw ompl::Exception(getName(), "manipulability_eta must be positive");
+  manipulabilityEta_ = eta;
+}
+
+void JITstar::setManipulabilityEps(double eps) {
+  if (!(eps > 0.0) || !std::isfinite(eps))
+    throw ompl::Exception(getName(), "manipulability_eps must be positive");
+  manipulabilityEps_ = eps;
+}
+
+void JITstar::setManipulabilityAggregate(const std::string& mode) {
+  if (mode != "sum" && mode != "max")
+    throw ompl::Exception(getName(),
+                          "manipulability_aggregate must be 'sum' or 'max', got '" + mode + "'");
+  manipulabilityMax_ = mode == "max";
+}
+
+std::string JITstar::getManipulabilityAggregate() const {
+  return manipulabilityMax_ ? "max" : "sum";
+}
+
 JITstarStatistics JITstar::statistics() const {
   JITstarStatistics s;
   s.iterations = counters_.iterations.load(std::memory_order_relaxed);
@@ -104,15 +133,16 @@ JITstarStatistics JITstar::statistics() const {
   s.jitEdgeShortcuts = counters_.jitEdgeShortcuts.load(std::memory_order_relaxed);
   s.jitEdgeSurrogates = counters_.jitEdgeSurrogates.load(std::memory_order_relaxed);
   s.jitSamples = counters_.jitSamples.load(std::memory_order_relaxed);
+  s.filteredSamples = counters_.filteredSamples.load(std::memory_order_relaxed);
   s.bestCost = bestCost();
   return s;
 }
 
 void JITstar::resetCounters() {
-  for (auto* c :
-       {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
-        &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
-        &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples})
+  for (auto* c : {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks,
+                  &counters_.samples, &counters_.vertices, &counters_.batches,
+                  &counters_.reverseRestarts, &counters_.jitEdgeShortcuts,
+                  &counters_.jitEdgeSurrogates, &counters_.jitSamples, &counters_.filteredSamples})
     c->store(0, std::memory_order_relaxed);
   bestCostAtomic_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }

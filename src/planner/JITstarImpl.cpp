@@ -29,6 +29,8 @@ JITstar::Impl::Impl(JITstar& owner, ompl::base::SpaceInformationPtr si,
   scratch_ = si_->allocState();
   point_.assign(dimension_, 0.0);
   sparseLevel_ = owner.initialSparseChecks_;
+  penalty_ = owner.statePenalty_;
+  sampleFilter_ = owner.sampleFilter_;
 }
 
 JITstar::Impl::~Impl() {
@@ -72,7 +74,7 @@ JITstar::Impl::VertexId JITstar::Impl::addVertex(const ompl::base::State* s, boo
   for (VertexId goal : goals_)
     v.costToGoHeuristic = std::min(
         v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
-  if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+  if (penalty_) v.penalty = penalty_(v.state);
   ++sampleCount_;
   return id;
 }
@@ -112,14 +114,14 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
     v.effortToComeHeuristic = 0.0;
     for (VertexId goal : goals_)
       v.costToGoHeuristic = std::min(v.costToGoHeuristic, costHeuristic(id, goal));
-    if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+    if (penalty_) v.penalty = penalty_(v.state);
   }
   for (VertexId id : goals_) {
     auto& v = graph_[id];
     v.costToComeHeuristic = costHeuristic(starts_.front(), id);
     v.effortToComeHeuristic = validator_.segmentEffort(graph_[starts_.front()].state, v.state);
     v.costToGoHeuristic = 0.0;
-    if (owner_.statePenalty_) v.penalty = owner_.statePenalty_(v.state);
+    if (penalty_) v.penalty = penalty_(v.state);
   }
   if (realVector_ && goals_.size() == 1) {
     using RV = ompl::base::RealVectorStateSpace::StateType;
@@ -167,6 +169,7 @@ void JITstar::Impl::publish() {
   c.jitEdgeShortcuts.store(jitShortcuts_, std::memory_order_relaxed);
   c.jitEdgeSurrogates.store(jitSurrogates_, std::memory_order_relaxed);
   c.jitSamples.store(jitSamples_, std::memory_order_relaxed);
+  c.filteredSamples.store(filteredSamples_, std::memory_order_relaxed);
 }
 
 std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& distanceToGoal) const {

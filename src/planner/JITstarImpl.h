@@ -81,10 +81,21 @@ class JITstar::Impl {
   std::uint64_t batches_{0}, reverseRestarts_{0}, jitShortcuts_{0}, jitSurrogates_{0},
       jitSamples_{0}, sampleCount_{0};
 
+  // Motion-performance hooks, fixed when the problem starts.
+  StatePenaltyFn penalty_;       // empty: no penalty, alpha has no effect
+  SampleFilterFn sampleFilter_;  // empty: every sample passes
+  std::uint64_t filteredSamples_{0};
+
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty. */
   double mixKey(double cost, double penalty) const {
     const double alpha = owner_.alpha_;
-    return alpha >= 1.0 ? cost : alpha * cost + (1.0 - alpha) * penalty;
+    return alpha >= 1.0 || !penalty_ ? cost : alpha * cost + (1.0 - alpha) * penalty;
+  }
+  /** The sample filter's verdict (counts rejections). */
+  bool passesSampleFilter(const ompl::base::State* s) {
+    if (!sampleFilter_ || sampleFilter_(s)) return true;
+    ++filteredSamples_;
+    return false;
   }
 
   // Heuristics and costs (additive costs, doubles).

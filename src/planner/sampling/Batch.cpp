@@ -51,6 +51,7 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
     // Valid samples can be scarce: never let a batch outlive the time budget.
     if (draw % 256 == 0 && ptc()) break;
     if (!sampleInformed(scratch_)) continue;
+    if (!passesSampleFilter(scratch_)) continue;
     if (!validator_.isValid(scratch_)) continue;
     addVertex(scratch_, false);
     ++added;

@@ -1,0 +1,86 @@
+// Self-collision danger field (SCDF, paper Eq. 14-18 and Alg. 3): links of an arm as
+// 3-D segments between consecutive joint origins; the risk of a configuration is a
+// sum of kappa / d over pairs of links. It biases sampling (samples with a risk of at
+// least lambda are rejected); it never replaces the real self-collision check.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace ompl::base {
+class State;
+class StateSpace;
+}  // namespace ompl::base
+
+namespace jitstar {
+
+class RobotModel;
+
+/** A link as a segment between two points (world frame). */
+struct Segment {
+  Eigen::Vector3d a;
+  Eigen::Vector3d b;
+};
+
+/** Closest points of two segments: distance and the parameters s on the first and t
+ *  on the second (closest points a1 + s (b1 - a1) and a2 + t (b2 - a2), s, t in [0, 1]). */
+struct SegmentClosestPoints {
+  double distance{0.0};
+  double s{0.0};
+  double t{0.0};
+};
+
+/** The standard clamped closest-point method (minimise over the unit square, clamping
+ *  one parameter and re-solving the other): exact for parallel, crossing, touching and
+ *  zero-length segments. */
+SegmentClosestPoints closestPoints(const Segment& first, const Segment& second);
+double segmentDistance(const Segment& first, const Segment& second);
+
+/** Parameters of the danger field. Defaults are calibrated on the Panda (see
+ *  docs/planner.md, "Self-collision danger field"). */
+struct DangerFieldParams {
+  double kappaLinks{1.5e-3};  ///< kappa of the risk between links of one arm
+  double kappaArms{2.0e-4};   ///< kappa of the risk between two arms (sum over all pairs)
+  double lambda{0.018};       ///< a risk >= lambda rejects the configuration (paper)
+  /** Consecutive joint origins closer than this are one point (zero-length links, e.g.
+   *  the Panda's coincident joint 1/2 origins, are dropped). */
+  double mergeDistance{1e-6};
+  /** Throws std::invalid_argument naming a non-positive or non-finite field. */
+  void validate() const;
+};
+
+/** Links between consecutive points, merging points closer than mergeDistance. */
+std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origins,
+                                      double mergeDistance = 1e-6);
+
+/** Risk between links of one arm: sum over i of kappa / d(link i, link i+2). */
+double withinArmRisk(const std::vector<Segment>& links, double kappa);
+/** Risk between two arms: sum over all link pairs of kappa / d. */
+double betweenArmsRisk(const std::vector<Segment>& first, const std::vector<Segment>& second,
+                       double kappa);
+
+/** The largest risks of a configuration and the verdict. */
+struct DangerAssessment {
+  double maxWithinArm{0.0};    ///< largest within-arm risk over the arms
+  double maxBetweenArms{0.0};  ///< largest risk over pairs of arms
+  bool acceptable{true};       ///< both risks below lambda
+};
+
+/** Assesses a configuration given each arm's links. */
+DangerAssessment assessDanger(const std::vector<std::vector<Segment>>& arms,
+                              const DangerFieldParams& params);
+/** Arm links from the robot's joint origins (base to flange) at q. */
+std::vector<std::vector<Segment>> armLinks(const RobotModel& model, const Eigen::VectorXd& q,
+                                           double mergeDistance = 1e-6);
+DangerAssessment assessDanger(const RobotModel& model, const Eigen::VectorXd& q,
+                              const DangerFieldParams& params);
+
+/** A sample filter for JITstar::setSampleFilter: true (keep) when the configuration's
+ *  risks are below lambda. The state space must have model.dof() real coordinates. */
+std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(
+    std::shared_ptr<const RobotModel> model, std::shared_ptr<const ompl::base::StateSpace> space,
+    const DangerFieldParams& params = {});
+
+}  // namespace jitstar
