@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy ompl-demos sqlite3
 )
 
 missing=()
