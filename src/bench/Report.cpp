@@ -69,7 +69,14 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
       row.runs = runs.size();
       row.timeLimit = runs.front()->timeLimit;
       std::vector<double> t, ci, cf;
+      row.worstOverrun = -kInf;
       for (const RunRecord* r : runs) {
+        row.worstOverrun = std::max(row.worstOverrun, r->elapsed - r->timeLimit);
+        const bool broken = r->status.rfind("crashed", 0) == 0 ||
+                            r->status.rfind("killed", 0) == 0 ||
+                            r->status.rfind("failed", 0) == 0 ||
+                            r->status.rfind("invalid path", 0) == 0;
+        row.failures += broken ? 1 : 0;
         const bool ok = r->exact && r->initialTime && r->finalCost;
         row.successes += ok ? 1 : 0;
         t.push_back(ok ? *r->initialTime : kInf);
@@ -186,6 +193,17 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
       }
       os << '\n';
     }
+  }
+  os << "\n## Time budgets\n\n"
+     << "Worst overrun (elapsed wall time minus budget, setup included) per planner and "
+        "problem, in milliseconds; runs that crashed, were killed or returned a path that "
+        "failed re-validation are counted.\n\n| problem | planner | worst overrun [ms] | "
+        "crashed / killed / invalid |\n|---|---|---|---|\n";
+  for (const auto& r : rows) {
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.1f", 1000.0 * r.worstOverrun);
+    os << "| " << r.problem << " | " << r.planner << " | " << buf << " | " << r.failures
+       << " |\n";
   }
   return os.str();
 }

@@ -21,6 +21,8 @@ struct KpiRow {
   std::size_t runs{0}, successes{0};
   double timeLimit{0.0};
   Spread tInit, cInit, cFinal;
+  double worstOverrun{0.0};  ///< largest elapsed - budget over the runs (s), setup included
+  std::size_t failures{0};   ///< runs that crashed, were killed or returned an invalid path
   double successRate() const { return runs ? double(successes) / double(runs) : 0.0; }
 };
 
