@@ -15,6 +15,7 @@ class BoxValidityChecker : public ompl::base::StateValidityChecker {
  public:
   BoxValidityChecker(const ompl::base::SpaceInformationPtr& si, const Problem& problem);
 
+  using ompl::base::StateValidityChecker::isValid;  // the overloads with distances
   bool isValid(const ompl::base::State* state) const override;
 
   /** The same test on raw coordinates (dimension() values). */
