@@ -139,8 +139,12 @@ int runPlan(PlanOptions& o) {
   // Before anything creates an OMPL RNG. OMPL cannot use seed 0: that run is unseeded.
   if (o.seed != 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
 
-  if (o.timeGiven && !(std::isfinite(o.time) && o.time > 0.0)) {
-    throw UsageError("--time must be a positive number of seconds (got " + formatNumber(o.time) +
+  // OMPL's time limits overflow its clock's nanoseconds beyond about 7e9 s (undefined
+  // behaviour that in practice stops the planner at once), so the limit is capped.
+  if (o.timeGiven &&
+      !(std::isfinite(o.time) && o.time > 0.0 && o.time <= kIterationsOnlyTimeLimit)) {
+    throw UsageError("--time must be a positive number of seconds, at most " +
+                     formatNumber(kIterationsOnlyTimeLimit) + " (got " + formatNumber(o.time) +
                      ")");
   }
   if (o.iterationsGiven &&

@@ -104,9 +104,12 @@ void Problem::validate() const {
                          " must be below upper bound " + str(hi));
     }
   }
-  if (!std::isfinite(resolution) || !(resolution > 0.0) || resolution > 1.0) {
-    throw ProblemError("resolution: must be in (0, 1], a fraction of the space's extent (got " +
-                       str(resolution) + ")");
+  // OMPL refuses fractions below machine epsilon or near 1; below 1e-7 one edge check
+  // across the space takes more than 10^7 state checks (PDT uses 5e-6).
+  if (!std::isfinite(resolution) || !(resolution >= 1e-7) || resolution > 0.5) {
+    throw ProblemError(
+        "resolution: must be in [1e-7, 0.5], a fraction of the space's extent (got " +
+        str(resolution) + ")");
   }
   if (optimalCost && (!std::isfinite(*optimalCost) || *optimalCost < 0.0)) {
     throw ProblemError("optimal_cost: must be a finite non-negative number (got " +

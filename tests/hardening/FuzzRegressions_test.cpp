@@ -1,0 +1,75 @@
+// Inputs the fuzz targets (fuzz/) found to crash or hang, each kept as a regression test
+// of the fix.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "jitstar/Problem.h"
+#include "support/CliRunner.h"
+
+namespace jitstar {
+namespace {
+
+using nlohmann::json;
+
+/** problemFromJson(text) throws ProblemError whose message contains the needle. */
+void expectProblemError(const std::string& text, const std::string& needle) {
+  try {
+    problemFromJson(json::parse(text));
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const ProblemError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+std::string withResolution(const std::string& resolution) {
+  return R"({"bounds": [[-0.5, 0.5], [-0.5, 0.5]], "start": [-0.2, 0], "goal": [0.2, 0],
+             "boxes": [], "resolution": )" +
+         resolution + "}";
+}
+
+// fuzz_problem_json: a resolution of 5e-60 passed validate() and made OMPL's
+// setStateValidityCheckingResolution throw ompl::Exception from makeSetup (the CLI
+// exited 1 with OMPL's message instead of 2 naming the field). The crashing input:
+TEST(FuzzRegressions, ProblemJsonTinyResolution) {
+  const std::string crash = R"({
+  "typounde": "rr",
+  "seed": 7,
+  "bounds": [[-0.5, 0.5], [-0.5, 0.5]],
+  "start": [-0.1, -0.1],
+  "goal": [0.4, 0.4],
+  "boxes": [{"center": [0.1, 0.2], "widths": [0.15, 0.12]}],
+  "resolution": 5e-060,
+  "opt)mal_cost": 5.5
+})";
+  expectProblemError(crash, "resolution");
+}
+
+TEST(FuzzRegressions, ProblemJsonResolutionsOmplOrTheClockCannotTake) {
+  // 1 (documented as valid before) and 1 - 1e-16: OMPL refuses fractions near 1. Between
+  // epsilon and 1e-7, OMPL accepts but one edge check takes 10^7 to 10^15 state checks.
+  for (const char* r : {"5e-060", "2.2e-16", "1e-15", "9.99e-8", "0.9999999999999999", "1"}) {
+    SCOPED_TRACE(r);
+    expectProblemError(withResolution(r), "resolution: must be in [1e-7, 0.5]");
+  }
+  for (const char* r : {"1e-7", "5e-6", "0.5"}) {
+    SCOPED_TRACE(r);
+    const Problem p = problemFromJson(json::parse(withResolution(r)));
+    EXPECT_NO_THROW(makeSetup(p));
+  }
+}
+
+TEST(FuzzRegressions, CliReportsTheResolutionAsBadInput) {
+  testing::TempDir dir;
+  const std::string path = dir.file("p.json");
+  testing::writeFile(path, withResolution("1"));
+  const testing::CliResult r = testing::runCli("plan --problem " + testing::shellQuote(path));
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("resolution"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace jitstar
