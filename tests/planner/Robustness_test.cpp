@@ -1,15 +1,14 @@
-// Robustness of the JIT* planner: reuse over many solve/clear cycles, extreme dimensions
-// and batch sizes, degenerate scenes, malformed queries, degenerate time budgets, and
-// concurrent use (progress properties read while solving, two planners on one space).
+// Robustness of the JIT* planner: extreme dimensions and batch sizes, degenerate scenes,
+// malformed queries, degenerate time budgets, and concurrent use (progress properties read
+// while solving, two planners on one space). Reuse over many solve/clear cycles is in
+// tests/hardening/Reuse_test.cpp.
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -75,26 +74,6 @@ void expectReturnedPathSound(const Problem& problem, const ob::ProblemDefinition
   EXPECT_NEAR(validatePath(toEnd, path).length, length, 1e-9 * (1.0 + length));
 }
 
-/** Resident set size of this process, in bytes (Linux). */
-std::uint64_t residentBytes() {
-  std::ifstream statm("/proc/self/statm");
-  std::uint64_t sizePages = 0, residentPages = 0;
-  statm >> sizePages >> residentPages;
-  return residentPages * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-}
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAddressSanitizer = true;
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-#else
-constexpr bool kAddressSanitizer = false;
-#endif
-
 ob::RealVectorStateSpace::StateType* startState(const ProblemSetup& setup) {
   return setup.pdef->getStartState(0)->as<ob::RealVectorStateSpace::StateType>();
 }
@@ -111,97 +90,6 @@ ob::PlannerStatus solveSetup(const ProblemSetup& setup, JITstar& planner, unsign
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
   return planner.solve(ob::IterationTerminationCondition(iterations));
-}
-
-// ---- 1. Reuse ----------------------------------------------------------------------
-
-TEST(JITstarRobustness, ThousandSolveClearCyclesOnOnePlanner) {
-  constexpr int kCycles = 1000;
-  constexpr unsigned int kIterations = 300;
-  const Problem problem = makeNarrowPassage(4);
-  auto setup = makeSetup(problem);
-  JITstar planner(setup.si);
-  auto& params = planner.params();
-  ASSERT_TRUE(params.setParam("seed", "4"));
-  ASSERT_TRUE(params.setParam("batch_size", "80"));
-  ASSERT_TRUE(params.setParam("rewire_factor", "1.2"));
-  ASSERT_TRUE(params.setParam("ancestor_threshold", "6"));
-  ASSERT_TRUE(params.setParam("max_jit_samples", "30"));
-  planner.setProblemDefinition(setup.pdef);
-  planner.setup();
-
-  Points first;
-  JITstarStatistics firstStats;
-  std::uint64_t rssAt100 = 0, rssAt1000 = 0;
-  for (int cycle = 1; cycle <= kCycles; ++cycle) {
-    SCOPED_TRACE("cycle " + std::to_string(cycle));
-    const auto status = planner.solve(ob::IterationTerminationCondition(kIterations));
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-    const Points path = solutionPoints(setup.pdef, 4);
-    const JITstarStatistics stats = planner.statistics();
-    if (cycle == 1) {
-      first = path;
-      firstStats = stats;
-      PlanRun run;
-      run.status = status;
-      run.path = path;
-      run.cost = stats.bestCost;
-      expectSolvedAndValid(problem, run);
-      ASSERT_FALSE(HasFailure());
-    } else {
-      // Same seed, same problem: the very same search every cycle.
-      ASSERT_EQ(path, first);
-      ASSERT_EQ(stats.bestCost, firstStats.bestCost);
-      ASSERT_EQ(stats.iterations, firstStats.iterations);
-      ASSERT_EQ(stats.stateCollisionChecks, firstStats.stateCollisionChecks);
-      ASSERT_EQ(stats.edgeCollisionChecks, firstStats.edgeCollisionChecks);
-      ASSERT_EQ(stats.samples, firstStats.samples);
-    }
-
-    planner.clear();
-    setup.pdef->clearSolutionPaths();
-
-    // Parameters survive clear(); counters and the best cost do not.
-    ASSERT_EQ(planner.getSeed(), 4u);
-    ASSERT_EQ(planner.getBatchSize(), 80u);
-    ASSERT_EQ(planner.getRewireFactor(), 1.2);
-    ASSERT_EQ(planner.getAncestorThreshold(), 6u);
-    ASSERT_EQ(planner.getMaxJitSamples(), 30u);
-    ASSERT_EQ(params.getParams().at("batch_size")->getValue(), "80");
-    ASSERT_EQ(params.getParams().at("seed")->getValue(), "4");
-    const JITstarStatistics cleared = planner.statistics();
-    ASSERT_EQ(cleared.iterations, 0u);
-    ASSERT_EQ(cleared.stateCollisionChecks, 0u);
-    ASSERT_EQ(cleared.edgeCollisionChecks, 0u);
-    ASSERT_EQ(cleared.samples, 0u);
-    ASSERT_EQ(cleared.vertices, 0u);
-    ASSERT_EQ(cleared.batches, 0u);
-    ASSERT_EQ(cleared.reverseRestarts, 0u);
-    ASSERT_EQ(cleared.jitEdgeShortcuts, 0u);
-    ASSERT_EQ(cleared.jitEdgeSurrogates, 0u);
-    ASSERT_EQ(cleared.jitSamples, 0u);
-    ASSERT_TRUE(std::isinf(cleared.bestCost));
-    ASSERT_TRUE(std::isinf(planner.bestCost()));
-    ASSERT_FALSE(setup.pdef->hasSolution());
-
-    if (cycle == 100) rssAt100 = residentBytes();
-    if (cycle == kCycles) rssAt1000 = residentBytes();
-  }
-
-  const double growthMiB =
-      (static_cast<double>(rssAt1000) - static_cast<double>(rssAt100)) / (1024.0 * 1024.0);
-  std::cout << "[ RSS      ] after cycle 100: " << rssAt100
-            << " bytes, after cycle 1000: " << rssAt1000 << " bytes, growth " << growthMiB
-            << " MiB\n";
-  RecordProperty("rss_after_cycle_100_bytes", std::to_string(rssAt100));
-  RecordProperty("rss_after_cycle_1000_bytes", std::to_string(rssAt1000));
-  ASSERT_GT(rssAt100, 0u);
-  // AddressSanitizer keeps freed memory in quarantine, so RSS says nothing there (its
-  // leak checker covers that build instead).
-  if (!kAddressSanitizer) {
-    EXPECT_LT(growthMiB, 8.0) << "resident set grew from " << rssAt100 << " to " << rssAt1000
-                              << " bytes over 900 solve/clear cycles";
-  }
 }
 
 // ---- 2. Dimensions -----------------------------------------------------------------
