@@ -2,16 +2,31 @@
 # Installs dependencies, builds and runs the test suite; exits with ctest's status.
 # JITSTAR_BUILD_DIR (default build) and JITSTAR_JOBS (default 2) override the build;
 # JITSTAR_SANITIZE=1 builds and runs the suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer instead (default build directory build-sanitize).
+# UndefinedBehaviorSanitizer instead (default build directory build-sanitize);
+# JITSTAR_TSAN=1 builds only the concurrent tests (tests/hardening/CMakeLists.txt) under
+# ThreadSanitizer and runs them (default build directory build-tsan); any report fails.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 sanitize=${JITSTAR_SANITIZE:-0}
+tsan=${JITSTAR_TSAN:-0}
+# The tests that read progress properties from other threads while planners solve.
+tsan_filter='JITstarConcurrency.*:JITstarBenchmark.*'
+tsan_filter+=':JITstarRobustness.ProgressPropertiesReadWhileSolving'
+tsan_filter+=':JITstarRobustness.TwoPlannersOnOneSpaceSolveConcurrently'
+if [[ "$sanitize" == 1 && "$tsan" == 1 ]]; then
+  echo "error: JITSTAR_SANITIZE and JITSTAR_TSAN cannot be combined" >&2
+  exit 2
+fi
 if [[ "$sanitize" == 1 ]]; then
   build_dir=${JITSTAR_BUILD_DIR:-build-sanitize}
   config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_SANITIZE=ON)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+elif [[ "$tsan" == 1 ]]; then
+  build_dir=${JITSTAR_BUILD_DIR:-build-tsan}
+  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_TSAN=ON -DJITSTAR_BUILD_TESTS=OFF)
+  export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:exitcode=66:suppressions=$root/tests/hardening/tsan.supp}
 else
   build_dir=${JITSTAR_BUILD_DIR:-build}
   config=()
@@ -21,7 +36,12 @@ cd "$root"
 
 "$root/scripts/deps.sh"
 cmake -S . -B "$build_dir" "${config[@]}"
-cmake --build "$build_dir" -j"$jobs"
 status=0
+if [[ "$tsan" == 1 ]]; then
+  cmake --build "$build_dir" -j"$jobs" --target jitstar_tsan_tests
+  "$build_dir/tests/hardening/jitstar_tsan_tests" --gtest_filter="$tsan_filter" || status=$?
+  exit "$status"
+fi
+cmake --build "$build_dir" -j"$jobs"
 ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" || status=$?
 exit "$status"
