@@ -1,0 +1,157 @@
+// Scene primitives prepared for sphere queries: each in its own frame (inverse rotation
+// and centre), by type as structure of arrays, with a bounding sphere per primitive.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "jitstar/Scene.h"
+
+namespace jitstar::collision {
+
+/** Primitives of one type, structure of arrays. Local point: p' = Rinv (p - c). */
+struct PrimitiveSet {
+  std::vector<double> r00, r01, r02, r10, r11, r12, r20, r21, r22;  ///< Rinv, row-major
+  std::vector<double> px, py, pz;                                   ///< centre
+  std::vector<double> a, b, c;       ///< box: half sides; cylinder: half height, radius
+  std::vector<double> ex, ey, ez;    ///< half extents of the world-axis-aligned bounding box
+  std::vector<std::uint32_t> index;  ///< into Scene::primitives
+
+  std::size_t size() const { return px.size(); }
+  void add(const Eigen::Isometry3d& pose, double da, double db, double dc,
+           const Eigen::Vector3d& extents, std::uint32_t i) {
+    const Eigen::Matrix3d inv = pose.linear().transpose();
+    r00.push_back(inv(0, 0));
+    r01.push_back(inv(0, 1));
+    r02.push_back(inv(0, 2));
+    r10.push_back(inv(1, 0));
+    r11.push_back(inv(1, 1));
+    r12.push_back(inv(1, 2));
+    r20.push_back(inv(2, 0));
+    r21.push_back(inv(2, 1));
+    r22.push_back(inv(2, 2));
+    px.push_back(pose.translation().x());
+    py.push_back(pose.translation().y());
+    pz.push_back(pose.translation().z());
+    a.push_back(da);
+    b.push_back(db);
+    c.push_back(dc);
+    ex.push_back(extents.x());
+    ey.push_back(extents.y());
+    ez.push_back(extents.z());
+    index.push_back(i);
+  }
+};
+
+struct Primitives {
+  PrimitiveSet boxes, cylinders, spheres;
+
+  /** Bounding boxes are a pre-test only: pad them so rounding never culls a contact. */
+  static Eigen::Vector3d pad(const Eigen::Vector3d& e) {
+    return e * (1.0 + 1e-9) + Eigen::Vector3d::Constant(1e-9);
+  }
+
+  explicit Primitives(const Scene& scene) {
+    for (std::uint32_t i = 0; i < scene.primitives.size(); ++i) {
+      const ScenePrimitive& p = scene.primitives[i];
+      const auto& d = p.dimensions;
+      const Eigen::Matrix3d R = p.pose.linear();
+      switch (p.type) {
+        case ScenePrimitive::Type::Box: {
+          const Eigen::Vector3d h(0.5 * d[0], 0.5 * d[1], 0.5 * d[2]);
+          boxes.add(p.pose, h.x(), h.y(), h.z(), pad(R.cwiseAbs() * h), i);
+          break;
+        }
+        case ScenePrimitive::Type::Cylinder: {
+          const double h = 0.5 * d[0], rad = d[1];
+          const Eigen::Vector3d u = R.col(2);
+          const Eigen::Vector3d e(
+              std::abs(u.x()) * h + rad * std::sqrt(std::max(0.0, 1.0 - u.x() * u.x())),
+              std::abs(u.y()) * h + rad * std::sqrt(std::max(0.0, 1.0 - u.y() * u.y())),
+              std::abs(u.z()) * h + rad * std::sqrt(std::max(0.0, 1.0 - u.z() * u.z())));
+          cylinders.add(p.pose, h, rad, 0.0, pad(e), i);
+          break;
+        }
+        case ScenePrimitive::Type::Sphere:
+          spheres.add(p.pose, d[0], 0.0, 0.0, pad(Eigen::Vector3d::Constant(d[0])), i);
+          break;
+      }
+    }
+  }
+};
+
+/** Squared distance from a point (in the primitive's frame) to a box of half sides. */
+inline double boxDistanceSq(double x, double y, double z, double hx, double hy, double hz) {
+  const double dx = std::max(std::abs(x) - hx, 0.0);
+  const double dy = std::max(std::abs(y) - hy, 0.0);
+  const double dz = std::max(std::abs(z) - hz, 0.0);
+  return dx * dx + dy * dy + dz * dz;
+}
+
+/** Squared distance from a point (cylinder frame, axis z) to a solid cylinder. */
+inline double cylinderDistanceSq(double x, double y, double z, double halfHeight, double radius) {
+  const double radial = std::max(std::sqrt(x * x + y * y) - radius, 0.0);
+  const double axial = std::max(std::abs(z) - halfHeight, 0.0);
+  return radial * radial + axial * axial;
+}
+
+/** Branch-free kernels over structure-of-arrays data, written so that compilers
+ *  vectorise them: one sphere against every primitive of a set (flags[k] = touches k),
+ *  and n spheres against primitive k (true when any touches). Type: 0 box, 1 cylinder,
+ *  2 sphere. */
+template <int Type>
+inline double primitiveDistanceSq(const PrimitiveSet& s, std::size_t k, double x, double y,
+                                  double z) {
+  const double dx = x - s.px[k], dy = y - s.py[k], dz = z - s.pz[k];
+  if (Type == 2) {
+    return dx * dx + dy * dy + dz * dz;
+  }
+  const double lx = s.r00[k] * dx + s.r01[k] * dy + s.r02[k] * dz;
+  const double ly = s.r10[k] * dx + s.r11[k] * dy + s.r12[k] * dz;
+  const double lz = s.r20[k] * dx + s.r21[k] * dy + s.r22[k] * dz;
+  return Type == 0 ? boxDistanceSq(lx, ly, lz, s.a[k], s.b[k], s.c[k])
+                   : cylinderDistanceSq(lx, ly, lz, s.a[k], s.b[k]);
+}
+
+/** Sphere (x, y, z, r) touches primitive k: distance <= r (for spheres, centre distance
+ *  <= r + radius). */
+template <int Type>
+inline bool touches(const PrimitiveSet& s, std::size_t k, double x, double y, double z, double r) {
+  const double d2 = primitiveDistanceSq<Type>(s, k, x, y, z);
+  const double rr = Type == 2 ? r + s.a[k] : r;
+  return d2 <= rr * rr;
+}
+
+/** flags[k] = the sphere touches primitive k's world bounding box (a pre-test). */
+inline std::uint32_t flagNearBoxes(const PrimitiveSet& s, double x, double y, double z, double r,
+                                   std::uint32_t* __restrict flags) {
+  const std::size_t n = s.size();
+  const double* __restrict px = s.px.data();
+  const double* __restrict py = s.py.data();
+  const double* __restrict pz = s.pz.data();
+  const double* __restrict ex = s.ex.data();
+  const double* __restrict ey = s.ey.data();
+  const double* __restrict ez = s.ez.data();
+  std::uint32_t any = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d2 = boxDistanceSq(x - px[k], y - py[k], z - pz[k], ex[k], ey[k], ez[k]);
+    const std::uint32_t hit = d2 <= r * r ? 1u : 0u;
+    flags[k] = hit;
+    any |= hit;
+  }
+  return any;
+}
+
+template <int Type>
+inline bool anyTouches(const PrimitiveSet& s, std::size_t k, const double* __restrict x,
+                       const double* __restrict y, const double* __restrict z,
+                       const double* __restrict r, std::size_t begin, std::size_t end) {
+  std::uint32_t any = 0;
+  for (std::size_t i = begin; i < end; ++i)
+    any |= touches<Type>(s, k, x[i], y[i], z[i], r[i]) ? 1u : 0u;
+  return any != 0;
+}
+
+}  // namespace jitstar::collision

@@ -1,0 +1,133 @@
+// The OMPL problem of a robot request in a scene, and independent path re-validation.
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "jitstar/Scene.h"
+
+namespace ob = ompl::base;
+
+namespace jitstar {
+
+namespace {
+
+void requireValid(const CollisionChecker& checker, const Eigen::VectorXd& q, const char* what) {
+  const RobotModel& robot = checker.robot();
+  if (static_cast<std::size_t>(q.size()) != robot.dof()) {
+    throw SceneError(std::string(what) + " has " + std::to_string(q.size()) +
+                     " coordinates, the robot " + std::to_string(robot.dof()));
+  }
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    if (!(q[i] >= robot.lowerLimits()[i] && q[i] <= robot.upperLimits()[i])) {
+      std::ostringstream os;
+      os << what << ": joint '" << robot.jointNames()[static_cast<std::size_t>(i)] << "' = " << q[i]
+         << " is outside its limits [" << robot.lowerLimits()[i] << ", " << robot.upperLimits()[i]
+         << "]";
+      throw SceneError(os.str());
+    }
+  }
+  const std::string contact = checker.describeCollision(q);
+  if (!contact.empty()) throw SceneError(std::string(what) + " is in collision: " + contact);
+}
+
+}  // namespace
+
+RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
+                              double resolution) {
+  if (!(std::isfinite(resolution) && resolution > 0.0)) {
+    throw SceneError("motion resolution must be a positive number of radians");
+  }
+  RobotProblem p;
+  p.checker = std::make_shared<const CollisionChecker>(robot, scene);
+  p.query = query;
+  p.resolution = resolution;
+  requireValid(*p.checker, query.start, "start state");
+  requireValid(*p.checker, query.goal, "goal state");
+
+  const auto n = static_cast<unsigned int>(robot.dof());
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  ob::RealVectorBounds bounds(n);
+  for (unsigned int i = 0; i < n; ++i) {
+    bounds.setLow(i, robot.lowerLimits()[i]);
+    bounds.setHigh(i, robot.upperLimits()[i]);
+  }
+  space->setBounds(bounds);
+  p.si = std::make_shared<ob::SpaceInformation>(space);
+  p.si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(p.si, p.checker));
+  p.si->setMotionValidator(std::make_shared<RobotMotionValidator>(p.si, p.checker, resolution));
+  // Planners that discretise edges themselves use the space's resolution: the same steps.
+  p.si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
+  p.si->setup();
+
+  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
+  for (unsigned int i = 0; i < n; ++i) {
+    start[i] = query.start[i];
+    goal[i] = query.goal[i];
+  }
+  p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
+  p.pdef->setStartAndGoalStates(start, goal);
+  p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
+  return p;
+}
+
+RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
+                                 const std::vector<std::vector<double>>& path, double resolution,
+                                 double tol) {
+  RobotPathCheck out;
+  const RobotModel& robot = checker.robot();
+  const std::size_t n = robot.dof();
+  const auto fail = [&](const std::string& why) {
+    out.valid = false;
+    out.reason = why;
+    return out;
+  };
+  if (path.empty()) return fail("the path is empty");
+  if (!(resolution > 0.0)) return fail("the resolution is not positive");
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i].size() != n) {
+      return fail("waypoint " + std::to_string(i) + " has " + std::to_string(path[i].size()) +
+                  " coordinates, the robot " + std::to_string(n));
+    }
+    const Eigen::Map<const Eigen::VectorXd> q(path[i].data(), static_cast<Eigen::Index>(n));
+    if (!robot.withinLimits(q)) {
+      return fail("waypoint " + std::to_string(i) + " is outside the joint limits");
+    }
+  }
+  const auto far = [&](const std::vector<double>& x, const Eigen::VectorXd& y) {
+    for (std::size_t d = 0; d < n; ++d) {
+      if (std::abs(x[d] - y[static_cast<Eigen::Index>(d)]) > tol) return true;
+    }
+    return false;
+  };
+  if (far(path.front(), query.start)) return fail("the path does not begin at the start");
+  if (far(path.back(), query.goal)) return fail("the path does not end at the goal");
+  std::vector<double> q(n);
+  if (checker.inCollision(path.front().data())) return fail("waypoint 0 is in collision");
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const auto& a = path[i];
+    const auto& b = path[i + 1];
+    double d2 = 0.0;
+    for (std::size_t k = 0; k < n; ++k) d2 += (b[k] - a[k]) * (b[k] - a[k]);
+    const double len = std::sqrt(d2);
+    out.length += len;
+    const std::size_t steps = segmentSteps(len, resolution);
+    for (std::size_t s = 1; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(steps);
+      for (std::size_t k = 0; k < n; ++k) q[k] = a[k] + t * (b[k] - a[k]);
+      if (checker.inCollision(q.data())) {
+        std::ostringstream os;
+        os << "segment " << i << " collides at t = " << t << ": "
+           << checker.describeCollision(
+                  Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(n)));
+        return fail(os.str());
+      }
+    }
+  }
+  out.valid = true;
+  return out;
+}
+
+}  // namespace jitstar

@@ -1,0 +1,74 @@
+// Small yaml-cpp helpers that turn type errors into SceneError messages with a location.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "jitstar/Scene.h"
+
+namespace jitstar::scene {
+
+inline YAML::Node parseYaml(const std::string& text, const std::string& source) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + " is not valid YAML: " + e.what());
+  }
+}
+
+inline std::string readFile(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(std::string("cannot read ") + what + " '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+inline double toNumber(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsScalar()) throw SceneError(where + " must be a number");
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    throw SceneError(where + " must be a number (got '" + n.Scalar() + "')");
+  }
+  if (!std::isfinite(v)) throw SceneError(where + " is not finite");
+  return v;
+}
+
+inline std::string toString(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsScalar()) throw SceneError(where + " must be a string");
+  return n.Scalar();
+}
+
+inline std::vector<double> toNumbers(const YAML::Node& n, const std::string& where) {
+  if (!n || !n.IsSequence()) throw SceneError(where + " must be a list of numbers");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    out.push_back(toNumber(n[i], where + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+/** A list [x, y, z, ...] or a map {x: .., y: .., ...} with the given keys. */
+inline std::vector<double> toVector(const YAML::Node& n, const std::vector<std::string>& keys,
+                                    const std::string& where) {
+  if (n && n.IsMap()) {
+    std::vector<double> out;
+    for (const auto& k : keys) out.push_back(toNumber(n[k], where + "." + k));
+    return out;
+  }
+  std::vector<double> out = toNumbers(n, where);
+  if (out.size() != keys.size()) {
+    throw SceneError(where + " must have " + std::to_string(keys.size()) + " numbers (got " +
+                     std::to_string(out.size()) + ")");
+  }
+  return out;
+}
+
+}  // namespace jitstar::scene
