@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "RobotPlan.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"
@@ -42,6 +43,7 @@ struct PlanOptions {
   std::int64_t maxIterations{0};
   std::string out;
   bool verbose{false};
+  RobotPlanOptions robot;  ///< --robot ...: a robot in a MoveIt scene instead
   // Set after parsing.
   bool timeGiven{false};
   bool iterationsGiven{false};
@@ -173,6 +175,11 @@ int runPlan(PlanOptions& o) {
       throw UsageError("unknown planner '" + o.planner + "' (valid planners: " + valid + ")");
     }
   }
+  if (o.robot.given()) {
+    std::optional<std::uint64_t> iterations;
+    if (o.iterationsGiven) iterations = static_cast<std::uint64_t>(o.maxIterations);
+    return runRobotPlan(o.robot, {o.planner, o.seed, timeLimit, iterations, o.out});
+  }
 
   bench::RunRequest request;
   request.planner = o.planner;
@@ -202,6 +209,7 @@ Command addPlanCommand(CLI::App& parent) {
       app->add_option("--type", opts->type, "Problem type: np, rr, rr-pdt (default np)");
   auto* dimOpt = app->add_option("--dim", opts->dimension, "Dimension of R^n (default 4)");
   problemOpt->excludes(typeOpt)->excludes(dimOpt);
+  addRobotPlanOptions(*app, opts->robot)->excludes(problemOpt)->excludes(typeOpt)->excludes(dimOpt);
   app->add_option("--planner", opts->planner, "Planner name (default JITstar)");
   auto* timeOpt = app->add_option("--time", opts->time, "Time limit in seconds (default 0.3)");
   auto* iterOpt = app->add_option("--max-iterations", opts->maxIterations,

@@ -1,0 +1,215 @@
+// jitstar plan --robot URDF|panda|baxter|two-pandas --scene SCENE --request REQUEST:
+// loads the robot, the MoveIt scene and request, plans with the chosen planner, re-validates
+// the path and writes the abstract problems' result JSON plus joint_names and
+// min_sigma_min.
+#include "RobotPlan.h"
+
+#include <ompl/base/PlannerStatus.h>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "jitstar/Bench.h"
+#include "jitstar/Problem.h"
+#include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
+
+namespace jitstar::cli {
+
+namespace {
+
+RobotModel loadRobot(const RobotPlanOptions& o) {
+  const bool preset = o.robot == "panda" || o.robot == "baxter" || o.robot == "two-pandas";
+  if (preset && !o.srdf.empty()) {
+    throw UsageError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
+  }
+  if (o.robot == "panda") return RobotModel::panda();
+  if (o.robot == "baxter") return RobotModel::baxter();
+  if (o.robot == "two-pandas") return RobotModel::twoPandas();
+  return RobotModel::fromUrdf(o.robot, o.srdf);
+}
+
+/** Smallest sigma_min per arm over the waypoints and the points between them at the
+ *  motion resolution. */
+std::vector<double> minSigmaMin(const RobotModel& robot,
+                                const std::vector<std::vector<double>>& path, double res) {
+  std::vector<double> best(robot.numArms(), std::numeric_limits<double>::infinity());
+  const auto n = static_cast<Eigen::Index>(robot.dof());
+  const auto visit = [&](const Eigen::VectorXd& q) {
+    for (std::size_t a = 0; a < robot.numArms(); ++a)
+      best[a] = std::min(best[a], robot.sigmaMin(a, q));
+  };
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Eigen::Map<const Eigen::VectorXd> a(path[i].data(), n);
+    visit(a);
+    if (i + 1 == path.size()) break;
+    const Eigen::Map<const Eigen::VectorXd> b(path[i + 1].data(), n);
+    const std::size_t steps = segmentSteps((b - a).norm(), res);
+    for (std::size_t s = 1; s < steps; ++s) {
+      visit(a + (b - a) * (static_cast<double>(s) / static_cast<double>(steps)));
+    }
+  }
+  return best;
+}
+
+template <typename T>
+nlohmann::ordered_json orNull(const std::optional<T>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+template <typename T>
+std::string countString(const std::optional<T>& v) {
+  return v ? std::to_string(*v) : std::string("n/a");
+}
+
+}  // namespace
+
+CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
+  auto* robot = app.add_option("--robot", o.robot,
+                               "Robot URDF (spherized collision model), or a preset: panda, "
+                               "baxter, two-pandas (instead of --problem/--type/--dim)");
+  auto* srdf = app.add_option("--srdf", o.srdf, "SRDF with the disabled collision pairs");
+  auto* scene = app.add_option("--scene", o.scene, "MoveIt PlanningScene YAML (with --robot)");
+  auto* request =
+      app.add_option("--request", o.request, "MoveIt MotionPlanRequest YAML (with --robot)");
+  auto* res = app.add_option("--resolution", o.resolution,
+                             "Joint-space collision checking resolution in radians (default "
+                             "0.03)");
+  for (auto* opt : {srdf, scene, request, res}) opt->needs(robot);
+  return robot;
+}
+
+int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
+  if (o.scene.empty()) throw UsageError("--robot needs --scene");
+  if (o.request.empty()) throw UsageError("--robot needs --request");
+  if (!(std::isfinite(o.resolution) && o.resolution > 0.0)) {
+    throw UsageError("--resolution must be a positive number of radians (got " +
+                     formatNumber(o.resolution) + ")");
+  }
+  RobotModel robot;
+  RobotProblem problem;
+  std::size_t primitives = 0;
+  try {
+    robot = loadRobot(o);
+    const Scene scene = loadScene(o.scene);
+    primitives = scene.primitives.size();
+    const RobotQuery query = resolveRequest(robot, loadRequest(o.request));
+    problem = makeRobotProblem(robot, scene, query, o.resolution);
+  } catch (const RobotError& e) {
+    throw UsageError(e.what());
+  } catch (const SceneError& e) {
+    throw UsageError(e.what());
+  }
+
+  bench::RunRequest request;
+  request.planner = run.planner;
+  request.seed = run.seed;
+  request.timeLimit = run.timeLimit;
+  request.maxIterations = run.maxIterations;
+  const auto checker = problem.checker;
+  const RobotQuery query = problem.query;
+  const double res = problem.resolution;
+  const bench::RunRecord r =
+      bench::runPlanner(problem.si, problem.pdef, request, [checker, query, res](const auto& path) {
+        const RobotPathCheck c = validateRobotPath(*checker, query, path, res);
+        return c.valid ? std::string() : c.reason;
+      });
+
+  std::optional<RobotPathCheck> check;
+  std::vector<double> sigma;
+  if (!r.path.empty()) {
+    check = validateRobotPath(*checker, query, r.path, res);
+    sigma = minSigmaMin(robot, r.path, res);
+  }
+
+  std::ostream& os = std::cout;
+  os << std::setprecision(6);
+  os << "robot:            " << robot.name() << ", " << robot.dof() << " joints, "
+     << robot.numArms() << (robot.numArms() == 1 ? " arm\n" : " arms\n");
+  os << "scene:            " << o.scene << " (" << primitives << " primitives)\n";
+  os << "request:          " << o.request << "\n";
+  os << "planner:          " << run.planner << " (seed " << run.seed << "), time limit "
+     << run.timeLimit << " s";
+  if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
+  os << ", resolution " << res << " rad\n";
+  os << "status:           " << r.status << " after " << r.elapsed << " s\n";
+  os << "solution:         "
+     << (r.exact           ? "exact"
+         : !r.path.empty() ? "approximate only (does not reach the goal)"
+                           : "none")
+     << "\n";
+  if (r.initialTime && r.initialCost) {
+    os << "first solution:   " << *r.initialTime << " s, cost " << *r.initialCost << "\n";
+  } else {
+    os << "first solution:   none\n";
+  }
+  os << "final cost:       " << (r.finalCost ? formatNumber(*r.finalCost) : "none") << "\n";
+  os << "collision checks: " << countString(r.stateChecks) << " states, "
+     << countString(r.edgeChecks) << " edges\n";
+  if (!check) {
+    os << "path:             none\n";
+  } else {
+    os << "path:             " << r.path.size() << " waypoints, "
+       << (check->valid ? "VALID (length " + formatNumber(check->length) + ")"
+                        : "INVALID: " + check->reason)
+       << "\n";
+    os << "min sigma_min:   ";
+    for (const double s : sigma) os << " " << s;
+    os << "\n";
+  }
+
+  if (!run.out.empty()) {
+    using nlohmann::ordered_json;
+    ordered_json j;
+    j["planner"] = run.planner;
+    ordered_json p;
+    p["type"] = "robot";
+    p["robot"] = o.robot;
+    p["srdf"] = o.srdf.empty() ? ordered_json(nullptr) : ordered_json(o.srdf);
+    p["scene"] = o.scene;
+    p["request"] = o.request;
+    p["resolution"] = res;
+    p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
+    p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+    j["problem"] = p;
+    j["seed"] = run.seed;
+    j["solved"] = !r.path.empty();
+    j["exact"] = r.exact;
+    j["time_limit"] = run.timeLimit;
+    j["initial_solution_time"] = orNull(r.initialTime);
+    j["initial_solution_cost"] = orNull(r.initialCost);
+    j["final_cost"] = orNull(r.finalCost);
+    ordered_json history = ordered_json::array();
+    for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
+    j["cost_history"] = history;
+    j["path"] = r.path.empty() ? ordered_json(nullptr) : ordered_json(r.path);
+    j["state_collision_checks"] = orNull(r.stateChecks);
+    j["edge_collision_checks"] = orNull(r.edgeChecks);
+    j["samples"] = orNull(r.samples);
+    j["joint_names"] = robot.jointNames();
+    if (sigma.empty()) {
+      j["min_sigma_min"] = nullptr;
+    } else if (sigma.size() == 1) {
+      j["min_sigma_min"] = sigma[0];
+    } else {
+      j["min_sigma_min"] = sigma;
+    }
+    writeFileAtomically(run.out, formatJson(j));
+  }
+  namespace ob = ompl::base;
+  const bool invalid =
+      r.status != ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() &&
+      r.status != ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() &&
+      r.status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
+  if (invalid) {
+    std::cerr << "error: the planner returned status '" << r.status << "'\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace jitstar::cli

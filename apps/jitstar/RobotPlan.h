@@ -1,0 +1,34 @@
+// jitstar plan --robot ...: planning for a robot (URDF or preset) in a MoveIt scene.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace jitstar::cli {
+
+struct RobotPlanOptions {
+  std::string robot;  ///< URDF file, or a preset: panda, baxter, two-pandas
+  std::string srdf;
+  std::string scene;
+  std::string request;
+  double resolution{0.03};
+  bool given() const { return !robot.empty(); }
+};
+
+/** What the plan command decided before handing over. */
+struct RobotRunSettings {
+  std::string planner;
+  std::uint32_t seed{1};
+  double timeLimit{0.3};
+  std::optional<std::uint64_t> maxIterations;
+  std::string out;
+};
+
+/** Adds --robot, --srdf, --scene, --request, --resolution; returns the --robot option. */
+CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
+/** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */
+int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run);
+
+}  // namespace jitstar::cli

@@ -1,0 +1,92 @@
+// `jitstar plan --robot ...`, run as a subprocess.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "jitstar/Scene.h"
+#include "robot/RobotData.h"
+#include "support/CliRunner.h"
+
+namespace jitstar {
+namespace {
+
+using jitstar::testing::readFile;
+using jitstar::testing::runCli;
+using jitstar::testing::shellQuote;
+using jitstar::testing::TempDir;
+using jitstar::testing::writeFile;
+
+std::string mbm(const std::string& rel) { return testing::sharedData("mbm/panda/" + rel); }
+
+TEST(CliRobotPlan, PlansAPandaProblemAndWritesJson) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  const std::string out = dir.file("result.json");
+  const auto r = runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) +
+                        " --request " + shellQuote(mbm("box/request0001.yaml")) +
+                        " --max-iterations 1500 --seed 11 --out " + shellQuote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(readFile(out));
+  for (const char* field :
+       {"planner", "problem", "seed", "solved", "exact", "time_limit", "initial_solution_time",
+        "initial_solution_cost", "final_cost", "cost_history", "path", "state_collision_checks",
+        "edge_collision_checks", "samples", "joint_names", "min_sigma_min"}) {
+    EXPECT_TRUE(j.contains(field)) << field;
+  }
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_EQ(j["joint_names"].size(), 7u);
+  EXPECT_EQ(j["joint_names"][0], "panda_joint1");
+  EXPECT_GT(j["min_sigma_min"].get<double>(), 0.0);
+  // Re-validate the written path with the library.
+  RobotModel panda = RobotModel::panda();
+  const Scene scene = loadScene(mbm("box/scene0001.yaml"));
+  const RobotQuery q = resolveRequest(panda, loadRequest(mbm("box/request0001.yaml")));
+  const CollisionChecker checker(panda, scene);
+  const auto path = j["path"].get<std::vector<std::vector<double>>>();
+  const RobotPathCheck check = validateRobotPath(checker, q, path, kDefaultJointResolution);
+  EXPECT_TRUE(check.valid) << check.reason;
+  EXPECT_NEAR(check.length, j["final_cost"].get<double>(), 1e-9);
+  // The smallest sigma_min along the path is at most the one at any waypoint.
+  for (const auto& w : path) {
+    EXPECT_LE(j["min_sigma_min"].get<double>(),
+              panda.sigmaMin(0, Eigen::Map<const Eigen::VectorXd>(w.data(), 7)) + 1e-12);
+  }
+}
+
+TEST(CliRobotPlan, BadInputExitsWithStatusTwo) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  const std::string scene = shellQuote(mbm("box/scene0001.yaml"));
+  const std::string request = shellQuote(mbm("box/request0001.yaml"));
+  const auto expect2 = [](const testing::CliResult& r, const std::string& part) {
+    EXPECT_EQ(r.status, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("error: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+  };
+  expect2(runCli("plan --robot panda --request " + request), "--scene");
+  expect2(runCli("plan --robot panda --scene /nonexistent.yaml --request " + request),
+          "cannot read scene");
+  expect2(runCli("plan --robot /nonexistent.urdf --scene " + scene + " --request " + request),
+          "cannot read URDF");
+  expect2(runCli("plan --robot panda --srdf x.srdf --scene " + scene + " --request " + request),
+          "--srdf");
+  expect2(runCli("plan --robot baxter --scene " + scene + " --request " + request),
+          "does not have");
+  expect2(
+      runCli("plan --robot panda --scene " + scene + " --request " + request + " --resolution -1"),
+      "--resolution");
+  // A start state inside an obstacle.
+  const std::string blocked = dir.file("blocked.yaml");
+  writeFile(blocked,
+            "world:\n  collision_objects:\n    - id: block\n      primitives: [{type: box, "
+            "dimensions: [3, 3, 3]}]\n      primitive_poses: [{position: [0, 0, 0], "
+            "orientation: [0, 0, 0, 1]}]\n");
+  expect2(runCli("plan --robot panda --scene " + shellQuote(blocked) + " --request " + request),
+          "start state is in collision");
+  expect2(runCli("plan --robot panda --problem x.json --scene " + scene + " --request " + request),
+          "excludes");
+}
+
+}  // namespace
+}  // namespace jitstar

@@ -1,0 +1,72 @@
+// JIT* on MotionBenchMaker problems: seeded, with an iteration budget; every path is
+// re-validated independently of the planner's motion checks.
+#include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cstdio>
+
+#include "jitstar/JITstar.h"
+#include "jitstar/Scene.h"
+#include "robot/RobotData.h"
+
+namespace jitstar {
+namespace {
+
+struct Case {
+  const char* robot;
+  const char* dir;
+  int problem;
+};
+
+std::string file(const Case& c, const char* kind) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%s%04d.yaml", kind, c.problem);
+  return testing::sharedData(std::string("mbm/") + c.dir + "/" + name);
+}
+
+class RobotPlanning : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RobotPlanning, JitStarFindsAValidPath) {
+  const Case c = GetParam();
+  if (!testing::haveFile(file(c, "scene"))) GTEST_SKIP() << "shared data absent";
+  RobotModel robot = std::string(c.robot) == "baxter" ? RobotModel::baxter() : RobotModel::panda();
+  const Scene scene = loadScene(file(c, "scene"));
+  const RobotQuery query = resolveRequest(robot, loadRequest(file(c, "request")));
+  const RobotProblem p = makeRobotProblem(robot, scene, query);
+
+  JITstar planner(p.si);
+  planner.setSeed(11);
+  planner.setProblemDefinition(p.pdef);
+  planner.setup();
+  const auto status = planner.solve(ompl::base::IterationTerminationCondition(1500));
+  ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << c.dir << " " << c.problem;
+
+  auto* path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  std::vector<std::vector<double>> points;
+  for (const auto* s : path->getStates()) {
+    const double* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    points.emplace_back(v, v + robot.dof());
+  }
+  const RobotPathCheck check = validateRobotPath(*p.checker, query, points, p.resolution);
+  EXPECT_TRUE(check.valid) << check.reason;
+  EXPECT_NEAR(check.length, planner.statistics().bestCost, 1e-6);
+  EXPECT_GE(check.length, (query.goal - query.start).norm() - 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Mbm, RobotPlanning,
+    ::testing::Values(Case{"panda", "panda/box", 1}, Case{"panda", "panda/table_pick", 3},
+                      Case{"panda", "panda/cage", 4}, Case{"panda", "panda/bookshelf_thin", 1},
+                      Case{"panda", "panda/bookshelf_tall", 2}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.dir) + "_" + std::to_string(info.param.problem);
+      for (char& ch : name) {
+        if (ch == '/') ch = '_';
+      }
+      return name;
+    });
+
+}  // namespace
+}  // namespace jitstar
