@@ -41,19 +41,23 @@ double segmentDistance(const Segment& first, const Segment& second);
 /** Parameters of the danger field. Defaults are calibrated on the Panda (see
  *  docs/planner.md, "Self-collision danger field"). */
 struct DangerFieldParams {
-  double kappaLinks{1.5e-3};  ///< kappa of the risk between links of one arm
-  double kappaArms{2.0e-4};   ///< kappa of the risk between two arms (sum over all pairs)
+  double kappaLinks{1.8e-3};  ///< kappa of the risk between links of one arm
+  double kappaArms{4.5e-4};   ///< kappa of the risk between two arms (sum over all pairs)
   double lambda{0.018};       ///< a risk >= lambda rejects the configuration (paper)
-  /** Consecutive joint origins closer than this are one point (zero-length links, e.g.
-   *  the Panda's coincident joint 1/2 origins, are dropped). */
-  double mergeDistance{1e-6};
+  /** Joint origins closer than this to the previous kept origin are merged into it (m):
+   *  zero-length links (the Panda's coincident joint 1/2 origins) and short offsets
+   *  (its 0.0825 m and 0.088 m elbow and wrist offsets) are not links of their own.
+   *  Across a short link, links i and i + 2 are always about its length apart, which
+   *  would add a constant risk floor (about 29 kappa on the Panda). */
+  double minLinkLength{0.1};
   /** Throws std::invalid_argument naming a non-positive or non-finite field. */
   void validate() const;
 };
 
-/** Links between consecutive points, merging points closer than mergeDistance. */
+/** Links between consecutive points; a point closer than minLinkLength to the last kept
+ *  point is skipped. Throws std::invalid_argument for a non-finite point. */
 std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origins,
-                                      double mergeDistance = 1e-6);
+                                      double minLinkLength);
 
 /** Risk between links of one arm: sum over i of kappa / d(link i, link i+2). */
 double withinArmRisk(const std::vector<Segment>& links, double kappa);
@@ -73,7 +77,7 @@ DangerAssessment assessDanger(const std::vector<std::vector<Segment>>& arms,
                               const DangerFieldParams& params);
 /** Arm links from the robot's joint origins (base to flange) at q. */
 std::vector<std::vector<Segment>> armLinks(const RobotModel& model, const Eigen::VectorXd& q,
-                                           double mergeDistance = 1e-6);
+                                           double minLinkLength);
 DangerAssessment assessDanger(const RobotModel& model, const Eigen::VectorXd& q,
                               const DangerFieldParams& params);
 

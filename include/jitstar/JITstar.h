@@ -36,6 +36,8 @@ using StatePenaltyFn = std::function<double(const ompl::base::State*)>;
  *  sample before its collision check; it never enters the graph. */
 using SampleFilterFn = std::function<bool(const ompl::base::State*)>;
 
+class RobotModel;
+
 /** Counters of one solve, also exposed as OMPL progress properties. */
 struct JITstarStatistics {
   std::uint64_t iterations{0};
@@ -115,6 +117,12 @@ class JITstar : public ompl::base::Planner {
 
   /** Motion-performance hook (section 3 of the spec); empty = none. */
   void setStatePenalty(StatePenaltyFn fn) { statePenalty_ = std::move(fn); }
+  /** D_tanh of this robot model (with the eta, eps and aggregate parameters above, read
+   *  when a problem starts) as the state penalty; it takes precedence over
+   *  setStatePenalty. The state space must have model->dof() real coordinates. nullptr
+   *  detaches it. */
+  void setManipulabilityModel(std::shared_ptr<const RobotModel> model);
+  const std::shared_ptr<const RobotModel>& getManipulabilityModel() const { return robot_; }
   /** Sample filter hook (bias sampling, e.g. the danger field); empty = none. */
   void setSampleFilter(SampleFilterFn fn) { sampleFilter_ = std::move(fn); }
 
@@ -148,6 +156,7 @@ class JITstar : public ompl::base::Planner {
   double manipulabilityEps_{0.01};
   bool manipulabilityMax_{false};
   StatePenaltyFn statePenalty_;
+  std::shared_ptr<const RobotModel> robot_;
   SampleFilterFn sampleFilter_;
 
   std::unique_ptr<Impl> impl_;

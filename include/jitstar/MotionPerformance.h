@@ -22,6 +22,7 @@ class StateSpace;
 namespace jitstar {
 
 class RobotModel;
+class JITstar;
 
 /** How D_tanh of several arms combines into one penalty. */
 enum class ArmAggregate { Sum, Max };
@@ -136,5 +137,12 @@ struct MotionPerformanceOptions {
   GoalOptimisationOptions goal;
   PathRefinementOptions refinement;
 };
+
+/** Configures JIT* for a robot: alpha, the D_tanh penalty (eta, eps, aggregate as
+ *  planner parameters) and, if useDangerField, the danger-field sample filter. With
+ *  options.enabled false: alpha = 1, no penalty and no filter (plain JIT*). The
+ *  planner's state space must have model->dof() real coordinates. */
+void applyMotionPerformance(JITstar& planner, std::shared_ptr<const RobotModel> model,
+                            const MotionPerformanceOptions& options);
 
 }  // namespace jitstar

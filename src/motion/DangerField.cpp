@@ -26,12 +26,12 @@ void DangerFieldParams::validate() const {
   requirePositive(kappaLinks, "kappa_links");
   requirePositive(kappaArms, "kappa_arms");
   requirePositive(lambda, "lambda");
-  if (!(mergeDistance >= 0.0) || !std::isfinite(mergeDistance))
-    throw std::invalid_argument("danger field: merge distance must be >= 0 and finite");
+  if (!(minLinkLength >= 0.0) || !std::isfinite(minLinkLength))
+    throw std::invalid_argument("danger field: min link length must be >= 0 and finite");
 }
 
 std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origins,
-                                      double mergeDistance) {
+                                      double minLinkLength) {
   std::vector<Segment> links;
   if (origins.empty()) return links;
   Eigen::Vector3d last = origins.front();
@@ -39,7 +39,7 @@ std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origin
     if (!origins[i].allFinite())
       throw std::invalid_argument("danger field: joint origin " + std::to_string(i) +
                                   " is not finite");
-    if ((origins[i] - last).norm() <= mergeDistance) continue;
+    if ((origins[i] - last).norm() <= minLinkLength) continue;
     links.push_back({last, origins[i]});
     last = origins[i];
   }

@@ -121,6 +121,10 @@ std::string JITstar::getManipulabilityAggregate() const {
   return manipulabilityMax_ ? "max" : "sum";
 }
 
+void JITstar::setManipulabilityModel(std::shared_ptr<const RobotModel> model) {
+  robot_ = std::move(model);
+}
+
 JITstarStatistics JITstar::statistics() const {
   JITstarStatistics s;
   s.iterations = counters_.iterations.load(std::memory_order_relaxed);

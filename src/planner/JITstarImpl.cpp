@@ -3,6 +3,8 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "jitstar/MotionPerformance.h"
+
 namespace jitstar {
 
 using planner::kInf;
@@ -29,7 +31,15 @@ JITstar::Impl::Impl(JITstar& owner, ompl::base::SpaceInformationPtr si,
   scratch_ = si_->allocState();
   point_.assign(dimension_, 0.0);
   sparseLevel_ = owner.initialSparseChecks_;
-  penalty_ = owner.statePenalty_;
+  if (owner.robot_) {
+    ManipulabilityParams params;
+    params.eta = owner.manipulabilityEta_;
+    params.eps = owner.manipulabilityEps_;
+    params.aggregate = owner.manipulabilityMax_ ? ArmAggregate::Max : ArmAggregate::Sum;
+    penalty_ = makeManipulabilityPenalty(owner.robot_, si_->getStateSpace(), params);
+  } else {
+    penalty_ = owner.statePenalty_;
+  }
   sampleFilter_ = owner.sampleFilter_;
 }
 

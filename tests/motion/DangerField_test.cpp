@@ -21,35 +21,42 @@ TEST(DangerField, LinksMergeCoincidentOrigins) {
   const std::vector<Vector3d> origins{Vector3d(0, 0, 0), Vector3d(0, 0, 0.333),
                                       Vector3d(0, 0, 0.333), Vector3d(0, 0, 0.649),
                                       Vector3d(0.0825, 0, 0.649)};
-  const auto links = linksFromOrigins(origins);
+  const auto links = linksFromOrigins(origins, 1e-6);
   ASSERT_EQ(links.size(), 3u);
   EXPECT_NEAR((links[1].a - Vector3d(0, 0, 0.333)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((links[1].b - Vector3d(0, 0, 0.649)).norm(), 0.0, 1e-15);
-  EXPECT_TRUE(linksFromOrigins({}).empty());
-  EXPECT_TRUE(linksFromOrigins({Vector3d(1, 2, 3)}).empty());
-  EXPECT_THROW(linksFromOrigins(
-                   {Vector3d(0, 0, 0), Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0)}),
-               std::invalid_argument);
+  // At minLinkLength 0.1 the 0.0825 offset is merged into the point before it: two links.
+  const auto coarse = linksFromOrigins(origins, 0.1);
+  ASSERT_EQ(coarse.size(), 2u);
+  EXPECT_NEAR((coarse[1].b - Vector3d(0, 0, 0.649)).norm(), 0.0, 1e-15);
+  EXPECT_TRUE(linksFromOrigins({}, 0.0).empty());
+  EXPECT_TRUE(linksFromOrigins({Vector3d(1, 2, 3)}, 0.0).empty());
+  EXPECT_THROW(
+      linksFromOrigins(
+          {Vector3d(0, 0, 0), Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0)}, 0.0),
+      std::invalid_argument);
 }
 
 TEST(DangerField, WithinArmRiskByHand) {
   const double kappa = 1.5e-3;
   // Links 0 (x = 0, z in [0, 1]) and 2 (from (1, 0, 1) to (endX, 0, 0.5)): the closest
   // point of link 2 is its end, endX from the z axis.
-  EXPECT_NEAR(withinArmRisk(linksFromOrigins(hook(1.0)), kappa), kappa / 1.0, 1e-15);
-  EXPECT_NEAR(withinArmRisk(linksFromOrigins(hook(0.1)), kappa), kappa / 0.1, 1e-15);
+  EXPECT_NEAR(withinArmRisk(linksFromOrigins(hook(1.0), 0.0), kappa), kappa / 1.0, 1e-15);
+  EXPECT_NEAR(withinArmRisk(linksFromOrigins(hook(0.1), 0.0), kappa), kappa / 0.1, 1e-15);
   // Touching links: infinite risk.
-  EXPECT_EQ(withinArmRisk(linksFromOrigins(hook(0.0)), kappa),
+  EXPECT_EQ(withinArmRisk(linksFromOrigins(hook(0.0), 0.0), kappa),
             std::numeric_limits<double>::infinity());
   // Two links only: no pair (i, i + 2).
-  EXPECT_EQ(withinArmRisk(
-                linksFromOrigins({Vector3d(0, 0, 0), Vector3d(0, 0, 1), Vector3d(1, 0, 1)}), kappa),
-            0.0);
+  EXPECT_EQ(
+      withinArmRisk(
+          linksFromOrigins({Vector3d(0, 0, 0), Vector3d(0, 0, 1), Vector3d(1, 0, 1)}, 0.0), kappa),
+      0.0);
   // Four links: pairs (0, 2) and (1, 3). A square spiral: link 3 runs from (0.2, 0, 0.5)
   // to (0.2, 0, 0.9), 0.1 below link 1 (z = 1, x in [0, 1]) and 0.2 from link 0.
   auto spiral = hook(0.2);
   spiral.push_back(Vector3d(0.2, 0, 0.9));
-  EXPECT_NEAR(withinArmRisk(linksFromOrigins(spiral), kappa), kappa / 0.2 + kappa / 0.1, 1e-15);
+  EXPECT_NEAR(withinArmRisk(linksFromOrigins(spiral, 0.0), kappa), kappa / 0.2 + kappa / 0.1,
+              1e-15);
 }
 
 TEST(DangerField, BetweenArmsRiskByHand) {
@@ -71,14 +78,14 @@ TEST(DangerField, RejectsAtLambda) {
   params.kappaArms = 2e-4;
   params.lambda = 0.018;
   // kappa / 0.1 = 0.015 < 0.018: accepted; kappa / 0.05 = 0.03: rejected.
-  const auto open = assessDanger({linksFromOrigins(hook(0.1))}, params);
+  const auto open = assessDanger({linksFromOrigins(hook(0.1), 0.0)}, params);
   EXPECT_TRUE(open.acceptable);
   EXPECT_NEAR(open.maxWithinArm, 0.015, 1e-15);
   EXPECT_EQ(open.maxBetweenArms, 0.0);
-  EXPECT_FALSE(assessDanger({linksFromOrigins(hook(0.05))}, params).acceptable);
+  EXPECT_FALSE(assessDanger({linksFromOrigins(hook(0.05), 0.0)}, params).acceptable);
   // Around the threshold: kappa / d = lambda at d = 1/12.
-  EXPECT_FALSE(assessDanger({linksFromOrigins(hook(0.99 / 12.0))}, params).acceptable);
-  EXPECT_TRUE(assessDanger({linksFromOrigins(hook(1.01 / 12.0))}, params).acceptable);
+  EXPECT_FALSE(assessDanger({linksFromOrigins(hook(0.99 / 12.0), 0.0)}, params).acceptable);
+  EXPECT_TRUE(assessDanger({linksFromOrigins(hook(1.01 / 12.0), 0.0)}, params).acceptable);
   // Arms: 0.5 apart with kappa 2e-4: 4e-4, fine; with a bent arm 0.01 away: 0.0204.
   params.kappaLinks = 1.5e-3;
   const std::vector<Segment> left{{Vector3d(0, 0, 0), Vector3d(0, 0, 1)}};
@@ -99,7 +106,7 @@ TEST(DangerField, ParamsValidate) {
   params.lambda = std::numeric_limits<double>::infinity();
   EXPECT_THROW(params.validate(), std::invalid_argument);
   params = {};
-  params.mergeDistance = -1.0;
+  params.minLinkLength = -1.0;
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }
 
