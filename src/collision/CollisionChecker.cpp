@@ -15,14 +15,14 @@ using collision::PrimitiveSet;
 namespace {
 
 /** Per-thread scratch: link frames, world sphere centres (placed lazily, per slot),
- *  bounding sphere centres, and hit flags of one slot against one primitive set. */
+ *  bounding sphere centres, and the sphere lists of a self check. */
 struct Scratch {
   std::vector<Frame> frames;
   std::vector<double> x, y, z;
   std::vector<Eigen::Vector3d> bound;
   std::vector<unsigned char> placed;
-  std::vector<std::uint32_t> flags;
-  void resize(const collision::SphereRobot& s, std::size_t primitives) {
+  std::vector<std::uint32_t> nearA, nearB;
+  void resize(const collision::SphereRobot& s) {
     if (frames.size() < s.numLinks) frames.resize(s.numLinks);
     if (x.size() < s.r.size()) {
       x.resize(s.r.size());
@@ -31,7 +31,10 @@ struct Scratch {
     }
     if (bound.size() < s.slotLink.size()) bound.resize(s.slotLink.size());
     if (placed.size() < s.slotLink.size()) placed.resize(s.slotLink.size());
-    if (flags.size() < primitives) flags.resize(primitives);
+    if (nearA.size() < s.r.size()) {
+      nearA.resize(s.r.size());
+      nearB.resize(s.r.size());
+    }
   }
 };
 
@@ -52,12 +55,44 @@ struct Hit {
 }  // namespace
 
 struct CollisionChecker::Impl {
-  Impl(const RobotModel& r, const Scene& s) : robot(r), scene(s), spheres(r), prims(s) {}
+  Impl(const RobotModel& r, const Scene& s) : robot(r), scene(s), spheres(r), prims(s) {
+    const std::size_t slots = spheres.slotLink.size();
+    for (int t = 0; t < 3; ++t) candidates[t].resize(slots);
+    for (std::size_t k = 0; k < slots; ++k) {
+      // Everything a slot can reach lies within `reach` of its root link's (fixed) origin:
+      // the lengths of the joint offsets down the chain, prismatic travel, and the slot's
+      // bounding sphere.
+      const auto& links = robot.links();
+      auto li = static_cast<std::size_t>(spheres.slotLink[k]);
+      double reach = spheres.slotCenter[k].norm() + spheres.slotRadius[k];
+      while (links[li].parent >= 0) {
+        reach += links[li].origin.translation().norm();
+        if (links[li].type == RobotModel::JointType::Prismatic) {
+          reach += std::max(std::abs(links[li].lower), std::abs(links[li].upper));
+        }
+        li = static_cast<std::size_t>(links[li].parent);
+      }
+      const Eigen::Vector3d anchor = links[li].origin.translation();
+      reach = reach * (1.0 + 1e-9) + 1e-9;
+      const PrimitiveSet* sets[3] = {&prims.boxes, &prims.cylinders, &prims.spheres};
+      for (int t = 0; t < 3; ++t) {
+        const PrimitiveSet& set = *sets[t];
+        for (std::uint32_t j = 0; j < set.size(); ++j) {
+          const double d2 =
+              collision::boxDistanceSq(anchor.x() - set.px[j], anchor.y() - set.py[j],
+                                       anchor.z() - set.pz[j], set.ex[j], set.ey[j], set.ez[j]);
+          if (d2 <= reach * reach) candidates[t][k].push_back(j);
+        }
+      }
+    }
+  }
 
   RobotModel robot;
   Scene scene;
   collision::SphereRobot spheres;
   collision::Primitives prims;
+  /** Per primitive type and slot: the primitives the slot can reach at all. */
+  std::vector<std::vector<std::uint32_t>> candidates[3];
 
   void place(std::size_t slot, Scratch& s) const {
     if (s.placed[slot]) return;
@@ -65,19 +100,21 @@ struct CollisionChecker::Impl {
     s.placed[slot] = 1;
   }
 
-  /** Slot against one primitive set: the bounding sphere against every primitive, then
-   *  the slot's spheres against the primitives it touched. Pre-tests: the primitive's
-   *  world bounding box, then the primitive itself, against the slot's bounding sphere. */
+  /** Slot against the primitives of one type it can reach: the primitive's world
+   *  bounding box, then the primitive itself, against the slot's bounding sphere; then
+   *  the slot's spheres. */
   template <int Type>
   bool slotHitsSet(const PrimitiveSet& set, std::size_t slot, Scratch& s,
                    std::size_t* which) const {
-    if (set.size() == 0) return false;
     const Eigen::Vector3d& b = s.bound[slot];
-    std::uint32_t* flags = s.flags.data();
-    const double br = spheres.slotRadius[slot];
-    if (!collision::flagNearBoxes(set, b.x(), b.y(), b.z(), br, flags)) return false;
-    for (std::size_t k = 0; k < set.size(); ++k) {
-      if (!flags[k] || !collision::touches<Type>(set, k, b.x(), b.y(), b.z(), br)) continue;
+    const double bx = b.x(), by = b.y(), bz = b.z(), br = spheres.slotRadius[slot];
+    for (const std::uint32_t k : candidates[Type][slot]) {
+      // Bounding box grown by the radius: |d| <= e + r on every axis.
+      if (std::abs(bx - set.px[k]) > set.ex[k] + br || std::abs(by - set.py[k]) > set.ey[k] + br ||
+          std::abs(bz - set.pz[k]) > set.ez[k] + br) {
+        continue;
+      }
+      if (!collision::touches<Type>(set, k, bx, by, bz, br)) continue;
       place(slot, s);
       if (collision::anyTouches<Type>(set, k, s.x.data(), s.y.data(), s.z.data(), spheres.r.data(),
                                       spheres.slotBegin[slot], spheres.slotEnd[slot])) {
@@ -88,32 +125,48 @@ struct CollisionChecker::Impl {
     return false;
   }
 
+  /** Spheres of two slots: each side's spheres are first filtered against the other's
+   *  bounding sphere, then the survivors are tested pairwise. */
   bool slotsTouch(std::size_t a, std::size_t b, Scratch& s) const {
     const Eigen::Vector3d d = s.bound[a] - s.bound[b];
     const double rr = spheres.slotRadius[a] + spheres.slotRadius[b];
     if (d.squaredNorm() > rr * rr) return false;
     place(a, s);
     place(b, s);
-    const Eigen::Vector3d& cb = s.bound[b];
-    const double rb = spheres.slotRadius[b];
-    for (std::uint32_t i = spheres.slotBegin[a]; i < spheres.slotEnd[a]; ++i) {
+    const std::size_t na = near(a, b, s, s.nearA.data());
+    if (na == 0) return false;
+    const std::size_t nb = near(b, a, s, s.nearB.data());
+    for (std::size_t u = 0; u < na; ++u) {
+      const std::uint32_t i = s.nearA[u];
       const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = spheres.r[i];
-      const double ex = xi - cb.x(), ey = yi - cb.y(), ez = zi - cb.z();
-      if (ex * ex + ey * ey + ez * ez > (ri + rb) * (ri + rb)) continue;  // clear of b
-      bool hit = false;
-      for (std::uint32_t j = spheres.slotBegin[b]; j < spheres.slotEnd[b]; ++j) {
+      for (std::size_t v = 0; v < nb; ++v) {
+        const std::uint32_t j = s.nearB[v];
         const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r = ri + spheres.r[j];
-        hit |= dx * dx + dy * dy + dz * dz <= r * r;
+        if (dx * dx + dy * dy + dz * dz <= r * r) return true;
       }
-      if (hit) return true;
     }
     return false;
   }
 
+  /** Spheres of `slot` that touch the bounding sphere of `other`, into out. */
+  std::size_t near(std::size_t slot, std::size_t other, const Scratch& s,
+                   std::uint32_t* out) const {
+    const Eigen::Vector3d& c = s.bound[other];
+    const double cx = c.x(), cy = c.y(), cz = c.z(), rb = spheres.slotRadius[other];
+    std::size_t n = 0;
+    for (std::uint32_t i = spheres.slotBegin[slot]; i < spheres.slotEnd[slot]; ++i) {
+      const double dx = s.x[i] - cx, dy = s.y[i] - cy, dz = s.z[i] - cz;
+      const double r = spheres.r[i] + rb;
+      out[n] = i;
+      n += dx * dx + dy * dy + dz * dz <= r * r ? 1 : 0;
+    }
+    return n;
+  }
+
   Hit check(const double* q, unsigned what) const {
     Scratch& s = scratch();
-    s.resize(spheres, prims.boxes.size() + prims.cylinders.size() + prims.spheres.size());
+    s.resize(spheres);
     spheres.forward(q, s.frames.data());
     const std::size_t slots = spheres.slotLink.size();
     for (std::size_t k = 0; k < slots; ++k) {

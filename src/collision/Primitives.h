@@ -97,10 +97,7 @@ inline double cylinderDistanceSq(double x, double y, double z, double halfHeight
   return radial * radial + axial * axial;
 }
 
-/** Branch-free kernels over structure-of-arrays data, written so that compilers
- *  vectorise them: one sphere against every primitive of a set (flags[k] = touches k),
- *  and n spheres against primitive k (true when any touches). Type: 0 box, 1 cylinder,
- *  2 sphere. */
+/** Distance kernels on structure-of-arrays data. Type: 0 box, 1 cylinder, 2 sphere. */
 template <int Type>
 inline double primitiveDistanceSq(const PrimitiveSet& s, std::size_t k, double x, double y,
                                   double z) {
@@ -124,26 +121,8 @@ inline bool touches(const PrimitiveSet& s, std::size_t k, double x, double y, do
   return d2 <= rr * rr;
 }
 
-/** flags[k] = the sphere touches primitive k's world bounding box (a pre-test). */
-inline std::uint32_t flagNearBoxes(const PrimitiveSet& s, double x, double y, double z, double r,
-                                   std::uint32_t* __restrict flags) {
-  const std::size_t n = s.size();
-  const double* __restrict px = s.px.data();
-  const double* __restrict py = s.py.data();
-  const double* __restrict pz = s.pz.data();
-  const double* __restrict ex = s.ex.data();
-  const double* __restrict ey = s.ey.data();
-  const double* __restrict ez = s.ez.data();
-  std::uint32_t any = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d2 = boxDistanceSq(x - px[k], y - py[k], z - pz[k], ex[k], ey[k], ez[k]);
-    const std::uint32_t hit = d2 <= r * r ? 1u : 0u;
-    flags[k] = hit;
-    any |= hit;
-  }
-  return any;
-}
-
+/** Spheres begin..end (world centres x, y, z, radii r) against primitive k: true when
+ *  any touches (branch-free, so that compilers can vectorise it). */
 template <int Type>
 inline bool anyTouches(const PrimitiveSet& s, std::size_t k, const double* __restrict x,
                        const double* __restrict y, const double* __restrict z,
