@@ -23,6 +23,7 @@ if [[ "$sanitize" == 1 ]]; then
   config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_SANITIZE=ON)
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/hardening/lsan.supp:print_suppressions=0}
 elif [[ "$tsan" == 1 ]]; then
   build_dir=${JITSTAR_BUILD_DIR:-build-tsan}
   config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_TSAN=ON -DJITSTAR_BUILD_TESTS=OFF)

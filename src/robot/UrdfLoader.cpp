@@ -26,7 +26,13 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   return t;
 }
 
-void addLink(const urdf::LinkConstSharedPtr& ul, int parent, std::vector<Link>& links) {
+/** Appends ul and its subtree. seen: the links added so far; urdfdom accepts a joint from a
+ *  link to itself, which would otherwise recurse without end. */
+void addLink(const urdf::LinkConstSharedPtr& ul, int parent, std::vector<Link>& links,
+             std::set<const urdf::Link*>& seen) {
+  if (!seen.insert(ul.get()).second) {
+    throw RobotError("link '" + ul->name + "' is its own ancestor (a joint loop)");
+  }
   Link l;
   l.name = ul->name;
   l.parent = parent;
@@ -69,7 +75,7 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent, std::vector<Link>& 
   }
   const int self = static_cast<int>(links.size());
   links.push_back(std::move(l));
-  for (const auto& child : ul->child_links) addLink(child, self, links);
+  for (const auto& child : ul->child_links) addLink(child, self, links, seen);
 }
 
 std::vector<std::pair<std::string, std::string>> loadDisabledPairs(const std::string& srdfPath) {
@@ -104,7 +110,12 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   if (!model || !model->getRoot()) throw RobotError("URDF '" + urdfPath + "' does not parse");
   std::vector<Link> links;
-  addLink(model->getRoot(), -1, links);
+  std::set<const urdf::Link*> seen;
+  try {
+    addLink(model->getRoot(), -1, links, seen);
+  } catch (const RobotError& e) {
+    throw RobotError("URDF '" + urdfPath + "': " + e.what());
+  }
   // Like MoveIt, pairs naming links the URDF lacks (e.g. of another variant) are skipped.
   std::set<std::string> names;
   for (const Link& l : links) names.insert(l.name);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "jitstar/Problem.h"
+#include "jitstar/Robot.h"
 #include "support/CliRunner.h"
 
 namespace jitstar {
@@ -69,6 +70,30 @@ TEST(FuzzRegressions, CliReportsTheResolutionAsBadInput) {
   EXPECT_EQ(r.status, 2) << r.err;
   EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("resolution"), std::string::npos) << r.err;
+}
+
+// fuzz_robot_urdf: a joint whose parent and child are the same link. urdfdom rejects the
+// file (and leaks the links it had tied into a cycle: tests/hardening/lsan.supp); the
+// loader must report it as a RobotError naming the file, not crash or loop.
+TEST(FuzzRegressions, UrdfJointLoopIsRejected) {
+  testing::TempDir dir;
+  const std::string path = dir.file("loop.urdf");
+  testing::writeFile(path, R"(<?xml version="1.0"?>
+<robot name="loop">
+  <link name="base"/>
+  <link name="arm"/>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="j2" type="revolute"><parent link="arm"/><child link="arm"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
+)");
+  try {
+    RobotModel::fromUrdf(path);
+    ADD_FAILURE() << "a joint from a link to itself was accepted";
+  } catch (const RobotError& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
