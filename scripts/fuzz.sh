@@ -26,12 +26,15 @@ if [[ ${#targets[@]} -eq 0 ]]; then
 fi
 
 "$root/scripts/deps.sh"
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DJITSTAR_BUILD_FUZZERS=ON -DJITSTAR_BUILD_TESTS=OFF >/dev/null
+# Build type "Fuzz" has no flags of its own: -O1 and line tables only keep the build quick
+# and the stacks readable; assertions stay on.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
+  -DCMAKE_CXX_COMPILER=clang++ -DJITSTAR_BUILD_FUZZERS=ON -DJITSTAR_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build_dir" -j"$jobs" --target "${targets[@]/#/fuzz_}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/hardening/lsan.supp:print_suppressions=0}
 failed=()
 passed=0
 for target in "${targets[@]}"; do

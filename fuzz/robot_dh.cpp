@@ -1,0 +1,17 @@
+// Fuzzes RobotModel::fromDh (yaml-cpp; YAML or JSON DH tables): any file either throws
+// RobotError or loads a model whose kinematics evaluate (RobotChecks.h).
+#include <cstddef>
+#include <cstdint>
+
+#include "FuzzInput.h"
+#include "RobotChecks.h"
+#include "jitstar/Robot.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = jitstar::fuzz::writeInput(data, size, ".yaml");
+  try {
+    jitstar::fuzz::checkRobot(jitstar::RobotModel::fromDh(path));
+  } catch (const jitstar::RobotError&) {
+  }
+  return 0;
+}
