@@ -3,6 +3,7 @@
 # when everything is already installed.
 set -euo pipefail
 
+# clang, libclang-rt-dev (libFuzzer and sanitizer runtimes), llvm (symbolizer): scripts/fuzz.sh.
 packages=(
   build-essential cmake
   libompl-dev
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
   python3 python3-matplotlib python3-numpy ompl-demos sqlite3
+  clang libclang-rt-dev llvm
 )
 
 missing=()
