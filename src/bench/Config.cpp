@@ -159,16 +159,14 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   if (c.runs == 0) throw BenchError("the number of runs must be at least 1");
   if (c.problems.empty()) throw BenchError("no problems given");
   if (c.planners.empty()) throw BenchError("no planners given");
-  // OMPL's deadlines overflow its clock's nanoseconds beyond about 7e9 s, and the planner
-  // then stops at once: budgets are capped at 1e6 s, the iterations-only limit.
-  if (c.time && !(std::isfinite(*c.time) && *c.time > 0.0 && *c.time <= 1e6)) {
-    throw BenchError("the time budget must be a positive number of seconds, at most 1e6");
+  if (c.time && !(std::isfinite(*c.time) && *c.time > 0.0)) {
+    throw BenchError("the time budget must be a positive number of seconds");
   }
   if (!(std::isfinite(c.logFrequency) && c.logFrequency > 0.0 && c.logFrequency <= 1e5)) {
     throw BenchError("the cost-logging frequency must be in (0, 100000] Hz");
   }
-  if (!(std::isfinite(c.warmupTime) && c.warmupTime >= 0.0 && c.warmupTime <= 1e6)) {
-    throw BenchError("the warm-up time must be zero or a positive number of seconds, at most 1e6");
+  if (!(std::isfinite(c.warmupTime) && c.warmupTime >= 0.0)) {
+    throw BenchError("the warm-up time must be zero or a positive number of seconds");
   }
   const auto valid = plannerNames();
   std::set<std::string> seenPlanners;
