@@ -1,0 +1,54 @@
+// Geometry of the path view: projected outlines of scene primitives and states sampled
+// along a joint-space path by arc length.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "jitstar/Scene.h"
+
+namespace jitstar::view {
+
+/** An orthographic projection onto two world axes (0 x, 1 y, 2 z). */
+struct Projection {
+  int u{0};
+  int v{1};
+  Eigen::Vector2d operator()(const Eigen::Vector3d& p) const { return {p[u], p[v]}; }
+};
+
+/** Convex hull (counter-clockwise, no repeated first point) of 2-D points. */
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+
+/** A primitive's projected outline: a circle (spheres) or a convex polygon. */
+struct Outline {
+  bool circle{false};
+  Eigen::Vector2d center{Eigen::Vector2d::Zero()};
+  double radius{0.0};
+  std::vector<Eigen::Vector2d> polygon;
+};
+Outline projectPrimitive(const ScenePrimitive& primitive, const Projection& projection);
+
+/** World points whose convex hull is the primitive (box corners, cylinder rims; for a
+ *  sphere the corners of its bounding box). Used for the view's extent. */
+std::vector<Eigen::Vector3d> extentPoints(const ScenePrimitive& primitive);
+
+/** A path parametrised by joint-space arc length (L2, straight segments). */
+class ArcLengthPath {
+ public:
+  explicit ArcLengthPath(const std::vector<Eigen::VectorXd>& waypoints);
+  double length() const { return cumulative_.back(); }
+  /** The state at arc length s (clamped to [0, length()]). */
+  Eigen::VectorXd at(double s) const;
+  /** Arc lengths of the waypoints (first 0, last length()). */
+  const std::vector<double>& waypointLengths() const { return cumulative_; }
+
+ private:
+  std::vector<Eigen::VectorXd> waypoints_;
+  std::vector<double> cumulative_;
+};
+
+/** Sorted arc lengths: `count` evenly spaced ones (count >= 2: both ends included) merged
+ *  with the waypoints' (duplicates within 1e-12 dropped). */
+std::vector<double> sampleLengths(const ArcLengthPath& path, std::size_t count);
+
+}  // namespace jitstar::view

@@ -1,0 +1,125 @@
+// The manipulation tasks of data/tasks (GPIT, DOPOT, PWT): every scene and request loads,
+// start and goal are valid, the straight joint-space line between them is blocked, and
+// JIT* (seeded, iteration budget, stopped at its first solution) finds a path that
+// re-validates independently of the planner's motion checks.
+#include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+
+#include "jitstar/JITstar.h"
+#include "jitstar/Scene.h"
+#include "robot/RobotData.h"
+
+namespace jitstar {
+namespace {
+
+struct Stage {
+  const char* task;
+  const char* request;  ///< file in data/tasks/<task>/
+  unsigned budget;      ///< JIT* iterations allowed (measured need: see data/tasks/README.md)
+};
+
+RobotModel taskRobot(const std::string& task) {
+  return task == "gpit" ? RobotModel::panda() : RobotModel::twoPandas(0.8);
+}
+std::string taskFile(const std::string& task, const std::string& file) {
+  return testing::repoData("tasks/" + task + "/" + file);
+}
+
+class TaskStage : public ::testing::TestWithParam<Stage> {};
+
+TEST_P(TaskStage, StartAndGoalAreValidAndTheStraightLineIsBlocked) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  const Stage s = GetParam();
+  RobotModel robot = taskRobot(s.task);
+  const Scene scene = loadScene(taskFile(s.task, "scene.yaml"));
+  EXPECT_GE(scene.primitives.size(), 3u);
+  const RobotQuery q = resolveRequest(robot, loadRequest(taskFile(s.task, s.request)));
+  const CollisionChecker checker(robot, scene);
+  EXPECT_TRUE(robot.withinLimits(q.start));
+  EXPECT_TRUE(robot.withinLimits(q.goal));
+  EXPECT_TRUE(checker.isValid(q.start)) << checker.describeCollision(q.start);
+  EXPECT_TRUE(checker.isValid(q.goal)) << checker.describeCollision(q.goal);
+  EXPECT_GT((q.goal - q.start).norm(), 0.5);
+
+  const std::size_t steps = segmentSteps((q.goal - q.start).norm(), kDefaultJointResolution);
+  std::size_t blocked = 0;
+  for (std::size_t i = 1; i < steps; ++i) {
+    const Eigen::VectorXd x =
+        q.start + (q.goal - q.start) * (static_cast<double>(i) / static_cast<double>(steps));
+    if (!checker.isValid(x)) ++blocked;
+  }
+  EXPECT_GT(blocked, 0u) << "the straight line from start to goal is collision-free";
+}
+
+TEST_P(TaskStage, JitStarFindsAPathThatRevalidates) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  const Stage s = GetParam();
+  RobotModel robot = taskRobot(s.task);
+  const Scene scene = loadScene(taskFile(s.task, "scene.yaml"));
+  const RobotQuery query = resolveRequest(robot, loadRequest(taskFile(s.task, s.request)));
+  const RobotProblem p = makeRobotProblem(robot, scene, query);
+
+  JITstar planner(p.si);
+  planner.setSeed(1);
+  planner.setProblemDefinition(p.pdef);
+  planner.setup();
+  // Stop at the first solution: the tests check feasibility, not convergence.
+  const JITstar* pl = &planner;
+  const ompl::base::PlannerTerminationCondition solved(
+      [pl] { return std::isfinite(pl->bestCost()); });
+  const auto status = planner.solve(ompl::base::plannerOrTerminationCondition(
+      solved, ompl::base::IterationTerminationCondition(s.budget)));
+  ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION)
+      << s.task << " " << s.request << " after " << planner.statistics().iterations
+      << " iterations";
+
+  auto* path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  std::vector<std::vector<double>> points;
+  for (const auto* st : path->getStates()) {
+    const double* v = st->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    points.emplace_back(v, v + robot.dof());
+  }
+  const RobotPathCheck check = validateRobotPath(*p.checker, query, points, p.resolution);
+  EXPECT_TRUE(check.valid) << check.reason;
+  EXPECT_NEAR(check.length, planner.statistics().bestCost, 1e-6);
+  // The straight line is blocked, so the path is strictly longer.
+  EXPECT_GT(check.length, (query.goal - query.start).norm() + 1e-6);
+  EXPECT_GE(points.size(), 3u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Tasks, TaskStage,
+                         ::testing::Values(Stage{"gpit", "request.yaml", 600},
+                                           Stage{"dopot", "request1.yaml", 400},
+                                           Stage{"dopot", "request2.yaml", 1500}),
+                         [](const auto& info) {
+                           std::string name =
+                               std::string(info.param.task) + "_" + info.param.request;
+                           return name.substr(0, name.find('.'));
+                         });
+
+/** Consecutive stages of a task chain: each starts where the previous one ended. */
+void expectChained(const std::string& task, int stages) {
+  RobotModel robot = taskRobot(task);
+  Eigen::VectorXd previousGoal;
+  for (int k = 1; k <= stages; ++k) {
+    SCOPED_TRACE(task + " stage " + std::to_string(k));
+    const RobotQuery q =
+        resolveRequest(robot, loadRequest(taskFile(task, "request" + std::to_string(k) + ".yaml")));
+    if (k > 1) {
+      EXPECT_LT((q.start - previousGoal).norm(), 1e-9);
+    }
+    previousGoal = q.goal;
+  }
+}
+
+TEST(Tasks, StagesAreChained) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  expectChained("dopot", 2);
+}
+
+}  // namespace
+}  // namespace jitstar
