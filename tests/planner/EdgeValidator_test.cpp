@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 
+#include <numeric>
+
 #include "graph/Graph.h"
 #include "jitstar/Problem.h"
 
@@ -54,13 +56,36 @@ TEST(EdgeValidator, SparseLevelsAreNestedAndFullCheckReusesThem) {
   EXPECT_EQ(f.states(), 7u);
   EXPECT_DOUBLE_EQ(f.validator->effort(a, b), static_cast<double>(segments - 1) - 7.0);
   EXPECT_TRUE(f.validator->fullValid(a, b));
-  // The full check rounds the segments up to a multiple of 8 and skips the 7 done.
-  const std::uint64_t rounded = (segments + 7) / 8 * 8;
-  EXPECT_EQ(f.states(), rounded - 1);
+  // The full check visits OMPL's points i / segments and skips those that coincide with
+  // the sparse points j / 8 (gcd(8, segments) - 1 of them).
+  const std::uint64_t full = 7 + (segments - 1) - (std::gcd<std::uint64_t>(8, segments) - 1);
+  EXPECT_EQ(f.states(), full);
   EXPECT_TRUE(f.validator->knownValid(a, b));
   EXPECT_DOUBLE_EQ(f.validator->effort(a, b), 0.0);
   EXPECT_TRUE(f.validator->fullValid(b, a));  // undirected record, no new checks
-  EXPECT_EQ(f.states(), rounded - 1);
+  EXPECT_EQ(f.states(), full);
+}
+
+TEST(EdgeValidator, FullChecksVisitExactlyOmplsDiscretisationPoints) {
+  // A wall thinner than the resolution around one discretisation point i / n of the
+  // edge: a checker of the same resolution (OMPL's, or the re-validator) rejects the
+  // edge, so the full check must visit that point too, with or without sparse checks.
+  Fixture probe({});
+  const auto pa = probe.add(-0.5, 0.0), pb = probe.add(0.5, 0.0);
+  const auto n = probe.setup.si->getStateSpace()->validSegmentCount(
+      probe.graph->operator[](pa).state, probe.graph->operator[](pb).state);
+  ASSERT_GT(n, 100u);
+  const double spacing = 1.0 / static_cast<double>(n);
+  for (const std::uint64_t i : {std::uint64_t{3}, std::uint64_t{n / 3}, std::uint64_t{n - 2}}) {
+    const double x = -0.5 + static_cast<double>(i) * spacing;
+    Fixture f({{{x, 0.0}, {0.2 * spacing, 0.5}}});
+    const auto a = f.add(-0.5, 0.0), b = f.add(0.5, 0.0);
+    EXPECT_FALSE(f.validator->fullValid(a, b)) << "point " << i << " of " << n;
+    Fixture g({{{x, 0.0}, {0.2 * spacing, 0.5}}});
+    const auto c = g.add(-0.5, 0.0), d = g.add(0.5, 0.0);
+    g.validator->sparseValid(c, d, 7);
+    EXPECT_FALSE(g.validator->fullValid(c, d)) << "after sparse checks, point " << i;
+  }
 }
 
 TEST(EdgeValidator, FindsThinObstaclesThatSparseChecksMiss) {

@@ -62,18 +62,18 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
   ++counters_.edgeChecks;
   const auto* sa = graph_[std::min(a, b)].state;
   const auto* sb = graph_[std::max(a, b)].state;
-  // Round the segment count up to a multiple of the sparse count so the sparse points
-  // are among the full check's points (a finer check than the resolution asks for).
+  // Exactly the points of OMPL's discretisation (ceil(length / resolution) segments), so
+  // that a path this planner returns passes any checker of the same resolution; a point
+  // that coincides with one of the sparse check's points was checked already.
   const std::uint64_t m = r.level + 1;
-  const std::uint64_t n = ((segments(sa, sb) + m - 1) / m) * m;
-  const std::uint64_t skip = n / m;
+  const std::uint64_t n = segments(sa, sb);
   std::uint64_t top = 1;
   while (top < n) top <<= 1;
   // Every index in (0, n) has one lowest set bit: visiting strides from coarse to fine
   // visits each interior point once, in bisection order.
   for (std::uint64_t stride = top; stride >= 1; stride >>= 1) {
     for (std::uint64_t i = stride; i < n; i += 2 * stride) {
-      if (r.level > 0 && i % skip == 0) continue;
+      if (r.level > 0 && (i * m) % n == 0) continue;
       if (!checkPoint(sa, sb, static_cast<double>(i) / static_cast<double>(n))) {
         r.invalid = true;
         return false;

@@ -43,10 +43,11 @@ struct ForwardTree {
     return impl.validator_.motionValid(p, impl.graph_[t].state);
   }
   void offer(VertexId a, VertexId t) { impl.queueForward(a, t); }
-  void adopt(VertexId p, VertexId a, VertexId previous, VertexId t) {
-    impl.validator_.markValid(a, p);  // both halves lie on a validated tree edge
-    impl.validator_.markValid(p, previous);
-    impl.validator_.markValid(p, t);
+  void adopt(VertexId p, VertexId a, VertexId /*previous*/, VertexId t) {
+    // p lies on a validated tree edge, but the edge (a, p) has its own discretisation
+    // points: check them, so the tree holds only edges checked at the resolution.
+    if (!impl.validator_.fullValid(a, p)) return;
+    impl.validator_.markValid(p, t);  // checked by motionValid at its own points
     impl.connectForward(p, a, impl.cost(a, p));
     impl.queueForward(p, t);
     impl.expandForward(p);
