@@ -9,3 +9,5 @@ target_compile_options(jitstar PRIVATE ${JITSTAR_WARNINGS})
 # The benchmark reports render figures with this script (python3 + matplotlib).
 target_compile_definitions(jitstar PRIVATE
   JITSTAR_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py")
+# Presets find the repository's task scenes here.
+target_compile_definitions(jitstar PRIVATE JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

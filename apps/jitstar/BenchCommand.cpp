@@ -92,13 +92,15 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
     throw UsageError("give --preset quick|paper, --config FILE, or --problems and --planners");
   }
   if (app.count("--runs")) {
-    if (o.runs < 1) throw UsageError("--runs must be at least 1 (got " + std::to_string(o.runs) + ")");
+    if (o.runs < 1)
+      throw UsageError("--runs must be at least 1 (got " + std::to_string(o.runs) + ")");
     c.runs = static_cast<std::size_t>(o.runs);
   }
   if (c.runs == 0) throw UsageError("give the number of runs (--runs N, at least 1)");
   if (app.count("--time")) {
     if (!(std::isfinite(o.time) && o.time > 0.0)) {
-      throw UsageError("--time must be a positive number of seconds (got " + formatNumber(o.time) + ")");
+      throw UsageError("--time must be a positive number of seconds (got " + formatNumber(o.time) +
+                       ")");
     }
     c.time = o.time;
   }
@@ -110,7 +112,8 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   }
   if (app.count("--log-frequency")) c.logFrequency = o.logFrequency;
   if (app.count("--seed")) {
-    if (o.seed < 1 || o.seed > 4000000000LL) throw UsageError("--seed must be between 1 and 4000000000");
+    if (o.seed < 1 || o.seed > 4000000000LL)
+      throw UsageError("--seed must be between 1 and 4000000000");
     c.seed = static_cast<std::uint32_t>(o.seed);
   }
   if (app.count("--warmup")) c.warmupTime = o.warmup;

@@ -4,6 +4,7 @@
 // shuffled per run, and every planner sees the same problem instances and seeds.
 #pragma once
 
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 
@@ -28,27 +29,32 @@ class BenchError : public std::runtime_error {
 
 /** What one run does. */
 struct RunRequest {
-  std::string planner;                        ///< a name of plannerNames()
-  std::uint32_t seed{1};                      ///< planner seed (and OMPL's global seed)
-  double timeLimit{1.0};                      ///< seconds, setup included
-  std::optional<std::uint64_t> maxIterations; ///< also stop after this many iterations
-  double logFrequency{1000.0};                ///< best-cost polling rate in Hz
+  std::string planner;                         ///< a name of plannerNames()
+  std::uint32_t seed{1};                       ///< planner seed (and OMPL's global seed)
+  double timeLimit{1.0};                       ///< seconds, setup included
+  std::optional<std::uint64_t> maxIterations;  ///< also stop after this many iterations
+  double logFrequency{1000.0};                 ///< best-cost polling rate in Hz
+  /** Called on the new planner before the clock starts (e.g. to attach a robot's
+   *  motion-performance model to JIT*); optional. */
+  std::function<void(ompl::base::Planner&)> configure;
 };
 
 /** What one run did. Costs are path lengths; a run without an exact solution has none. */
 struct RunRecord {
   std::string problem;  ///< problem name in the campaign
   std::string planner;
-  std::size_t run{0};   ///< index in the seed series
+  std::size_t run{0};  ///< index in the seed series
   std::uint32_t seed{1};
-  std::string status;   ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
-  bool exact{false};    ///< an exact solution whose path re-validated
+  std::string status;  ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
+  bool exact{false};   ///< an exact solution whose path re-validated
   double timeLimit{0.0};
   double elapsed{0.0};  ///< wall time of setup + solve
   std::optional<double> initialTime, initialCost, finalCost;
   std::vector<std::pair<double, double>> costHistory;  ///< (time, best cost) improvements
   std::optional<std::uint64_t> stateChecks, edgeChecks, samples;
   std::vector<std::vector<double>> path;  ///< solution waypoints (not kept in campaigns)
+  std::size_t instance{0};                ///< which instance of the problem (families have several)
+  nlohmann::json metrics = nlohmann::json::object();  ///< extra path metrics (robots)
 };
 
 nlohmann::json toJson(const RunRecord& record, bool withPath = false);
@@ -66,16 +72,33 @@ RunRecord runPlanner(const ompl::base::SpaceInformationPtr& si,
 /** One timed run on an abstract problem (fresh OMPL objects, re-validated path). */
 RunRecord runPlanner(const Problem& problem, const RunRequest& request);
 
+/** Extra metrics of a solution path (e.g. min sigma_min per arm), stored per run. */
+using PathMetrics = std::function<nlohmann::json(const std::vector<std::vector<double>>&)>;
+
+/** Fresh OMPL objects for one run, how to re-validate its path, and its path metrics. */
+struct Instance {
+  ompl::base::SpaceInformationPtr si;
+  ompl::base::ProblemDefinitionPtr pdef;
+  PathValidator validate;
+  PathMetrics metrics;  ///< optional
+  /** Configures the planner of a run by its name (e.g. a robot's motion-performance
+   *  model for JIT*); optional. */
+  std::function<void(const std::string& planner, ompl::base::Planner&)> configure;
+};
+
+/** One timed run on an instance; its metrics are computed for a valid exact path. */
+RunRecord runPlanner(const Instance& instance, const RunRequest& request);
+
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {
   std::vector<std::string> problems;  ///< "np4", "rr8@7", "rr-pdt16", or problem files
   std::vector<std::string> planners;
   std::size_t runs{0};
-  std::optional<double> time;         ///< budget for every problem; default: the paper's
+  std::optional<double> time;  ///< budget for every problem; default: the paper's
   std::optional<std::uint64_t> maxIterations;
   double logFrequency{1000.0};
-  std::uint32_t seed{1};              ///< run r uses seed + r, for every planner
-  double warmupTime{0.25};            ///< one warm-up solve per planner (0: none)
+  std::uint32_t seed{1};    ///< run r uses seed + r, for every planner
+  double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
 };
 
 /** The names of the presets: "quick" and "paper". */
@@ -85,12 +108,18 @@ BenchConfig preset(const std::string& name);
 BenchConfig configFromJson(const nlohmann::json& j);  ///< throws BenchError
 nlohmann::ordered_json toJson(const BenchConfig& config);
 
-/** A resolved problem of a campaign. */
+/** A resolved problem of a campaign: one instance, or a family of instances (run r
+ *  plans on instance r mod instances, so every planner meets the same instance). */
 struct NamedProblem {
   std::string name;
-  Problem problem;
   double timeLimit{0.0};
+  std::size_t instances{1};
+  std::function<Instance(std::size_t index)> make;
 };
+
+/** The name under which a problem given as `spec` appears in reports and folders: a
+ *  file's stem, or the spec with '/' and ':' replaced by '-'. */
+std::string problemName(const std::string& spec);
 
 /** The paper's budget for a generated problem (NP/RR in R^4, R^8, R^16), if any. */
 std::optional<double> paperBudget(const Problem& problem);
@@ -114,12 +143,12 @@ std::vector<RunKey> runList(const BenchConfig& config);
 /** How a campaign is executed. */
 struct RunnerOptions {
   std::string outDir;
-  std::size_t jobs{1};         ///< concurrent timed runs (each pinned to its own core)
-  std::size_t shard{1};        ///< this is shard `shard` of `shards` (1-based)
+  std::size_t jobs{1};   ///< concurrent timed runs (each pinned to its own core)
+  std::size_t shard{1};  ///< this is shard `shard` of `shards` (1-based)
   std::size_t shards{1};
   bool resume{false};
-  bool progress{false};        ///< a progress line on stderr
-  bool figures{true};          ///< render figures with python3 + matplotlib if present
+  bool progress{false};  ///< a progress line on stderr
+  bool figures{true};    ///< render figures with python3 + matplotlib if present
 };
 
 /** Runs (or resumes) a campaign and writes results.json, kpi.md, kpi.csv, figures and

@@ -7,8 +7,13 @@
 #include <set>
 #include <string>
 
+#include "bench/RobotProblems.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Planners.h"
+
+#ifndef JITSTAR_REPO_DATA_DIR
+#define JITSTAR_REPO_DATA_DIR "data"
+#endif
 
 namespace jitstar::bench {
 namespace {
@@ -60,14 +65,38 @@ bool looksLikeFile(const std::string& name) {
 
 const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
 
+/** Abstract problems: our four variants, then every baseline the OMPL in use has
+ *  (JITstar-noMP is JITstar there). */
 std::vector<std::string> allPlanners() {
-  // Our four variants first, then every baseline the OMPL in use has.
-  return plannerNames();
+  std::vector<std::string> names;
+  for (auto& n : plannerNames()) {
+    if (n != "JITstar-noMP") names.push_back(std::move(n));
+  }
+  return names;
 }
+
+/** Robot problems: JIT* with and without motion performance, our EIT*, and OMPL's
+ *  informed trees and RRT-Connect (EIT* where the OMPL in use has it). */
+std::vector<std::string> robotPlanners() {
+  std::vector<std::string> names = {"JITstar", "JITstar-noMP", "JITstar-noJIT", "ABITstar",
+                                    "AITstar", "BITstar",      "RRTConnect"};
+  const auto all = plannerNames();
+  if (std::find(all.begin(), all.end(), "EITstar") != all.end()) names.push_back("EITstar");
+  return names;
+}
+
+const std::vector<std::string> kPandaFamilies = {
+    "bookshelf_small", "bookshelf_tall",  "bookshelf_thin", "box", "cage",
+    "table_pick",      "table_under_pick"};
+const std::vector<std::string> kBaxterFamilies = {"bookshelf_tall_both_arms_easy",
+                                                  "bookshelf_tall_both_arms_medium",
+                                                  "bookshelf_tall_both_arms_hard"};
 
 }  // namespace
 
-std::vector<std::string> presetNames() { return {"quick", "paper"}; }
+std::vector<std::string> presetNames() {
+  return {"quick", "paper", "mbm-panda", "mbm-baxter", "arm-tasks"};
+}
 
 BenchConfig preset(const std::string& name) {
   BenchConfig c;
@@ -77,6 +106,22 @@ BenchConfig preset(const std::string& name) {
     c.runs = 100;
   } else if (name == "quick") {
     c.runs = 5;
+  } else if (name == "mbm-panda" || name == "mbm-baxter") {
+    // One run per problem of each family (20 development problems each).
+    c.problems.clear();
+    const bool panda = name == "mbm-panda";
+    for (const auto& f : panda ? kPandaFamilies : kBaxterFamilies) {
+      c.problems.push_back(std::string("mbm:") + (panda ? "panda/" : "baxter/") + f);
+    }
+    c.planners = robotPlanners();
+    c.runs = 20;
+  } else if (name == "arm-tasks") {
+    // The paper's single- and dual-arm tasks (data/tasks), 30 trials as in the paper.
+    const std::string dir = JITSTAR_REPO_DATA_DIR "/tasks/";
+    c.problems = {"panda:" + dir + "gpit", "two-pandas:" + dir + "dopot",
+                  "two-pandas:" + dir + "pwt"};
+    c.planners = robotPlanners();
+    c.runs = 30;
   } else {
     throw BenchError("unknown preset '" + name + "' (valid presets: " + joinNames(presetNames()) +
                      ")");
@@ -86,9 +131,9 @@ BenchConfig preset(const std::string& name) {
 
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
-  static const std::set<std::string> kKeys = {
-      "preset", "problems", "planners", "runs", "time", "max_iterations",
-      "log_frequency", "seed", "warmup_time"};
+  static const std::set<std::string> kKeys = {"preset",        "problems", "planners",
+                                              "runs",          "time",     "max_iterations",
+                                              "log_frequency", "seed",     "warmup_time"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
@@ -159,14 +204,15 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   if (c.runs == 0) throw BenchError("the number of runs must be at least 1");
   if (c.problems.empty()) throw BenchError("no problems given");
   if (c.planners.empty()) throw BenchError("no planners given");
-  if (c.time && !(std::isfinite(*c.time) && *c.time > 0.0)) {
-    throw BenchError("the time budget must be a positive number of seconds");
+  // OMPL's deadline (now + budget) overflows beyond about 7e9 s: cap budgets at 1e6 s.
+  if (c.time && !(std::isfinite(*c.time) && *c.time > 0.0 && *c.time <= 1e6)) {
+    throw BenchError("the time budget must be a positive number of seconds, at most 1e6");
   }
   if (!(std::isfinite(c.logFrequency) && c.logFrequency > 0.0 && c.logFrequency <= 1e5)) {
     throw BenchError("the cost-logging frequency must be in (0, 100000] Hz");
   }
-  if (!(std::isfinite(c.warmupTime) && c.warmupTime >= 0.0)) {
-    throw BenchError("the warm-up time must be zero or a positive number of seconds");
+  if (!(std::isfinite(c.warmupTime) && c.warmupTime >= 0.0 && c.warmupTime <= 1e6)) {
+    throw BenchError("the warm-up time must be between 0 and 1e6 seconds");
   }
   const auto valid = plannerNames();
   std::set<std::string> seenPlanners;
@@ -179,27 +225,36 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   std::vector<NamedProblem> out;
   std::set<std::string> seen;
   for (const auto& name : c.problems) {
+    if (auto robot = robotProblem(name, c)) {
+      if (!seen.insert(robot->name).second) {
+        throw BenchError("problem '" + robot->name + "' is listed twice");
+      }
+      out.push_back(std::move(*robot));
+      continue;
+    }
     NamedProblem np;
+    np.name = problemName(name);
+    Problem problem;
     if (looksLikeFile(name)) {
-      np.problem = loadProblem(name);
-      np.name = std::filesystem::path(name).stem().string();
+      problem = loadProblem(name);
     } else if (const auto parsed = parseGeneratedName(name)) {
       if (parsed->dimension < 2) {
         throw BenchError("problem '" + name + "': the dimension must be at least 2");
       }
-      np.problem = makeProblem(parsed->type, parsed->dimension, parsed->seed);
-      np.name = name;
+      problem = makeProblem(parsed->type, parsed->dimension, parsed->seed);
     } else {
       throw BenchError("unknown problem '" + name +
                        "' (valid: npN, rrN, rr-pdtN for a dimension N >= 2, optionally "
-                       "followed by @SEED, e.g. np4, rr8@3, rr-pdt16; or a problem JSON file)");
+                       "followed by @SEED, e.g. np4, rr8@3, rr-pdt16; a problem JSON file; "
+                       "mbm:panda/FAMILY, mbm:baxter/FAMILY; or ROBOT:FOLDER of MoveIt "
+                       "scene/request pairs, ROBOT one of panda, baxter, two-pandas)");
     }
     if (!seen.insert(np.name).second) {
       throw BenchError("problem '" + np.name + "' is listed twice");
     }
     if (c.time) {
       np.timeLimit = *c.time;
-    } else if (const auto budget = paperBudget(np.problem)) {
+    } else if (const auto budget = paperBudget(problem)) {
       np.timeLimit = *budget;
     } else if (c.maxIterations) {
       np.timeLimit = 1e6;  // iterations only: no wall-clock limit
@@ -208,17 +263,45 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
                        "' has no paper budget (only NP and RR in R^4, R^8, R^16 do): give a time "
                        "budget");
     }
+    np.make = [problem = std::move(problem)](std::size_t) {
+      ProblemSetup setup = makeSetup(problem);
+      Instance instance;
+      instance.si = setup.si;
+      instance.pdef = setup.pdef;
+      instance.validate = [problem](const std::vector<std::vector<double>>& path) {
+        const PathCheck check = validatePath(problem, path);
+        return check.valid ? std::string() : check.reason;
+      };
+      return instance;
+    };
     out.push_back(std::move(np));
   }
   return out;
 }
 
+std::string problemName(const std::string& spec) {
+  // ROBOT:FOLDER -> ROBOT-<folder name>
+  for (const char* robot : {"panda:", "baxter:", "two-pandas:"}) {
+    const std::string prefix = robot;
+    if (spec.rfind(prefix, 0) == 0) {
+      std::filesystem::path folder = spec.substr(prefix.size());
+      if (folder.filename().empty()) folder = folder.parent_path();
+      return prefix.substr(0, prefix.size() - 1) + "-" + folder.filename().string();
+    }
+  }
+  if (spec.rfind("mbm:", 0) != 0 && looksLikeFile(spec)) {
+    return std::filesystem::path(spec).stem().string();
+  }
+  std::string name = spec;
+  std::replace(name.begin(), name.end(), '/', '-');
+  std::replace(name.begin(), name.end(), ':', '-');
+  return name;
+}
+
 std::vector<RunKey> runList(const BenchConfig& c) {
   std::vector<RunKey> keys;
   for (std::size_t p = 0; p < c.problems.size(); ++p) {
-    const std::string name = looksLikeFile(c.problems[p])
-                                 ? std::filesystem::path(c.problems[p]).stem().string()
-                                 : c.problems[p];
+    const std::string name = problemName(c.problems[p]);
     for (std::size_t r = 0; r < c.runs; ++r) {
       std::vector<std::string> order = c.planners;
       // A portable shuffle (Fisher-Yates on mt19937_64), seeded by campaign, problem and run.

@@ -21,9 +21,9 @@ struct OmplLogData {
   std::size_t runsPerPlanner{0};
   struct Planner {
     std::string name;
-    std::vector<std::string> properties;           ///< "name TYPE"
-    std::vector<std::vector<std::string>> runs;    ///< values in property order
-    std::vector<std::string> progressProperties;   ///< "name TYPE"
+    std::vector<std::string> properties;                          ///< "name TYPE"
+    std::vector<std::vector<std::string>> runs;                   ///< values in property order
+    std::vector<std::string> progressProperties;                  ///< "name TYPE"
     std::vector<std::vector<std::vector<std::string>>> progress;  ///< run -> sample -> values
   };
   std::vector<Planner> planners;

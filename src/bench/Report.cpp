@@ -72,10 +72,9 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
       row.worstOverrun = -kInf;
       for (const RunRecord* r : runs) {
         row.worstOverrun = std::max(row.worstOverrun, r->elapsed - r->timeLimit);
-        const bool broken = r->status.rfind("crashed", 0) == 0 ||
-                            r->status.rfind("killed", 0) == 0 ||
-                            r->status.rfind("failed", 0) == 0 ||
-                            r->status.rfind("invalid path", 0) == 0;
+        const bool broken =
+            r->status.rfind("crashed", 0) == 0 || r->status.rfind("killed", 0) == 0 ||
+            r->status.rfind("failed", 0) == 0 || r->status.rfind("invalid path", 0) == 0;
         row.failures += broken ? 1 : 0;
         const bool ok = r->exact && r->initialTime && r->finalCost;
         row.successes += ok ? 1 : 0;
@@ -138,9 +137,8 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
       best[2] = std::min(best[2], r->cFinal.median);
     }
     for (const KpiRow* r : mine) {
-      os << "| " << r->planner << " | "
-         << (r->successRate() == bestSuccess ? "**" : "") << r->successes << "/" << r->runs
-         << (r->successRate() == bestSuccess ? "**" : "") << " |";
+      os << "| " << r->planner << " | " << (r->successRate() == bestSuccess ? "**" : "")
+         << r->successes << "/" << r->runs << (r->successRate() == bestSuccess ? "**" : "") << " |";
       const Spread* spreads[3] = {&r->tInit, &r->cInit, &r->cFinal};
       for (int k = 0; k < 3; ++k) {
         const Spread& s = *spreads[k];
@@ -202,14 +200,57 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
   for (const auto& r : rows) {
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.1f", 1000.0 * r.worstOverrun);
-    os << "| " << r.problem << " | " << r.planner << " | " << buf << " | " << r.failures
-       << " |\n";
+    os << "| " << r.problem << " | " << r.planner << " | " << buf << " | " << r.failures << " |\n";
   }
   return os.str();
 }
 
-nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records,
-                                  const std::string& problem,
+std::string metricsMarkdown(const std::vector<RunRecord>& records,
+                            const std::vector<std::string>& problems,
+                            const std::vector<std::string>& planners) {
+  const bool any = std::any_of(records.begin(), records.end(),
+                               [](const RunRecord& r) { return !r.metrics.empty(); });
+  if (!any) return "";
+  std::ostringstream os;
+  os << "\n## Motion performance of the solutions\n\n"
+     << "Medians over the solved runs (with [min, max]): the smallest sigma_min of each "
+        "arm's Jacobian along the path (interpolated at 0.03 rad; higher is farther from "
+        "singularities) and the largest self-collision danger-field risk along it (lower "
+        "is better; samples are rejected at 0.018).\n\n"
+     << "| problem | planner | solved | min sigma_min per arm | max self-collision risk |\n"
+     << "|---|---|---|---|---|\n";
+  for (const auto& problem : problems) {
+    for (const auto& planner : planners) {
+      std::vector<std::vector<double>> sigma;
+      std::vector<double> risk;
+      std::size_t runs = 0;
+      for (const RunRecord* r : select(records, problem, planner)) {
+        ++runs;
+        if (!r->exact || r->metrics.empty()) continue;
+        const auto& s = r->metrics.at("min_sigma_min");
+        if (sigma.size() < s.size()) sigma.resize(s.size());
+        for (std::size_t a = 0; a < s.size(); ++a) sigma[a].push_back(s.at(a).get<double>());
+        risk.push_back(r->metrics.at("max_self_collision_risk").get<double>());
+      }
+      if (runs == 0) continue;
+      os << "| " << problem << " | " << planner << " | " << risk.size() << "/" << runs << " |";
+      if (risk.empty()) {
+        os << " n/a | n/a |\n";
+        continue;
+      }
+      for (std::size_t a = 0; a < sigma.size(); ++a) {
+        const Spread sp = spreadOf(sigma[a]);
+        os << (a ? "; " : " ") << num(sp.median) << " [" << num(sp.min) << ", " << num(sp.max)
+           << "]";
+      }
+      const Spread rs = spreadOf(risk);
+      os << " | " << num(rs.median) << " [" << num(rs.min) << ", " << num(rs.max) << "] |\n";
+    }
+  }
+  return os.str();
+}
+
+nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records, const std::string& problem,
                                   const std::vector<std::string>& planners, double logPeriod) {
   double budget = 0.0;
   double first = kInf;
@@ -219,8 +260,8 @@ nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records,
     if (r.exact && r.initialTime) first = std::min(first, *r.initialTime);
   }
   if (budget <= 0.0) budget = 1.0;
-  const double tMin = std::clamp(std::isfinite(first) ? 0.5 * first : budget / 1000.0,
-                                 budget * 1e-5, budget / 2.0);
+  const double tMin =
+      std::clamp(std::isfinite(first) ? 0.5 * first : budget / 1000.0, budget * 1e-5, budget / 2.0);
   constexpr int kPoints = 120;
   std::vector<double> times(kPoints);
   for (int i = 0; i < kPoints; ++i) {

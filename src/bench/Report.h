@@ -35,9 +35,14 @@ std::string kpiCsv(const std::vector<KpiRow>& rows);
 std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
                         const std::vector<std::string>& planners);
 
+/** Robot path metrics (min sigma_min per arm, largest self-collision risk) as medians
+ *  over the solved runs of each problem and planner; empty when no run has metrics. */
+std::string metricsMarkdown(const std::vector<RunRecord>& records,
+                            const std::vector<std::string>& problems,
+                            const std::vector<std::string>& planners);
+
 /** Cost and success over time of one problem, every planner, on a log-spaced grid. */
-nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records,
-                                  const std::string& problem,
+nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records, const std::string& problem,
                                   const std::vector<std::string>& planners, double logPeriod);
 
 /** The planners JIT* is compared with in the improvement column: all but JIT*'s own

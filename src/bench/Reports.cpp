@@ -75,8 +75,10 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
     return std::find(v.begin(), v.end(), s) - v.begin();
   };
   std::sort(records.begin(), records.end(), [&](const RunRecord& a, const RunRecord& b) {
-    const auto ka = std::make_tuple(rank(problems, a.problem), rank(config.planners, a.planner), a.run);
-    const auto kb = std::make_tuple(rank(problems, b.problem), rank(config.planners, b.planner), b.run);
+    const auto ka =
+        std::make_tuple(rank(problems, a.problem), rank(config.planners, a.planner), a.run);
+    const auto kb =
+        std::make_tuple(rank(problems, b.problem), rank(config.planners, b.planner), b.run);
     return ka < kb;
   });
 
@@ -89,7 +91,8 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
 
   const auto rows = kpiRows(records, problems, config.planners);
   writeFileAtomically(dir / "kpi.csv", kpiCsv(rows));
-  writeFileAtomically(dir / "kpi.md", kpiMarkdown(rows, problems, config.planners));
+  writeFileAtomically(dir / "kpi.md", kpiMarkdown(rows, problems, config.planners) +
+                                          metricsMarkdown(records, problems, config.planners));
 
   std::error_code ec;
   fs::create_directories(dir / "figures", ec);

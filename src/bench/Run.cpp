@@ -70,6 +70,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   si->setStateValidityChecker(counter);
 
   ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
+  if (request.configure) request.configure(*planner);
   planner->setProblemDefinition(pdef);
 
   RunRecord r;
@@ -151,6 +152,19 @@ RunRecord runPlanner(const Problem& problem, const RunRequest& request) {
                     });
 }
 
+RunRecord runPlanner(const Instance& instance, const RunRequest& request) {
+  RunRequest configured = request;
+  if (instance.configure) {
+    configured.configure = [&instance, &request](ompl::base::Planner& planner) {
+      if (request.configure) request.configure(planner);
+      instance.configure(request.planner, planner);
+    };
+  }
+  RunRecord r = runPlanner(instance.si, instance.pdef, configured, instance.validate);
+  if (r.exact && instance.metrics) r.metrics = instance.metrics(r.path);
+  return r;
+}
+
 nlohmann::json toJson(const RunRecord& r, bool withPath) {
   nlohmann::json j;
   j["problem"] = r.problem;
@@ -170,6 +184,8 @@ nlohmann::json toJson(const RunRecord& r, bool withPath) {
   j["state_collision_checks"] = orNull(r.stateChecks);
   j["edge_collision_checks"] = orNull(r.edgeChecks);
   j["samples"] = orNull(r.samples);
+  j["instance"] = r.instance;
+  if (!r.metrics.empty()) j["metrics"] = r.metrics;
   if (withPath) j["path"] = r.path;
   return j;
 }
@@ -194,6 +210,8 @@ RunRecord runRecordFromJson(const nlohmann::json& j) {
     r.stateChecks = optionalField<std::uint64_t>(j, "state_collision_checks");
     r.edgeChecks = optionalField<std::uint64_t>(j, "edge_collision_checks");
     r.samples = optionalField<std::uint64_t>(j, "samples");
+    if (const auto it = j.find("instance"); it != j.end()) r.instance = it->get<std::size_t>();
+    if (const auto it = j.find("metrics"); it != j.end() && it->is_object()) r.metrics = *it;
     if (const auto it = j.find("path"); it != j.end() && it->is_array()) {
       r.path = it->get<std::vector<std::vector<double>>>();
     }

@@ -1,13 +1,12 @@
 // Runs a campaign: every timed run in a child process of its own (a crashing or
 // overrunning baseline cannot take the campaign down, and OMPL's global seed is set
 // afresh per run), at most `jobs` at a time, each pinned to its own core.
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <chrono>
@@ -75,8 +74,8 @@ RunRequest requestFor(const BenchConfig& c, const NamedProblem& p, const RunKey&
 
 /** The child: one run, its record written atomically, then _exit without unwinding the
  *  parent's state. */
-[[noreturn]] void runChild(const Storage& storage, const NamedProblem& problem,
-                           const RunKey& key, const RunRequest& request, int cpu) {
+[[noreturn]] void runChild(const Storage& storage, const NamedProblem& problem, const RunKey& key,
+                           const RunRequest& request, int cpu) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   if (cpu >= 0) {
@@ -92,9 +91,11 @@ RunRequest requestFor(const BenchConfig& c, const NamedProblem& p, const RunKey&
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(request.seed);
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    RunRecord record = runPlanner(problem.problem, request);
+    const std::size_t instance = key.run % std::max<std::size_t>(problem.instances, 1);
+    RunRecord record = runPlanner(problem.make(instance), request);
     record.problem = key.problem;
     record.run = key.run;
+    record.instance = instance;
     record.path.clear();
     storage.writeRun(record);
   } catch (const std::exception& e) {
@@ -133,7 +134,7 @@ void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
     if (!planners.count(planner)) continue;
     RunRequest r = requestFor(c, *problem, {problem->name, planner, 0});
     r.timeLimit = std::min(r.timeLimit, c.warmupTime);
-    runPlanner(problem->problem, r);
+    runPlanner(problem->make(0), r);
   }
 }
 
@@ -181,7 +182,8 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
-  struct sigaction oldInt {}, oldTerm {};
+  struct sigaction oldInt {
+  }, oldTerm{};
   sigaction(SIGINT, &action, &oldInt);
   sigaction(SIGTERM, &action, &oldTerm);
 

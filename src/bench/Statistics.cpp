@@ -1,10 +1,9 @@
 // Order statistics for benchmark reports (see include/jitstar/Statistics.h).
 #include "jitstar/Statistics.h"
 
+#include <algorithm>
 #include <boost/math/distributions/beta.hpp>
 #include <boost/math/distributions/binomial.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>

@@ -97,6 +97,12 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
          return makeJit(si, "JITstar-sample", false, true, seed);
        }},
+      // JIT* without the motion-performance module: the same planner, which a robot
+      // problem leaves unconfigured (on abstract problems identical to JITstar).
+      {"JITstar-noMP",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-noMP", true, true, seed);
+       }},
       {"RRTConnect",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
          auto p = std::make_shared<og::RRTConnect>(si);

@@ -1,10 +1,9 @@
 // jitstar bench end to end: shards merge to the unsharded table, resume skips finished
 // runs, an interrupt loses nothing that finished, and bad input changes nothing.
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
@@ -82,9 +81,9 @@ TEST(BenchCli, ShardsMergeToTheUnshardedTable) {
 
   // The same shard twice, or folders of different benchmarks, do not merge.
   EXPECT_EQ(runCli("bench merge " + s1 + " " + s1 + " --out " + dir.file("m2")).status, 2);
-  EXPECT_EQ(runCli("bench merge " + s1 + " " + dir.file("nothing") + " --out " + dir.file("m3"))
-                .status,
-            2);
+  EXPECT_EQ(
+      runCli("bench merge " + s1 + " " + dir.file("nothing") + " --out " + dir.file("m3")).status,
+      2);
 }
 
 TEST(BenchCli, ResumeRunsOnlyWhatIsMissing) {
@@ -121,8 +120,8 @@ TEST(BenchCli, InterruptKeepsFinishedRunsAndResumeCompletes) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    const std::string cmd = "exec " + shellQuote(JITSTAR_CLI_PATH) + " " + args +
-                            " >/dev/null 2>/dev/null </dev/null";
+    const std::string cmd =
+        "exec " + shellQuote(JITSTAR_CLI_PATH) + " " + args + " >/dev/null 2>/dev/null </dev/null";
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -188,8 +187,7 @@ TEST(BenchCli, BadInputIsRejectedAndNothingIsOverwritten) {
   ASSERT_EQ(runCli("bench " + kCampaign + " --out " + other).status, 0);
   const auto identity = readFile(other + "/benchmark.json");
   const auto kpi = readFile(other + "/kpi.csv");
-  expectError(runCli("bench " + kCampaign + " --seed 5 --out " + other),
-              "holds another benchmark");
+  expectError(runCli("bench " + kCampaign + " --seed 5 --out " + other), "holds another benchmark");
   expectError(runCli("bench " + kCampaign + " --seed 5 --resume --out " + other),
               "holds another benchmark");
   EXPECT_EQ(readFile(other + "/benchmark.json"), identity);

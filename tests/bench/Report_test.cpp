@@ -1,4 +1,6 @@
 // KPI rows, tables and the OMPL log of hand-made run records.
+#include "bench/Report.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include <sstream>
 
 #include "bench/OmplLog.h"
-#include "bench/Report.h"
 #include "support/CliRunner.h"
 
 namespace jitstar::bench {
@@ -74,7 +75,8 @@ TEST(BenchReport, MarkdownMarksTheBestAndReportsJitImprovement) {
   // t_init: (0.03 - 0.06) / 0.03 = -100 %; c_final: A sorted 0.8 0.9 1 inf, median 1:
   // (1 - 0.6) / 1 = +40 %.
   EXPECT_NE(md.find("-100.0 % (vs A)"), std::string::npos) << md;
-  EXPECT_NE(md.find("np4 | -100.0 % (vs A) | +40.0 % (vs A) | +40.0 % (vs A) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("np4 | -100.0 % (vs A) | +40.0 % (vs A) | +40.0 % (vs A) |"), std::string::npos)
+      << md;
 }
 
 TEST(BenchReport, CurvesHaveMediansBandsAndSuccess) {

@@ -85,8 +85,8 @@ TEST(Statistics, CostCurveIsInfiniteBeforeTheFirstSolutionAndInterpolatesTheLog)
   EXPECT_TRUE(std::isinf(curve.at(0.0)));
   EXPECT_TRUE(std::isinf(curve.at(0.999)));
   EXPECT_EQ(curve.at(1.0), 5.0);
-  EXPECT_EQ(curve.at(2.5), 5.0);               // the tick before the improvement
-  EXPECT_DOUBLE_EQ(curve.at(2.75), 3.5);       // halfway between ticks
+  EXPECT_EQ(curve.at(2.5), 5.0);          // the tick before the improvement
+  EXPECT_DOUBLE_EQ(curve.at(2.75), 3.5);  // halfway between ticks
   EXPECT_EQ(curve.at(3.0), 2.0);
   EXPECT_EQ(curve.at(100.0), 2.0);
   // Points closer than a tick: the ramp starts at the previous point, never before it.

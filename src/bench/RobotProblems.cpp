@@ -1,0 +1,177 @@
+#include "bench/RobotProblems.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <regex>
+
+#include "jitstar/DangerField.h"
+#include "jitstar/JITstar.h"
+#include "jitstar/MotionPerformance.h"
+#include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
+
+namespace fs = std::filesystem;
+
+namespace jitstar::bench {
+namespace {
+
+/** Interpolation step of path metrics (rad), as fine as the motion checks. */
+constexpr double kMetricResolution = 0.03;
+
+struct Pair {
+  fs::path scene, request;
+};
+
+std::vector<Pair> scanFolder(const fs::path& dir, const std::string& spec) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw BenchError("robot problem '" + spec + "': no folder '" + dir.string() + "'");
+  }
+  std::vector<Pair> pairs;
+  const std::regex numbered("scene(\\d+)\\.yaml");
+  std::vector<fs::path> stages;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    std::smatch m;
+    if (std::regex_match(name, m, numbered)) {
+      const fs::path request = dir / ("request" + m[1].str() + ".yaml");
+      if (!fs::exists(request, ec)) {
+        throw BenchError("robot problem '" + spec + "': " + name + " has no " +
+                         request.filename().string());
+      }
+      pairs.push_back({entry.path(), request});
+    } else if (name.rfind("request", 0) == 0 && entry.path().extension() == ".yaml") {
+      stages.push_back(entry.path());
+    }
+  }
+  if (pairs.empty() && fs::exists(dir / "scene.yaml", ec)) {
+    std::sort(stages.begin(), stages.end());
+    for (const auto& r : stages) pairs.push_back({dir / "scene.yaml", r});
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.request < b.request; });
+  if (pairs.empty()) {
+    throw BenchError("robot problem '" + spec + "': '" + dir.string() +
+                     "' holds no sceneNNNN.yaml + requestNNNN.yaml pairs and no scene.yaml "
+                     "with request*.yaml");
+  }
+  return pairs;
+}
+
+RobotModel robotByName(const std::string& name, const std::string& spec) {
+  if (name == "panda") return RobotModel::panda();
+  if (name == "baxter") return RobotModel::baxter();
+  if (name == "two-pandas") return RobotModel::twoPandas(0.8);
+  throw BenchError("robot problem '" + spec + "': unknown robot '" + name +
+                   "' (valid: panda, baxter, two-pandas)");
+}
+
+/** Per-arm minimum sigma_min and the largest self-collision risk along a path. */
+nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vector<double>>& path) {
+  std::vector<Eigen::VectorXd> q;
+  for (const auto& p : path) q.push_back(Eigen::Map<const Eigen::VectorXd>(p.data(), p.size()));
+  const auto dense = interpolatePath(q, kMetricResolution);
+  std::vector<double> sigma(robot.numArms(), std::numeric_limits<double>::infinity());
+  double risk = 0.0;
+  const DangerFieldParams danger;
+  for (const auto& x : dense) {
+    for (std::size_t a = 0; a < robot.numArms(); ++a)
+      sigma[a] = std::min(sigma[a], robot.sigmaMin(a, x));
+    const auto d = assessDanger(robot, x, danger);
+    risk = std::max({risk, d.maxWithinArm, d.maxBetweenArms});
+  }
+  nlohmann::json j;
+  j["path_length"] = pathLength(q);
+  j["min_sigma_min"] = sigma;
+  j["max_self_collision_risk"] = risk;
+  return j;
+}
+
+}  // namespace
+
+double defaultRobotBudget(std::size_t arms) { return arms > 1 ? 5.0 : 2.0; }
+
+std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchConfig& config) {
+  std::string robotName;
+  fs::path folder;
+  if (spec.rfind("mbm:", 0) == 0) {
+    const std::string rest = spec.substr(4);
+    const auto slash = rest.find('/');
+    if (slash == std::string::npos) {
+      throw BenchError("robot problem '" + spec +
+                       "': expected mbm:panda/FAMILY or mbm:baxter/FAMILY");
+    }
+    robotName = rest.substr(0, slash);
+    folder = fs::path(RobotModel::dataDirectory()) / "mbm" / rest;
+  } else {
+    const auto colon = spec.find(':');
+    if (colon == std::string::npos) return std::nullopt;
+    robotName = spec.substr(0, colon);
+    if (robotName != "panda" && robotName != "baxter" && robotName != "two-pandas") {
+      return std::nullopt;
+    }
+    folder = spec.substr(colon + 1);
+  }
+  const auto pairs = scanFolder(folder, spec);
+  std::shared_ptr<const RobotModel> robot;
+  try {
+    robot = std::make_shared<const RobotModel>(robotByName(robotName, spec));
+  } catch (const BenchError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw BenchError("robot problem '" + spec + "': cannot load the robot: " + e.what());
+  }
+  // Load and check every instance now: a broken file fails the campaign before it runs.
+  struct Loaded {
+    Scene scene;
+    MotionRequest request;
+  };
+  auto loaded = std::make_shared<std::vector<Loaded>>();
+  for (const auto& p : pairs) {
+    try {
+      Loaded l{loadScene(p.scene.string()), loadRequest(p.request.string())};
+      RobotModel copy = *robot;
+      const RobotQuery query = resolveRequest(copy, l.request);
+      makeRobotProblem(copy, l.scene, query);  // throws if start or goal is invalid
+      loaded->push_back(std::move(l));
+    } catch (const std::exception& e) {
+      throw BenchError("robot problem '" + spec + "', " + p.request.filename().string() + ": " +
+                       e.what());
+    }
+  }
+  NamedProblem np;
+  np.name = problemName(spec);
+  np.instances = loaded->size();
+  np.timeLimit = config.time ? *config.time : defaultRobotBudget(robot->numArms());
+  np.make = [robot, loaded](std::size_t index) {
+    const Loaded& l = loaded->at(index);
+    auto model = std::make_shared<RobotModel>(*robot);
+    const RobotQuery query = resolveRequest(*model, l.request);
+    RobotProblem problem = makeRobotProblem(*model, l.scene, query);
+    Instance instance;
+    instance.si = problem.si;
+    instance.pdef = problem.pdef;
+    const auto checker = problem.checker;
+    const double resolution = problem.resolution;
+    instance.validate = [checker, query, resolution](const std::vector<std::vector<double>>& path) {
+      const RobotPathCheck c = validateRobotPath(*checker, query, path, resolution);
+      return c.valid ? std::string() : c.reason;
+    };
+    instance.metrics = [model](const std::vector<std::vector<double>>& path) {
+      return pathMetrics(*model, path);
+    };
+    instance.configure = [model](const std::string& name, ompl::base::Planner& planner) {
+      auto* jit = dynamic_cast<JITstar*>(&planner);
+      if (!jit) return;
+      // JIT* with the motion-performance module; its ablations and our EIT* without.
+      MotionPerformanceOptions options;
+      options.enabled = name == "JITstar" || name == "JITstar-edge" || name == "JITstar-sample";
+      applyMotionPerformance(*jit, model, options);
+    };
+    return instance;
+  };
+  return np;
+}
+
+}  // namespace jitstar::bench
