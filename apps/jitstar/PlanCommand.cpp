@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "RunSummary.h"
 #include "RobotPlan.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
@@ -99,17 +100,7 @@ void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o
      << " s";
   if (o.iterationsGiven) os << ", at most " << o.maxIterations << " iterations";
   os << "\n";
-  os << "status:           " << r.status << " after " << r.elapsed << " s\n";
-  os << "solution:         "
-     << (r.exact             ? "exact"
-         : !r.path.empty() ? "approximate only (does not reach the goal)"
-                           : "none")
-     << "\n";
-  if (r.initialTime && r.initialCost) {
-    os << "first solution:   " << *r.initialTime << " s, cost " << *r.initialCost << "\n";
-  } else {
-    os << "first solution:   none\n";
-  }
+  printOutcome(os, r);
   os << "final cost:       ";
   if (r.finalCost) {
     os << *r.finalCost;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
+#include "RunSummary.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
@@ -136,17 +137,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
      << run.timeLimit << " s";
   if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
   os << ", resolution " << res << " rad\n";
-  os << "status:           " << r.status << " after " << r.elapsed << " s\n";
-  os << "solution:         "
-     << (r.exact           ? "exact"
-         : !r.path.empty() ? "approximate only (does not reach the goal)"
-                           : "none")
-     << "\n";
-  if (r.initialTime && r.initialCost) {
-    os << "first solution:   " << *r.initialTime << " s, cost " << *r.initialCost << "\n";
-  } else {
-    os << "first solution:   none\n";
-  }
+  printOutcome(os, r);
   os << "final cost:       " << (r.finalCost ? formatNumber(*r.finalCost) : "none") << "\n";
   os << "collision checks: " << countString(r.stateChecks) << " states, "
      << countString(r.edgeChecks) << " edges\n";
