@@ -197,8 +197,12 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
   std::size_t next = 0;
   std::string lastLabel;
 
-  const auto printProgress = [&] {
+  auto lastPrint = Clock::now() - std::chrono::seconds(1);
+  const auto printProgress = [&](bool force) {
     if (!showProgress) return;
+    // Redraw when a run finished, otherwise at most four times a second.
+    if (!force && Clock::now() - lastPrint < std::chrono::milliseconds(250)) return;
+    lastPrint = Clock::now();
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     // Remaining budget, scaled by how long finished runs took per second of budget.
     const double rate = budgetDone > 0.0 ? elapsed / budgetDone : 1.0 / options.jobs;
@@ -252,7 +256,7 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
       lastLabel = it->key.problem + " " + it->key.planner + " #" + std::to_string(it->key.run);
       slotBusy[it->slot] = false;
       running.erase(it);
-      printProgress();
+      printProgress(true);
       continue;
     }
     for (auto& c : running) {
@@ -260,7 +264,7 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
       if (c.deadline > 0.0 && elapsed > c.deadline) kill(c.pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    printProgress();
+    printProgress(false);
   }
 
   const bool interrupted = gInterrupted != 0;
