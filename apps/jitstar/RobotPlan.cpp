@@ -18,6 +18,7 @@
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
+#include "jitstar/View.h"
 
 namespace jitstar::cli {
 
@@ -80,7 +81,9 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   auto* res = app.add_option("--resolution", o.resolution,
                              "Joint-space collision checking resolution in radians (default "
                              "0.03)");
-  for (auto* opt : {srdf, scene, request, res}) opt->needs(robot);
+  auto* view = app.add_option("--view", o.view,
+                              "Write a self-contained HTML view of the path (three projections)");
+  for (auto* opt : {srdf, scene, request, res, view}) opt->needs(robot);
   return robot;
 }
 
@@ -94,9 +97,10 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   RobotModel robot;
   RobotProblem problem;
   std::size_t primitives = 0;
+  Scene scene;
   try {
     robot = loadRobot(o);
-    const Scene scene = loadScene(o.scene);
+    scene = loadScene(o.scene);
     primitives = scene.primitives.size();
     const RobotQuery query = resolveRequest(robot, loadRequest(o.request));
     problem = makeRobotProblem(robot, scene, query, o.resolution);
@@ -190,6 +194,17 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
       j["min_sigma_min"] = sigma;
     }
     writeFileAtomically(run.out, formatJson(j));
+  }
+  if (!o.view.empty() && !r.path.empty()) {
+    PathViewOptions view;
+    view.title = run.planner + " path: " + o.scene + ", " + o.request;
+    try {
+      writePathView(robot, scene, r.path, o.view, view);
+    } catch (const ViewError& e) {
+      throw UsageError(e.what());
+    }
+  } else if (!o.view.empty()) {
+    std::cerr << "note: no path, so no view written to '" << o.view << "'\n";
   }
   namespace ob = ompl::base;
   const bool invalid =

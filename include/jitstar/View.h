@@ -45,4 +45,9 @@ void writePathView(const RobotModel& robot, const Scene& scene,
                    const std::vector<Eigen::VectorXd>& path, const std::string& htmlFile,
                    const PathViewOptions& options = {});
 
+/** The same for a path given as rows of robot.dof() numbers (a planner's waypoints). */
+void writePathView(const RobotModel& robot, const Scene& scene,
+                   const std::vector<std::vector<double>>& path, const std::string& htmlFile,
+                   const PathViewOptions& options = {});
+
 }  // namespace jitstar

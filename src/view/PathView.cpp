@@ -341,4 +341,15 @@ void writePathView(const RobotModel& robot, const Scene& scene,
   }
 }
 
+void writePathView(const RobotModel& robot, const Scene& scene,
+                   const std::vector<std::vector<double>>& path, const std::string& htmlFile,
+                   const PathViewOptions& options) {
+  std::vector<Eigen::VectorXd> states;
+  for (const auto& row : path) {
+    states.emplace_back(
+        Eigen::Map<const Eigen::VectorXd>(row.data(), static_cast<Eigen::Index>(row.size())));
+  }
+  writePathView(robot, scene, states, htmlFile, options);
+}
+
 }  // namespace jitstar

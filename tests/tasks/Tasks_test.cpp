@@ -91,15 +91,16 @@ TEST_P(TaskStage, JitStarFindsAPathThatRevalidates) {
   EXPECT_GE(points.size(), 3u);
 }
 
-INSTANTIATE_TEST_SUITE_P(Tasks, TaskStage,
-                         ::testing::Values(Stage{"gpit", "request.yaml", 600},
-                                           Stage{"dopot", "request1.yaml", 400},
-                                           Stage{"dopot", "request2.yaml", 1500}),
-                         [](const auto& info) {
-                           std::string name =
-                               std::string(info.param.task) + "_" + info.param.request;
-                           return name.substr(0, name.find('.'));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Tasks, TaskStage,
+    ::testing::Values(Stage{"gpit", "request.yaml", 600}, Stage{"dopot", "request1.yaml", 400},
+                      Stage{"dopot", "request2.yaml", 1500}, Stage{"pwt", "request1.yaml", 400},
+                      Stage{"pwt", "request2.yaml", 400}, Stage{"pwt", "request3.yaml", 400},
+                      Stage{"pwt", "request4.yaml", 400}, Stage{"pwt", "request5.yaml", 600}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.task) + "_" + info.param.request;
+      return name.substr(0, name.find('.'));
+    });
 
 /** Consecutive stages of a task chain: each starts where the previous one ended. */
 void expectChained(const std::string& task, int stages) {
@@ -119,6 +120,7 @@ void expectChained(const std::string& task, int stages) {
 TEST(Tasks, StagesAreChained) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   expectChained("dopot", 2);
+  expectChained("pwt", 5);
 }
 
 }  // namespace
