@@ -18,6 +18,13 @@ option(JITSTAR_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)"
 if(JITSTAR_SANITIZE AND JITSTAR_TSAN)
   message(FATAL_ERROR "JITSTAR_SANITIZE and JITSTAR_TSAN cannot be combined")
 endif()
+# Eigen assumes glibc's malloc is 16-byte aligned except under AddressSanitizer, where it
+# switches to its own offset allocation. Our ASan-built instantiations of Eigen templates
+# (JacobiSVD<MatrixXd>) would then replace OMPL's uninstrumented ones at link time and
+# OMPL would free() a pointer Eigen had offset: keep Eigen's allocation the same as OMPL's.
+if(JITSTAR_SANITIZE OR JITSTAR_BUILD_FUZZERS)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(JITSTAR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
