@@ -69,19 +69,7 @@ nlohmann::ordered_json resultJson(const Problem& problem, const PlanOptions& o, 
   j["planner"] = o.planner;
   j["problem"] = toOrderedJson(problem);
   j["seed"] = o.seed;
-  j["solved"] = !r.path.empty();
-  j["exact"] = r.exact;
-  j["time_limit"] = timeLimit;
-  j["initial_solution_time"] = orNull(r.initialTime);
-  j["initial_solution_cost"] = orNull(r.initialCost);
-  j["final_cost"] = orNull(r.finalCost);
-  ordered_json history = ordered_json::array();
-  for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
-  j["cost_history"] = history;
-  j["path"] = r.path.empty() ? ordered_json(nullptr) : ordered_json(r.path);
-  j["state_collision_checks"] = orNull(r.stateChecks);
-  j["edge_collision_checks"] = orNull(r.edgeChecks);
-  j["samples"] = orNull(r.samples);
+  addRunFields(j, r, timeLimit);
   return j;
 }
 

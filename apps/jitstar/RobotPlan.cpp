@@ -172,19 +172,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
     j["problem"] = p;
     j["seed"] = run.seed;
-    j["solved"] = !r.path.empty();
-    j["exact"] = r.exact;
-    j["time_limit"] = run.timeLimit;
-    j["initial_solution_time"] = orNull(r.initialTime);
-    j["initial_solution_cost"] = orNull(r.initialCost);
-    j["final_cost"] = orNull(r.finalCost);
-    ordered_json history = ordered_json::array();
-    for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
-    j["cost_history"] = history;
-    j["path"] = r.path.empty() ? ordered_json(nullptr) : ordered_json(r.path);
-    j["state_collision_checks"] = orNull(r.stateChecks);
-    j["edge_collision_checks"] = orNull(r.edgeChecks);
-    j["samples"] = orNull(r.samples);
+    addRunFields(j, r, run.timeLimit);
     j["joint_names"] = robot.jointNames();
     if (sigma.empty()) {
       j["min_sigma_min"] = nullptr;
