@@ -57,11 +57,6 @@ bool isInvalidStatus(const std::string& status) {
          status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
 }
 
-template <typename T>
-nlohmann::ordered_json orNull(const std::optional<T>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
 nlohmann::ordered_json resultJson(const Problem& problem, const PlanOptions& o, double timeLimit,
                                   const bench::RunRecord& r) {
   using nlohmann::ordered_json;

@@ -59,11 +59,6 @@ std::vector<double> minSigmaMin(const RobotModel& robot,
 }
 
 template <typename T>
-nlohmann::ordered_json orNull(const std::optional<T>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
-template <typename T>
 std::string countString(const std::optional<T>& v) {
   return v ? std::to_string(*v) : std::string("n/a");
 }
