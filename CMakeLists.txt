@@ -14,6 +14,8 @@ option(JITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(JITSTAR_TSAN "Build with ThreadSanitizer (target jitstar_tsan_tests: the concurrent tests)"
        OFF)
 option(JITSTAR_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(JITSTAR_PRECOMPILED_HEADERS "Precompile the heavy third-party headers (OMPL, Eigen, JSON)"
+       ON)
 
 if(JITSTAR_SANITIZE AND JITSTAR_TSAN)
   message(FATAL_ERROR "JITSTAR_SANITIZE and JITSTAR_TSAN cannot be combined")
@@ -92,6 +94,6 @@ endif()
 if(JITSTAR_TSAN)
   add_subdirectory(tests/hardening)
 endif()
-if(JITSTAR_BUILD_FUZZERS)
+if(JITSTAR_BUILD_FUZZERS OR JITSTAR_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()

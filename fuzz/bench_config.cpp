@@ -1,7 +1,8 @@
 // Fuzzes the benchmark campaign config parser (configFromJson, `jitstar bench --config`):
 // any input either throws BenchError (or is not JSON) or gives a config; one that names
 // generated problems only (no files) is resolved, every time limit it gets must be one
-// OMPL can count down, and a config that resolves survives a round trip through its JSON.
+// OMPL can count down, its first instance is built, and a config that resolves survives a round
+// trip through its JSON.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -44,7 +45,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       // Budgets above about 7e9 s overflow OMPL's deadline; resolveProblems does not cap
       // them yet, so only finiteness and sign are required here.
       jitstar::fuzz::require(std::isfinite(p.timeLimit) && p.timeLimit > 0.0);
-      p.problem.validate();
+      // Every instance a campaign would plan on can be built: a start, a goal, a space.
+      const Instance instance = p.make(0);
+      jitstar::fuzz::require(instance.si != nullptr && instance.pdef != nullptr &&
+                             instance.pdef->getStartStateCount() > 0 &&
+                             instance.pdef->getGoal() != nullptr);
     }
   } catch (const BenchError&) {
     return 0;

@@ -2,15 +2,18 @@
 # Builds the libFuzzer targets (fuzz/, clang, ASan + UBSan) and runs each for a bounded
 # time on a copy of its seed corpus (fuzz/corpus/<target>/); exits non-zero when a target
 # crashes, leaks, hangs or runs out of memory. Crashing inputs are kept in
-# build-fuzz/artifacts/<target>/.
+# build-sanitize/artifacts/<target>/.
 #   JITSTAR_FUZZ_SECONDS  seconds per target (default 45)
 #   JITSTAR_FUZZ_TARGETS  space-separated targets to run (default: all in fuzz/CMakeLists.txt)
-#   JITSTAR_BUILD_DIR     build directory (default build-fuzz); JITSTAR_JOBS (default 2)
-# Reproduce a crash: build-fuzz/fuzz/fuzz_<target> build-fuzz/artifacts/<target>/crash-...
+#   JITSTAR_BUILD_DIR     build directory (default build-sanitize, shared with the
+#                         sanitized test suite); JITSTAR_JOBS (default 2)
+# Reproduce a crash: build-sanitize/fuzz/fuzz_<target> build-sanitize/artifacts/<target>/crash-...
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-build_dir=${JITSTAR_BUILD_DIR:-build-fuzz}
+# shellcheck source=sanitizer-build.sh
+source "$root/scripts/sanitizer-build.sh"
+build_dir=$sanitizer_build_dir
 jobs=${JITSTAR_JOBS:-2}
 seconds=${JITSTAR_FUZZ_SECONDS:-45}
 cd "$root"
@@ -26,15 +29,11 @@ if [[ ${#targets[@]} -eq 0 ]]; then
 fi
 
 "$root/scripts/deps.sh"
-# Build type "Fuzz" has no flags of its own: -O1 and line tables only keep the build quick
-# and the stacks readable; assertions stay on.
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS="-O1 -gline-tables-only" \
-  -DCMAKE_CXX_COMPILER=clang++ -DJITSTAR_BUILD_FUZZERS=ON -DJITSTAR_BUILD_TESTS=OFF >/dev/null
+# The sanitized test suite's build (scripts/sanitizer-build.sh): after
+# `JITSTAR_SANITIZE=1 ./scripts/test.sh` only the targets' links are left to do.
+cmake -S . -B "$build_dir" "${sanitizer_cmake_args[@]}" >/dev/null
 cmake --build "$build_dir" -j"$jobs" --target "${targets[@]/#/fuzz_}"
 
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/hardening/lsan.supp:print_suppressions=0}
 failed=()
 passed=0
 for target in "${targets[@]}"; do

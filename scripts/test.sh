@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds and runs the test suite; exits with ctest's status.
 # JITSTAR_BUILD_DIR (default build) and JITSTAR_JOBS (default 2) override the build;
-# JITSTAR_SANITIZE=1 builds and runs the suite under AddressSanitizer and
-# UndefinedBehaviorSanitizer instead (default build directory build-sanitize);
+# JITSTAR_SANITIZE=1 builds (with clang) and runs the suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer instead (default build directory build-sanitize, which
+# scripts/fuzz.sh then reuses);
 # JITSTAR_TSAN=1 builds only the concurrent tests (tests/hardening/CMakeLists.txt) under
 # ThreadSanitizer and runs them (default build directory build-tsan); any report fails.
 set -euo pipefail
@@ -19,14 +20,14 @@ if [[ "$sanitize" == 1 && "$tsan" == 1 ]]; then
   exit 2
 fi
 if [[ "$sanitize" == 1 ]]; then
-  build_dir=${JITSTAR_BUILD_DIR:-build-sanitize}
-  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_SANITIZE=ON)
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
-  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-  export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/hardening/lsan.supp:print_suppressions=0}
+  # shellcheck source=sanitizer-build.sh
+  source "$root/scripts/sanitizer-build.sh"
+  build_dir=$sanitizer_build_dir
+  config=("${sanitizer_cmake_args[@]}")
 elif [[ "$tsan" == 1 ]]; then
   build_dir=${JITSTAR_BUILD_DIR:-build-tsan}
-  config=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DJITSTAR_TSAN=ON -DJITSTAR_BUILD_TESTS=OFF)
+  config=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS=-O1 -g1" -DJITSTAR_TSAN=ON
+    -DJITSTAR_BUILD_TESTS=OFF)
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:exitcode=66:suppressions=$root/tests/hardening/tsan.supp}
 else
   build_dir=${JITSTAR_BUILD_DIR:-build}

@@ -11,3 +11,11 @@ target_compile_definitions(jitstar PRIVATE
   JITSTAR_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py")
 # Presets find the repository's task scenes here.
 target_compile_definitions(jitstar PRIVATE JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+# OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them once.
+if(JITSTAR_PRECOMPILED_HEADERS)
+  target_precompile_headers(jitstar PRIVATE
+    <algorithm> <cmath> <memory> <string> <vector>
+    <Eigen/Dense> <nlohmann/json.hpp>
+    <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>
+    <ompl/base/spaces/RealVectorStateSpace.h> <ompl/geometric/PathGeometric.h>)
+endif()

@@ -7,4 +7,11 @@ target_link_libraries(jitstar_tests PRIVATE jitstar GTest::gtest GTest::gtest_ma
 target_compile_options(jitstar_tests PRIVATE ${JITSTAR_WARNINGS})
 target_compile_definitions(jitstar_tests PRIVATE JITSTAR_CLI_PATH="$<TARGET_FILE:jitstar_cli>")
 add_dependencies(jitstar_tests jitstar_cli)
+if(JITSTAR_PRECOMPILED_HEADERS)
+  target_precompile_headers(jitstar_tests PRIVATE
+    <algorithm> <cmath> <memory> <string> <vector> <gtest/gtest.h>
+    <Eigen/Dense> <nlohmann/json.hpp>
+    <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>
+    <ompl/base/spaces/RealVectorStateSpace.h> <ompl/geometric/PathGeometric.h>)
+endif()
 gtest_discover_tests(jitstar_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -3,3 +3,9 @@ add_executable(jitstar_cli ${JITSTAR_CLI_SOURCES})
 set_target_properties(jitstar_cli PROPERTIES OUTPUT_NAME jitstar RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(jitstar_cli PRIVATE jitstar)
 target_compile_options(jitstar_cli PRIVATE ${JITSTAR_WARNINGS})
+# CLI11 is header-only and heavy: parse it (with OMPL and JSON) once for all commands.
+if(JITSTAR_PRECOMPILED_HEADERS)
+  target_precompile_headers(jitstar_cli PRIVATE
+    <string> <vector> <CLI/CLI.hpp> <nlohmann/json.hpp>
+    <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>)
+endif()

@@ -8,7 +8,9 @@
 
 namespace jitstar {
 
-MotionRequest requestFromYaml(const std::string& text, const std::string& source) {
+namespace {
+
+MotionRequest parseMotionRequest(const std::string& text, const std::string& source) {
   const YAML::Node root = scene::parseYaml(text, source);
   if (!root || !root.IsMap()) throw SceneError(source + ": top level must be a map");
   MotionRequest r;
@@ -49,6 +51,18 @@ MotionRequest requestFromYaml(const std::string& text, const std::string& source
                         scene::toNumber(jc[i]["position"], where + ".position"));
   }
   return r;
+}
+
+}  // namespace
+
+MotionRequest requestFromYaml(const std::string& text, const std::string& source) {
+  // A node of the wrong kind (a scalar where a map is read) makes yaml-cpp throw its own
+  // exceptions: they are bad input too.
+  try {
+    return parseMotionRequest(text, source);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + ": unexpected YAML structure: " + e.what());
+  }
 }
 
 MotionRequest loadRequest(const std::string& path) {

@@ -85,9 +85,7 @@ void addObject(const YAML::Node& obj, std::size_t index, const std::string& sour
   }
 }
 
-}  // namespace
-
-Scene sceneFromYaml(const std::string& text, const std::string& source) {
+Scene parseScene(const std::string& text, const std::string& source) {
   const YAML::Node root = scene::parseYaml(text, source);
   Scene out;
   if (!root || root.IsNull()) return out;
@@ -100,6 +98,18 @@ Scene sceneFromYaml(const std::string& text, const std::string& source) {
   if (!objects.IsSequence()) throw SceneError(source + ": world.collision_objects must be a list");
   for (std::size_t i = 0; i < objects.size(); ++i) addObject(objects[i], i, source, out);
   return out;
+}
+
+}  // namespace
+
+Scene sceneFromYaml(const std::string& text, const std::string& source) {
+  // A node of the wrong kind (a scalar where a map is read) makes yaml-cpp throw its own
+  // exceptions: they are bad input too.
+  try {
+    return parseScene(text, source);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + ": unexpected YAML structure: " + e.what());
+  }
 }
 
 Scene loadScene(const std::string& path) {

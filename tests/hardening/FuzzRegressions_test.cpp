@@ -8,6 +8,7 @@
 
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
 #include "support/CliRunner.h"
 
 namespace jitstar {
@@ -93,6 +94,26 @@ TEST(FuzzRegressions, UrdfJointLoopIsRejected) {
     ADD_FAILURE() << "a joint from a link to itself was accepted";
   } catch (const RobotError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+// fuzz_request_yaml: a scalar where a map is read ("start_state: joints_st") made
+// yaml-cpp throw YAML::BadSubscript out of requestFromYaml (std::terminate in the CLI's
+// caller instead of a SceneError). The same holds for a scene's nested maps.
+TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
+  for (const std::string text : {"start_state:\n  joints_st", "start_state: joints_st\n",
+                                 "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
+                                 "goal_constraints: [7]\n"}) {
+    try {
+      requestFromYaml(text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("request"), std::string::npos) << e.what();
+    }
+  }
+  for (const std::string text : {"world: {collision_objects: [7]}\n",
+                                 "world:\n  collision_objects:\n    - primitives: 3\n"}) {
+    EXPECT_THROW(sceneFromYaml(text), SceneError) << text;
   }
 }
 

@@ -8,6 +8,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "jitstar/JITstar.h"
 #include "jitstar/Scene.h"
@@ -21,6 +23,10 @@ struct Stage {
   const char* request;  ///< file in data/tasks/<task>/
   unsigned budget;      ///< JIT* iterations allowed (measured need: see data/tasks/README.md)
 };
+// Readable parameters in ctest's listing (not gtest's byte dump).
+void PrintTo(const Stage& s, std::ostream* os) {
+  *os << s.task << '/' << s.request << " (" << s.budget << " iterations)";
+}
 
 RobotModel taskRobot(const std::string& task) {
   return task == "gpit" ? RobotModel::panda() : RobotModel::twoPandas(0.8);

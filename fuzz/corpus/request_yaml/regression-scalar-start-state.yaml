@@ -1,0 +1,2 @@
+start_state:
+  joints_st
