@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "Commands.h"
-#include "RunSummary.h"
 #include "RobotPlan.h"
+#include "RunSummary.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"

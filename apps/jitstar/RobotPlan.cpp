@@ -78,7 +78,11 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
                              "0.03)");
   auto* view = app.add_option("--view", o.view,
                               "Write a self-contained HTML view of the path (three projections)");
-  for (auto* opt : {srdf, scene, request, res, view}) opt->needs(robot);
+  auto* noMp = app.add_flag_callback(
+      "--no-motion-performance", [&o] { o.motionPerformance = false; },
+      "JIT*: plan without the motion-performance module (manipulability in the keys, "
+      "danger-field sampling, null-space refinement of the path)");
+  for (auto* opt : {srdf, scene, request, res, view, noMp}) opt->needs(robot);
   return robot;
 }
 
@@ -89,7 +93,8 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     throw UsageError("--resolution must be a positive number of radians (got " +
                      formatNumber(o.resolution) + ")");
   }
-  RobotModel robot;
+  auto model = std::make_shared<RobotModel>();
+  RobotModel& robot = *model;
   RobotProblem problem;
   std::size_t primitives = 0;
   Scene scene;
@@ -110,6 +115,8 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   request.seed = run.seed;
   request.timeLimit = run.timeLimit;
   request.maxIterations = run.maxIterations;
+  bench::addRobotMotionPerformance(request, model, problem.checker, problem.resolution,
+                                   o.motionPerformance);
   const auto checker = problem.checker;
   const RobotQuery query = problem.query;
   const double res = problem.resolution;
@@ -137,7 +144,12 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
   os << ", resolution " << res << " rad\n";
   printOutcome(os, r);
-  os << "final cost:       " << (r.finalCost ? formatNumber(*r.finalCost) : "none") << "\n";
+  os << "final cost:       " << (r.finalCost ? formatNumber(*r.finalCost) : "none");
+  if (r.unrefinedCost && r.refineTime) {
+    os << " (null-space refined in " << *r.refineTime << " s; " << formatNumber(*r.unrefinedCost)
+       << " before)";
+  }
+  os << "\n";
   os << "collision checks: " << countString(r.stateChecks) << " states, "
      << countString(r.edgeChecks) << " edges\n";
   if (!check) {
@@ -168,6 +180,9 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     j["problem"] = p;
     j["seed"] = run.seed;
     addRunFields(j, r, run.timeLimit);
+    j["motion_performance"] = o.motionPerformance && bench::usesMotionPerformance(run.planner);
+    j["refine_time"] = r.refineTime ? ordered_json(*r.refineTime) : ordered_json(nullptr);
+    j["unrefined_cost"] = r.unrefinedCost ? ordered_json(*r.unrefinedCost) : ordered_json(nullptr);
     j["joint_names"] = robot.jointNames();
     if (sigma.empty()) {
       j["min_sigma_min"] = nullptr;

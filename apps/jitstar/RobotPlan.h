@@ -14,7 +14,8 @@ struct RobotPlanOptions {
   std::string scene;
   std::string request;
   double resolution{0.03};
-  std::string view;  ///< --view FILE.html: the path view (jitstar/View.h)
+  std::string view;              ///< --view FILE.html: the path view (jitstar/View.h)
+  bool motionPerformance{true};  ///< off: --no-motion-performance
   bool given() const { return !robot.empty(); }
 };
 
@@ -27,7 +28,8 @@ struct RobotRunSettings {
   std::string out;
 };
 
-/** Adds --robot, --srdf, --scene, --request, --resolution, --view; returns the --robot option. */
+/** Adds --robot, --srdf, --scene, --request, --resolution, --view,
+ *  --no-motion-performance; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */
 int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run);

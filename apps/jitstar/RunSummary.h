@@ -10,9 +10,11 @@ namespace jitstar::cli {
 
 /** Status, kind of solution and first solution of a run. */
 inline void printOutcome(std::ostream& os, const bench::RunRecord& r) {
-  os << "status:           " << r.status << " after " << r.elapsed << " s\n";
+  os << "status:           " << r.status << " after " << r.elapsed << " s";
+  if (r.cpuTime) os << " (CPU " << *r.cpuTime << " s)";
+  os << "\n";
   os << "solution:         "
-     << (r.exact             ? "exact"
+     << (r.exact           ? "exact"
          : !r.path.empty() ? "approximate only (does not reach the goal)"
                            : "none")
      << "\n";
@@ -36,6 +38,8 @@ inline void addRunFields(nlohmann::ordered_json& j, const bench::RunRecord& r, d
   j["solved"] = !r.path.empty();
   j["exact"] = r.exact;
   j["time_limit"] = timeLimit;
+  j["elapsed"] = r.elapsed;
+  j["cpu_time"] = orNull(r.cpuTime);
   j["initial_solution_time"] = orNull(r.initialTime);
   j["initial_solution_cost"] = orNull(r.initialCost);
   j["final_cost"] = orNull(r.finalCost);

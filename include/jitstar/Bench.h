@@ -19,6 +19,11 @@
 
 #include "jitstar/Problem.h"
 
+namespace jitstar {
+class RobotModel;
+class CollisionChecker;
+}  // namespace jitstar
+
 namespace jitstar::bench {
 
 /** Bad benchmark input (config, names, output folder); what() says what is wrong. */
@@ -37,6 +42,13 @@ struct RunRequest {
   /** Called on the new planner before the clock starts (e.g. to attach a robot's
    *  motion-performance model to JIT*); optional. */
   std::function<void(ompl::base::Planner&)> configure;
+  using Path = std::vector<std::vector<double>>;
+  /** Post-processing of an exact, re-validated solution within the budget (a robot's
+   *  null-space refinement): gets the path and a stop predicate that turns true when the
+   *  budget is spent, returns the path to report, which is re-validated. With it the
+   *  search gets (1 - refineShare) of the budget and refinement the rest. Optional. */
+  std::function<Path(const Path&, const std::function<bool()>& stop)> refine;
+  double refineShare{0.1};
 };
 
 /** What one run did. Costs are path lengths; a run without an exact solution has none. */
@@ -49,6 +61,11 @@ struct RunRecord {
   bool exact{false};   ///< an exact solution whose path re-validated
   double timeLimit{0.0};
   double elapsed{0.0};  ///< wall time of setup + solve
+  /** CPU time of the planning thread over setup + solve: elapsed minus this is time the
+   *  machine did not run the planner (another process, a CPU quota), not planner work. */
+  std::optional<double> cpuTime;
+  std::optional<double> refineTime;     ///< wall time of RunRequest::refine, if it ran
+  std::optional<double> unrefinedCost;  ///< cost of the solution before refine
   std::optional<double> initialTime, initialCost, finalCost;
   std::vector<std::pair<double, double>> costHistory;  ///< (time, best cost) improvements
   std::optional<std::uint64_t> stateChecks, edgeChecks, samples;
@@ -81,13 +98,26 @@ struct Instance {
   ompl::base::ProblemDefinitionPtr pdef;
   PathValidator validate;
   PathMetrics metrics;  ///< optional
-  /** Configures the planner of a run by its name (e.g. a robot's motion-performance
-   *  model for JIT*); optional. */
-  std::function<void(const std::string& planner, ompl::base::Planner&)> configure;
+  /** Adds what the run's planner (request.planner) needs on this instance to the request
+   *  (e.g. JIT*'s motion-performance model and path refinement on a robot); optional. */
+  std::function<void(RunRequest& request)> prepare;
 };
 
 /** One timed run on an instance; its metrics are computed for a valid exact path. */
 RunRecord runPlanner(const Instance& instance, const RunRequest& request);
+
+/** Whether a planner runs with JIT*'s motion-performance module on robots: JIT* and its
+ *  JIT ablations do; JITstar-noMP, our EIT* (JITstar-noJIT) and OMPL's planners do not. */
+bool usesMotionPerformance(const std::string& planner);
+
+/** Sets up a run of request.planner on a robot problem: for a planner that
+ *  usesMotionPerformance (and with enabled), JIT*'s manipulability keys and danger-field
+ *  sampling (applyMotionPerformance) and the null-space refinement of its solution
+ *  within the budget (refineRobotPath at the problem's resolution); other JIT* variants
+ *  get the module switched off. Keeps a configure hook already in the request. */
+void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
+                               std::shared_ptr<const CollisionChecker> checker, double resolution,
+                               bool enabled = true);
 
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {

@@ -102,6 +102,9 @@ struct PathRefinementOptions {
   unsigned int passes{3};     ///< sweeps over the interior states
   double gradientStep{1e-6};  ///< central finite differences of sigma_min
   std::uint32_t seed{1};
+  /** Checked before each state: refinement ends early (keeping what it did) once this
+   *  returns true, e.g. at a time budget. Optional. */
+  std::function<bool()> stop;
 };
 
 struct PathRefinementResult {

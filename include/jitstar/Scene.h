@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "jitstar/MotionPerformance.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar {
@@ -153,5 +154,13 @@ struct RobotPathCheck {
 RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
                                  const std::vector<std::vector<double>>& path, double resolution,
                                  double tol = 1e-9);
+
+/** Null-space refinement (refinePath, MotionPerformance.h) of a robot path under a
+ *  problem's checker: a refined state must be collision-free and within the limits, and
+ *  the motions to its neighbours collision-free at every segmentSteps point of the
+ *  resolution, as validateRobotPath checks them. Start and goal are kept. */
+PathRefinementResult refineRobotPath(const CollisionChecker& checker,
+                                     const std::vector<std::vector<double>>& path,
+                                     double resolution, const PathRefinementOptions& options = {});
 
 }  // namespace jitstar

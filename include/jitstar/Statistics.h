@@ -17,8 +17,7 @@ std::size_t percentileIndex(double p, std::size_t n);
  *  at least the given confidence: widened symmetrically around percentileIndex(0.5, N)
  *  until BinomialCDF(hi) - BinomialCDF(lo) >= confidence, with B ~ Binomial(N, 1/2).
  *  N = 100, 0.99: (37, 63). Empty when no such interval exists (N too small). */
-std::optional<std::pair<std::size_t, std::size_t>> medianInterval(std::size_t n,
-                                                                  double confidence);
+std::optional<std::pair<std::size_t, std::size_t>> medianInterval(std::size_t n, double confidence);
 
 /** Clopper-Pearson (exact) interval of a success probability from k successes in n
  *  trials at the given confidence. n must be > 0 and k <= n. */

@@ -163,7 +163,16 @@ BenchConfig configFromJson(const nlohmann::json& j) {
       c.maxIterations = it.get<std::uint64_t>();
     }
     if (j.contains("log_frequency")) c.logFrequency = j.at("log_frequency").get<double>();
-    if (j.contains("seed")) c.seed = j.at("seed").get<std::uint32_t>();
+    if (j.contains("seed")) {
+      // nlohmann converts any number to an unsigned type (out-of-range floats are
+      // undefined behaviour): accept integers in range only.
+      const auto& seed = j.at("seed");
+      const bool ok = seed.is_number_unsigned()
+                          ? seed.get<std::uint64_t>() <= 0xffffffffu
+                          : seed.is_number_integer() && seed.get<std::int64_t>() >= 0;
+      if (!ok) throw BenchError("benchmark config: 'seed' must be an integer in [0, 4294967295]");
+      c.seed = seed.get<std::uint32_t>();
+    }
     if (j.contains("warmup_time")) c.warmupTime = j.at("warmup_time").get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw BenchError(std::string("benchmark config: ") + e.what());

@@ -72,6 +72,10 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
       row.worstOverrun = -kInf;
       for (const RunRecord* r : runs) {
         row.worstOverrun = std::max(row.worstOverrun, r->elapsed - r->timeLimit);
+        if (r->cpuTime) {
+          const double cpu = *r->cpuTime - r->timeLimit;
+          row.worstCpuOverrun = std::max(row.worstCpuOverrun.value_or(cpu), cpu);
+        }
         const bool broken =
             r->status.rfind("crashed", 0) == 0 || r->status.rfind("killed", 0) == 0 ||
             r->status.rfind("failed", 0) == 0 || r->status.rfind("invalid path", 0) == 0;
@@ -195,12 +199,17 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
   os << "\n## Time budgets\n\n"
      << "Worst overrun (elapsed wall time minus budget, setup included) per planner and "
         "problem, in milliseconds; runs that crashed, were killed or returned a path that "
-        "failed re-validation are counted.\n\n| problem | planner | worst overrun [ms] | "
-        "crashed / killed / invalid |\n|---|---|---|---|\n";
+        "failed re-validation are counted. The CPU column is the planning thread's CPU time "
+        "minus the budget: the planner's own overrun, without time the machine spent "
+        "elsewhere (other processes, a CPU quota).\n\n| problem | planner | worst overrun [ms] "
+        "| worst CPU overrun [ms] | crashed / killed / invalid |\n|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    char buf[64];
-    std::snprintf(buf, sizeof(buf), "%.1f", 1000.0 * r.worstOverrun);
-    os << "| " << r.problem << " | " << r.planner << " | " << buf << " | " << r.failures << " |\n";
+    char wall[64];
+    char cpu[64] = "n/a";
+    std::snprintf(wall, sizeof(wall), "%.1f", 1000.0 * r.worstOverrun);
+    if (r.worstCpuOverrun) std::snprintf(cpu, sizeof(cpu), "%.1f", 1000.0 * *r.worstCpuOverrun);
+    os << "| " << r.problem << " | " << r.planner << " | " << wall << " | " << cpu << " | "
+       << r.failures << " |\n";
   }
   return os.str();
 }

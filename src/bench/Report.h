@@ -22,6 +22,9 @@ struct KpiRow {
   double timeLimit{0.0};
   Spread tInit, cInit, cFinal;
   double worstOverrun{0.0};  ///< largest elapsed - budget over the runs (s), setup included
+  /** Largest CPU time - budget over the runs that recorded CPU time (s): the planner's
+   *  own overrun, without the time the machine did not run it. */
+  std::optional<double> worstCpuOverrun;
   std::size_t failures{0};   ///< runs that crashed, were killed or returned an invalid path
   double successRate() const { return runs ? double(successes) / double(runs) : 0.0; }
 };

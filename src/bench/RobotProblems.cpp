@@ -90,6 +90,35 @@ nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vecto
 
 }  // namespace
 
+bool usesMotionPerformance(const std::string& planner) {
+  return planner == "JITstar" || planner == "JITstar-edge" || planner == "JITstar-sample";
+}
+
+void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
+                               std::shared_ptr<const CollisionChecker> checker, double resolution,
+                               bool enabled) {
+  MotionPerformanceOptions options;
+  options.enabled = enabled && usesMotionPerformance(request.planner);
+  auto previous = std::move(request.configure);
+  request.configure = [previous, model, options](ompl::base::Planner& planner) {
+    if (previous) previous(planner);
+    if (auto* jit = dynamic_cast<JITstar*>(&planner)) applyMotionPerformance(*jit, model, options);
+  };
+  if (!options.enabled) return;
+  PathRefinementOptions refinement = options.refinement;
+  refinement.seed = request.seed;
+  request.refine = [checker, resolution, refinement](const RunRequest::Path& path,
+                                                     const std::function<bool()>& stop) {
+    PathRefinementOptions o = refinement;
+    o.stop = stop;
+    const PathRefinementResult result = refineRobotPath(*checker, path, resolution, o);
+    RunRequest::Path out;
+    out.reserve(result.path.size());
+    for (const auto& q : result.path) out.emplace_back(q.data(), q.data() + q.size());
+    return out;
+  };
+}
+
 double defaultRobotBudget(std::size_t arms) { return arms > 1 ? 5.0 : 2.0; }
 
 std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchConfig& config) {
@@ -161,13 +190,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
     instance.metrics = [model](const std::vector<std::vector<double>>& path) {
       return pathMetrics(*model, path);
     };
-    instance.configure = [model](const std::string& name, ompl::base::Planner& planner) {
-      auto* jit = dynamic_cast<JITstar*>(&planner);
-      if (!jit) return;
-      // JIT* with the motion-performance module; its ablations and our EIT* without.
-      MotionPerformanceOptions options;
-      options.enabled = name == "JITstar" || name == "JITstar-edge" || name == "JITstar-sample";
-      applyMotionPerformance(*jit, model, options);
+    instance.prepare = [model, checker, resolution](RunRequest& request) {
+      addRobotMotionPerformance(request, model, checker, resolution);
     };
     return instance;
   };

@@ -4,12 +4,15 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <limits>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "bench/CostLogger.h"
@@ -22,6 +25,13 @@ namespace og = ompl::geometric;
 
 namespace jitstar::bench {
 namespace {
+
+/** CPU time of the calling thread, in seconds. */
+double threadCpuTime() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 /** Counts every state validity check of the wrapped checker (thread-safe). */
 class CountingValidityChecker : public ob::StateValidityChecker {
@@ -64,6 +74,45 @@ std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
 
 }  // namespace
 
+namespace {
+
+/** Runs the request's refinement on r's exact path until the end of the budget and
+ *  reports the refined path if it re-validates (a refined path that does not is a
+ *  failed run: refinement must keep paths valid). */
+void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                    const RunRequest& request, const PathValidator& validate,
+                    const CostHistory& history, RunRecord& r) {
+  const double start = history.now();
+  const double cpuStart = threadCpuTime();
+  const double end = request.timeLimit;
+  RunRequest::Path refined =
+      request.refine(r.path, [&history, end] { return history.now() >= end; });
+  r.refineTime = history.now() - start;
+  r.elapsed = history.now();
+  if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
+  const std::string problem = validate ? validate(refined) : std::string();
+  if (!problem.empty()) {
+    r.exact = false;
+    r.finalCost.reset();
+    r.status = "invalid path after refinement: " + problem;
+    return;
+  }
+  og::PathGeometric path(si);
+  const auto n = si->getStateDimension();
+  for (const auto& q : refined) {
+    if (q.size() != n) throw std::logic_error("refinement changed the path's dimension");
+    ob::State* s = si->allocState();
+    std::copy(q.begin(), q.end(), s->as<ob::RealVectorStateSpace::StateType>()->values);
+    path.append(s);
+    si->freeState(s);
+  }
+  r.unrefinedCost = r.finalCost;
+  r.finalCost = path.cost(pdef->getOptimizationObjective()).value();
+  r.path = std::move(refined);
+}
+
+}  // namespace
+
 RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                      const RunRequest& request, const PathValidator& validate) {
   auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
@@ -81,12 +130,16 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   // The clock and the time limit start before the planner's setup: setup is part of
   // the budget, as in PDT.
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuTime();
   CostHistory history(t0);
   pdef->setIntermediateSolutionCallback(
       [&history](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) {
         history.record(cost.value(), true);
       });
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(request.timeLimit);
+  // With a refinement step the search stops early enough to leave it its share.
+  const double share = request.refine ? std::clamp(request.refineShare, 0.0, 0.9) : 0.0;
+  ob::PlannerTerminationCondition ptc =
+      ob::timedPlannerTerminationCondition(request.timeLimit * (1.0 - share));
   std::optional<ob::IterationTerminationCondition> iterations;
   if (request.maxIterations) {
     iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
@@ -100,6 +153,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
     status = planner->solve(ptc);
   }
   r.elapsed = history.now();
+  r.cpuTime = threadCpuTime() - cpu0;
   r.status = status.asString();
 
   const auto type = static_cast<ob::PlannerStatus::StatusType>(status);
@@ -116,6 +170,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
           r.exact = true;
           r.finalCost = pg->cost(pdef->getOptimizationObjective()).value();
           history.recordAt(r.elapsed, *r.finalCost, true);
+          if (request.refine) refineSolution(si, pdef, request, validate, history, r);
         } else {
           r.status = "invalid path: " + problem;
         }
@@ -153,14 +208,9 @@ RunRecord runPlanner(const Problem& problem, const RunRequest& request) {
 }
 
 RunRecord runPlanner(const Instance& instance, const RunRequest& request) {
-  RunRequest configured = request;
-  if (instance.configure) {
-    configured.configure = [&instance, &request](ompl::base::Planner& planner) {
-      if (request.configure) request.configure(planner);
-      instance.configure(request.planner, planner);
-    };
-  }
-  RunRecord r = runPlanner(instance.si, instance.pdef, configured, instance.validate);
+  RunRequest prepared = request;
+  if (instance.prepare) instance.prepare(prepared);
+  RunRecord r = runPlanner(instance.si, instance.pdef, prepared, instance.validate);
   if (r.exact && instance.metrics) r.metrics = instance.metrics(r.path);
   return r;
 }
@@ -175,6 +225,9 @@ nlohmann::json toJson(const RunRecord& r, bool withPath) {
   j["exact"] = r.exact;
   j["time_limit"] = r.timeLimit;
   j["elapsed"] = r.elapsed;
+  j["cpu_time"] = orNull(r.cpuTime);
+  if (r.refineTime) j["refine_time"] = *r.refineTime;
+  if (r.unrefinedCost) j["unrefined_cost"] = *r.unrefinedCost;
   j["initial_solution_time"] = orNull(r.initialTime);
   j["initial_solution_cost"] = orNull(r.initialCost);
   j["final_cost"] = orNull(r.finalCost);
@@ -201,6 +254,9 @@ RunRecord runRecordFromJson(const nlohmann::json& j) {
     r.exact = j.at("exact").get<bool>();
     r.timeLimit = j.at("time_limit").get<double>();
     r.elapsed = j.at("elapsed").get<double>();
+    r.cpuTime = optionalField<double>(j, "cpu_time");
+    r.refineTime = optionalField<double>(j, "refine_time");
+    r.unrefinedCost = optionalField<double>(j, "unrefined_cost");
     r.initialTime = optionalField<double>(j, "initial_solution_time");
     r.initialCost = optionalField<double>(j, "initial_solution_cost");
     r.finalCost = optionalField<double>(j, "final_cost");

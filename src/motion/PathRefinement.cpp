@@ -112,6 +112,7 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
     const double scale = stepScale(rng);
     if (!(scale > 0.0)) continue;
     for (std::size_t k = 1; k + 1 < states.size(); ++k) {
+      if (options.stop && options.stop()) return result;
       const Eigen::VectorXd& x = states[k];
       Eigen::VectorXd direction = Eigen::VectorXd::Zero(x.size());
       for (std::size_t arm = 0; arm < model.numArms(); ++arm) {

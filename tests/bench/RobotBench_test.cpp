@@ -54,6 +54,10 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
     EXPECT_GT(m.at("min_sigma_min").at(0).get<double>(), 0.0);
     EXPECT_GE(m.at("max_self_collision_risk").get<double>(), 0.0);
     EXPECT_NEAR(m.at("path_length").get<double>(), run.at("final_cost").get<double>(), 1e-6);
+    // Only JIT* with the motion-performance module refines its path (within the budget).
+    const bool mp = run.at("planner") == "JITstar";
+    EXPECT_EQ(run.contains("refine_time"), mp) << run.at("planner");
+    EXPECT_EQ(run.contains("unrefined_cost"), mp) << run.at("planner");
   }
   EXPECT_GE(solved, 4u);
   EXPECT_NE(readFile(out + "/kpi.md").find("min sigma_min"), std::string::npos);

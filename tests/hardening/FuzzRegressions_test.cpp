@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "jitstar/Bench.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
@@ -95,6 +96,22 @@ TEST(FuzzRegressions, UrdfJointLoopIsRejected) {
   } catch (const RobotError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
+}
+
+// fuzz_bench_config: a seed of 7.4e22 reached nlohmann's float-to-unsigned conversion,
+// undefined behaviour (UBSan: "outside the range of representable values"). Seeds must
+// be integers in [0, 2^32 - 1].
+TEST(FuzzRegressions, BenchConfigSeedOutOfRange) {
+  for (const char* seed : {"74444444444444888888777", "4294967296", "-1", "1.5", "\"7\""}) {
+    const std::string text = std::string(R"({"log_frequency": 100, "seed": )") + seed + "}";
+    try {
+      bench::configFromJson(json::parse(text));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const bench::BenchError& e) {
+      EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(bench::configFromJson(json::parse(R"({"seed": 4294967295})")).seed, 4294967295u);
 }
 
 // fuzz_request_yaml: a scalar where a map is read ("start_state: joints_st") made

@@ -28,16 +28,20 @@ TEST(CliRobotPlan, PlansAPandaProblemAndWritesJson) {
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(readFile(out));
-  for (const char* field :
-       {"planner", "problem", "seed", "solved", "exact", "time_limit", "initial_solution_time",
-        "initial_solution_cost", "final_cost", "cost_history", "path", "state_collision_checks",
-        "edge_collision_checks", "samples", "joint_names", "min_sigma_min"}) {
+  for (const char* field : {"planner", "problem", "seed", "solved", "exact", "time_limit",
+                            "elapsed", "cpu_time", "initial_solution_time", "initial_solution_cost",
+                            "final_cost", "cost_history", "path", "state_collision_checks",
+                            "edge_collision_checks", "samples", "joint_names", "min_sigma_min"}) {
     EXPECT_TRUE(j.contains(field)) << field;
   }
   ASSERT_TRUE(j["exact"].get<bool>());
   EXPECT_EQ(j["joint_names"].size(), 7u);
   EXPECT_EQ(j["joint_names"][0], "panda_joint1");
   EXPECT_GT(j["min_sigma_min"].get<double>(), 0.0);
+  // JIT* plans with the motion-performance module: its path is null-space refined.
+  EXPECT_TRUE(j["motion_performance"].get<bool>());
+  ASSERT_TRUE(j["refine_time"].is_number()) << j["refine_time"];
+  EXPECT_TRUE(j["unrefined_cost"].is_number());
   // Re-validate the written path with the library.
   RobotModel panda = RobotModel::panda();
   const Scene scene = loadScene(mbm("box/scene0001.yaml"));
@@ -52,6 +56,25 @@ TEST(CliRobotPlan, PlansAPandaProblemAndWritesJson) {
     EXPECT_LE(j["min_sigma_min"].get<double>(),
               panda.sigmaMin(0, Eigen::Map<const Eigen::VectorXd>(w.data(), 7)) + 1e-12);
   }
+}
+
+TEST(CliRobotPlan, NoMotionPerformancePlansPlainJitStar) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  const std::string out = dir.file("result.json");
+  const auto r =
+      runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
+             shellQuote(mbm("box/request0001.yaml")) +
+             " --max-iterations 1500 --seed 11 --no-motion-performance --out " + shellQuote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(readFile(out));
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_FALSE(j["motion_performance"].get<bool>());
+  EXPECT_TRUE(j["refine_time"].is_null());
+  EXPECT_TRUE(j["unrefined_cost"].is_null());
+  // Without --robot the flag is a usage error.
+  const auto bad = runCli("plan --type np --dim 4 --no-motion-performance");
+  EXPECT_EQ(bad.status, 2) << bad.err;
 }
 
 TEST(CliRobotPlan, BadInputExitsWithStatusTwo) {
