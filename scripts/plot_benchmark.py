@@ -3,6 +3,10 @@
 `jitstar bench` writes (FOLDER/<problem>.json): median cost over time with its 99 %
 nonparametric confidence band (top), success over time with its Clopper-Pearson band
 (bottom), every planner in one figure, log-scaled time axis. Writes FOLDER/<problem>.png.
+For robot problems (runs whose metrics hold a sigma_profile, in RESULTS/results.json) it
+also draws sigma_min along the path like the paper's Fig. 4 g-k: per arm, the median over
+the solved runs of sigma_min at each fraction of the path's length, with the quartile
+band, every planner in one figure: FOLDER/<problem>-sigma.png.
 
     python3 scripts/plot_benchmark.py RESULTS/figures
 """
@@ -95,6 +99,60 @@ def plot(path):
     return out
 
 
+def quantile(sorted_values, q):
+    """The ceil(q (n - 1))-th smallest value, as the report's percentiles."""
+    return sorted_values[math.ceil(q * (len(sorted_values) - 1))]
+
+
+def plot_sigma(folder, problem, runs):
+    by_planner = {}
+    for r in runs:
+        by_planner.setdefault(r["planner"], []).append(r["metrics"]["sigma_profile"])
+    arms = max(len(p[0]) for p in by_planner.values())
+    fig, axes = plt.subplots(arms, 1, figsize=(8, 3.2 * arms), sharex=True, squeeze=False)
+    for name, profiles in by_planner.items():
+        color, style, width = STYLE.get(name, (None, "-", 1.2))
+        for arm in range(arms):
+            ax = axes[arm][0]
+            curves = [p[arm] for p in profiles if len(p) > arm]
+            points = len(curves[0])
+            xs = [k / (points - 1) for k in range(points)]
+            columns = [sorted(c[k] for c in curves) for k in range(points)]
+            median = [quantile(c, 0.5) for c in columns]
+            line = ax.plot(xs, median, style, color=color, lw=width,
+                           label=f"{name} ({len(curves)} paths)")[0]
+            ax.fill_between(xs, [quantile(c, 0.25) for c in columns],
+                            [quantile(c, 0.75) for c in columns],
+                            color=line.get_color(), alpha=0.12, lw=0)
+    for arm in range(arms):
+        ax = axes[arm][0]
+        ax.set_ylabel(f"sigma_min, arm {arm}" if arms > 1 else "sigma_min")
+        ax.set_ylim(bottom=0.0)
+        ax.grid(True, alpha=0.3)
+    axes[0][0].set_title(f"{problem}: sigma_min along the path (median, quartile band)")
+    axes[0][0].legend(fontsize=8, ncol=2)
+    axes[-1][0].set_xlabel("fraction of the path's length")
+    fig.tight_layout()
+    out = os.path.join(folder, f"{problem}-sigma.png")
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return out
+
+
+def plot_sigma_profiles(folder):
+    results = os.path.join(os.path.dirname(os.path.abspath(folder)), "results.json")
+    if not os.path.exists(results):
+        return
+    with open(results) as f:
+        runs = json.load(f).get("runs", [])
+    by_problem = {}
+    for r in runs:
+        if r.get("exact") and "sigma_profile" in r.get("metrics", {}):
+            by_problem.setdefault(r["problem"], []).append(r)
+    for problem, solved in sorted(by_problem.items()):
+        plot_sigma(folder, problem, solved)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__, file=sys.stderr)
@@ -102,6 +160,7 @@ def main():
     files = sorted(glob.glob(os.path.join(sys.argv[1], "*.json")))
     for path in files:
         plot(path)
+    plot_sigma_profiles(sys.argv[1])
     return 0
 
 

@@ -67,7 +67,32 @@ RobotModel robotByName(const std::string& name, const std::string& spec) {
                    "' (valid: panda, baxter, two-pandas)");
 }
 
-/** Per-arm minimum sigma_min and the largest self-collision risk along a path. */
+constexpr int kProfilePoints = 51;
+
+/** sigma_min of each arm at kProfilePoints evenly spaced fractions of the path's length
+ *  (start and goal included): [arm][point]. */
+std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
+                                              const std::vector<Eigen::VectorXd>& q) {
+  std::vector<std::vector<double>> profile(robot.numArms());
+  std::vector<double> at(q.size(), 0.0);  // arc length at each waypoint
+  for (std::size_t i = 1; i < q.size(); ++i) at[i] = at[i - 1] + (q[i] - q[i - 1]).norm();
+  std::size_t segment = 0;
+  for (int k = 0; k < kProfilePoints; ++k) {
+    const double s = at.back() * k / (kProfilePoints - 1);
+    while (segment + 2 < q.size() && at[segment + 1] < s) ++segment;
+    Eigen::VectorXd x = q[segment];
+    if (segment + 1 < q.size()) {
+      const double len = at[segment + 1] - at[segment];
+      const double t = len > 0.0 ? std::clamp((s - at[segment]) / len, 0.0, 1.0) : 0.0;
+      x = q[segment] + t * (q[segment + 1] - q[segment]);
+    }
+    for (std::size_t a = 0; a < robot.numArms(); ++a) profile[a].push_back(robot.sigmaMin(a, x));
+  }
+  return profile;
+}
+
+/** Per-arm minimum sigma_min and the largest self-collision risk along a path, and each
+ *  arm's sigma_min profile over the path's length (for figures like the paper's Fig. 4). */
 nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vector<double>>& path) {
   std::vector<Eigen::VectorXd> q;
   for (const auto& p : path) q.push_back(Eigen::Map<const Eigen::VectorXd>(p.data(), p.size()));
@@ -85,6 +110,7 @@ nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vecto
   j["path_length"] = pathLength(q);
   j["min_sigma_min"] = sigma;
   j["max_self_collision_risk"] = risk;
+  j["sigma_profile"] = sigmaProfile(robot, q);
   return j;
 }
 

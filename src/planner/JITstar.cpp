@@ -180,7 +180,14 @@ ompl::base::PlannerStatus JITstar::solve(const ompl::base::PlannerTerminationCon
     if (!impl_->initialise(ptc, status)) return status;
   }
   auto& iterations = counters_.iterations;
-  while (!ptc()) {
+  // Stop early when the solution cannot improve (a straight line to the goal) or meets
+  // the objective's cost threshold, as OMPL's planners do.
+  const auto objective = pdef_->getOptimizationObjective();
+  const auto done = [this, &objective] {
+    return impl_->provenOptimal() || (impl_->hasExactSolution() &&
+                                      objective->isSatisfied(ompl::base::Cost(impl_->bestCost())));
+  };
+  while (!ptc() && !done()) {
     impl_->iterate(ptc);
     iterations.fetch_add(1, std::memory_order_relaxed);
     impl_->publish();

@@ -153,11 +153,15 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
   return true;
 }
 
+bool JITstar::Impl::provenOptimal() const {
+  return hasExactSolution() &&
+         bestCost_ <= graph_[starts_.front()].costToGoHeuristic * (1.0 + 1e-12);
+}
+
 void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) {
   // A solution as short as the admissible heuristic cannot be improved: no more work
   // (and no batches of samples in a degenerate informed set).
-  const double lowerBound = graph_[starts_.front()].costToGoHeuristic;
-  if (bestCost_ <= lowerBound * (1.0 + 1e-12)) return;
+  if (provenOptimal()) return;
   if (continueReverseSearch()) {
     iterateReverseSearch();
   } else if (continueForwardSearch()) {

@@ -37,6 +37,8 @@ class JITstar::Impl {
 
   bool hasExactSolution() const { return bestCost_ < planner::kInf; }
   double bestCost() const { return bestCost_; }
+  /** The solution is as short as the admissible heuristic allows: it cannot improve. */
+  bool provenOptimal() const;
   /** Path of the best approximate solution (forward vertex closest to the goal). */
   std::vector<const ompl::base::State*> approximatePath(double& distanceToGoal) const;
   const std::vector<ompl::base::State*>& bestPath() const { return bestPath_; }

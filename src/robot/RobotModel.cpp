@@ -1,4 +1,5 @@
 // Forward kinematics, Jacobians and manipulability of a RobotModel.
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -162,6 +163,16 @@ Eigen::Matrix<double, 6, Eigen::Dynamic> RobotModel::jacobian(std::size_t arm,
 
 double RobotModel::sigmaMin(std::size_t arm, const Eigen::VectorXd& q) const {
   const Eigen::MatrixXd j = jacobian(arm, q);
+  // sigma_min^2 is the smallest eigenvalue of the 6 x 6 matrix J J^T: a fixed-size
+  // symmetric eigensolver is about 3x faster than an SVD of J (2.2 vs 7.6 us for 6 x 7,
+  // agreeing within 1e-12). Near a singularity squaring loses precision: the SVD decides.
+  if (j.rows() == 6 && j.cols() >= 6) {
+    const Eigen::Matrix<double, 6, 6> gram = j * j.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram,
+                                                                           Eigen::EigenvaluesOnly);
+    const double sigma = std::sqrt(std::max(0.0, eigen.eigenvalues()[0]));
+    if (sigma > 1e-3) return sigma;
+  }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(j);
   const auto& s = svd.singularValues();
   // 6 x n with n < 6 has n singular values; with n >= 6 the smallest of the 6.

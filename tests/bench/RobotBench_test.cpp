@@ -53,6 +53,14 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
     ASSERT_EQ(m.at("min_sigma_min").size(), 1u);
     EXPECT_GT(m.at("min_sigma_min").at(0).get<double>(), 0.0);
     EXPECT_GE(m.at("max_self_collision_risk").get<double>(), 0.0);
+    // sigma_min along the path: 51 fractions of its length, from the start to the goal;
+    // none below the path's minimum.
+    const auto& profile = m.at("sigma_profile");
+    ASSERT_EQ(profile.size(), 1u);
+    ASSERT_EQ(profile.at(0).size(), 51u);
+    for (const auto& s : profile.at(0)) {
+      EXPECT_GE(s.get<double>(), m.at("min_sigma_min").at(0).get<double>() - 1e-9);
+    }
     EXPECT_NEAR(m.at("path_length").get<double>(), run.at("final_cost").get<double>(), 1e-6);
     // Only JIT* with the motion-performance module refines its path (within the budget).
     const bool mp = run.at("planner") == "JITstar";

@@ -146,6 +146,34 @@ TEST(JITstarRobustness, EmptySceneGivesTheStraightLine) {
   }
 }
 
+// The straight line is provably optimal: solve returns at once instead of spending the
+// rest of its budget (here a million iterations) on a solution that cannot improve.
+TEST(JITstarRobustness, ProvablyOptimalSolutionEndsTheSolveEarly) {
+  Problem problem = makeNarrowPassage(4);
+  problem.boxes.clear();
+  const PlanRun run = solve(problem, 1000000, 1);
+  expectSolvedAndValid(problem, run);
+  EXPECT_LT(run.stats.iterations, 1000u);
+}
+
+// An objective's cost threshold ends the solve once met, as for OMPL's planners.
+TEST(JITstarRobustness, CostThresholdEndsTheSolveEarly) {
+  const Problem problem = makeNarrowPassage(4);
+  auto setup = makeSetup(problem);
+  setup.pdef->getOptimizationObjective()->setCostThreshold(ompl::base::Cost(10.0));
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto status = planner.solve(ompl::base::IterationTerminationCondition(1000000));
+  ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  const auto stats = planner.statistics();
+  EXPECT_LT(stats.bestCost, 10.0);
+  EXPECT_LT(stats.iterations, 1000000u);
+  const PlanRun longer = solve(problem, 20000, 1);
+  EXPECT_LT(stats.iterations, longer.stats.iterations);
+}
+
 // ---- 5. Unreachable goal -----------------------------------------------------------
 
 Problem walledOff() {
