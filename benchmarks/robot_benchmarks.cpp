@@ -179,10 +179,14 @@ jitstar::RobotProblem boxProblem(int problem, bool twoArms, RobotModel& robot,
   return jitstar::makeRobotProblem(robot, scene, doubled);
 }
 
-/** JIT*'s time to first solution on box problems 1..5 (one per iteration, seed = problem),
- *  7 DOF (one Panda) against 14 DOF (two Pandas, each the same problem); 10 s budget. */
+const std::vector<std::string> kScalingPlanners = {"JITstar", "JITstar-noMP", "RRTConnect"};
+
+/** Time to first solution on box problems 1..5 (one per iteration, seed = problem), 7 DOF
+ *  (one Panda) against 14 DOF (two Pandas, each the same problem); 10 s budget. Second
+ *  argument: the planner (kScalingPlanners). */
 void BM_DofScaling(benchmark::State& state) {
   const bool twoArms = state.range(0) == 14;
+  const std::string& planner = kScalingPlanners.at(static_cast<std::size_t>(state.range(1)));
   double solved = 0.0, tInit = 0.0, checks = 0.0;
   std::vector<double> times;
   int problem = 1;
@@ -191,9 +195,12 @@ void BM_DofScaling(benchmark::State& state) {
     jitstar::Scene scene;
     const jitstar::RobotProblem p = boxProblem(problem, twoArms, robot, scene);
     jitstar::bench::RunRequest request;
-    request.planner = "JITstar";
+    request.planner = planner;
     request.seed = static_cast<std::uint32_t>(problem);
     request.timeLimit = 10.0;
+    // As in campaigns: JIT* with the motion-performance module, JITstar-noMP without.
+    jitstar::bench::addRobotMotionPerformance(request, std::make_shared<RobotModel>(robot),
+                                              p.checker, p.resolution);
     const auto checker = p.checker;
     const auto query = p.query;
     const double res = p.resolution;
@@ -210,12 +217,16 @@ void BM_DofScaling(benchmark::State& state) {
     ++problem;
   }
   std::sort(times.begin(), times.end());
+  state.SetLabel(planner);
   state.counters["dof"] = twoArms ? 14 : 7;
   state.counters["success"] = solved / static_cast<double>(state.iterations());
   state.counters["t_init_mean_s"] = solved > 0.0 ? tInit / solved : -1.0;
   state.counters["t_init_median_s"] = times.empty() ? -1.0 : times[times.size() / 2];
   state.counters["state_checks_per_run"] = checks / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_DofScaling)->Arg(7)->Arg(14)->Iterations(5)->Unit(benchmark::kSecond);
+BENCHMARK(BM_DofScaling)
+    ->ArgsProduct({{7, 14}, {0, 1, 2}})
+    ->Iterations(5)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
