@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLE = {
     "JITstar": ("#d62728", "-", 2.2),
     "JITstar-noJIT": ("#1f77b4", "-", 1.6),
+    "JITstar-noMP": ("#ff7f0e", "--", 1.6),
     "JITstar-edge": ("#ff9896", "--", 1.4),
     "JITstar-sample": ("#9467bd", "--", 1.4),
     "EITstar": ("#17becf", "-", 1.6),
@@ -34,7 +35,7 @@ STYLE = {
     "RRTsharp": ("#bcbd22", ":", 1.4),
     "RRTConnect": ("#000000", ":", 1.4),
     "BLITstar": ("#aec7e8", "-", 1.4),
-    "AORRTC": ("#ff7f0e", "-", 1.6),
+    "AORRTC": ("#17a2b8", "-.", 1.6),
 }
 
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <regex>
 
@@ -178,22 +179,38 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
     throw BenchError("robot problem '" + spec + "': cannot load the robot: " + e.what());
   }
   // Load and check every instance now: a broken file fails the campaign before it runs.
+  // An instance whose start or goal is invalid under our collision model (a sphere model
+  // is coarser than the meshes the problem was made with) is left out, with a note.
   struct Loaded {
     Scene scene;
     MotionRequest request;
   };
   auto loaded = std::make_shared<std::vector<Loaded>>();
+  std::size_t skipped = 0;
   for (const auto& p : pairs) {
+    Loaded l;
+    RobotModel copy = *robot;
+    RobotQuery query;
     try {
-      Loaded l{loadScene(p.scene.string()), loadRequest(p.request.string())};
-      RobotModel copy = *robot;
-      const RobotQuery query = resolveRequest(copy, l.request);
-      makeRobotProblem(copy, l.scene, query);  // throws if start or goal is invalid
-      loaded->push_back(std::move(l));
+      l = Loaded{loadScene(p.scene.string()), loadRequest(p.request.string())};
+      query = resolveRequest(copy, l.request);
     } catch (const std::exception& e) {
       throw BenchError("robot problem '" + spec + "', " + p.request.filename().string() + ": " +
                        e.what());
     }
+    try {
+      makeRobotProblem(copy, l.scene, query);  // throws if start or goal is invalid
+    } catch (const SceneError& e) {
+      std::cerr << "note: " << spec << ": leaving out " << p.request.filename().string() << ": "
+                << e.what() << "\n";
+      ++skipped;
+      continue;
+    }
+    loaded->push_back(std::move(l));
+  }
+  if (loaded->empty()) {
+    throw BenchError("robot problem '" + spec + "': none of its " + std::to_string(skipped) +
+                     " instances has a valid start and goal under our collision model");
   }
   NamedProblem np;
   np.name = problemName(spec);

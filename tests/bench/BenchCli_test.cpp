@@ -147,8 +147,10 @@ TEST(BenchCli, InterruptKeepsFinishedRunsAndResumeCompletes) {
   for (const auto& e : fs::recursive_directory_iterator(fs::path(out) / "runs")) {
     if (e.is_regular_file()) {
       EXPECT_EQ(e.path().extension(), ".json") << e.path();  // no temporary files left over
-      EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(readFile(e.path().string()))))
-          << e.path();
+      EXPECT_NO_THROW({
+        const auto parsed = nlohmann::json::parse(readFile(e.path().string()));
+        EXPECT_FALSE(parsed.is_discarded());
+      }) << e.path();
     }
   }
   const auto resumed = runCli(args + " --resume");

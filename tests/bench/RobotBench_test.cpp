@@ -85,5 +85,46 @@ TEST(RobotBench, BadRobotSpecsAreClearErrors) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
 }
 
+// Instances whose start or goal is invalid under our sphere model are left out of a
+// family (with a note); a family with none left is an error.
+TEST(RobotBench, InstancesWithInvalidStartOrGoalAreLeftOut) {
+  if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
+  TempDir dir;
+  const std::string box = RobotModel::dataDirectory() + "/mbm/panda/box/";
+  const std::string request = readFile(box + "request0001.yaml");
+  // A box around the robot's base: every configuration collides.
+  const std::string blocked = R"(world:
+  collision_objects:
+    - id: block
+      primitives: [{type: box, dimensions: [3, 3, 3]}]
+      primitive_poses: [{position: [0, 0, 0], orientation: [0, 0, 0, 1]}]
+)";
+  const std::string mixed = dir.file("mixed");
+  std::filesystem::create_directories(mixed);
+  writeFile(mixed + "/scene0001.yaml", readFile(box + "scene0001.yaml"));
+  writeFile(mixed + "/request0001.yaml", request);
+  writeFile(mixed + "/scene0002.yaml", blocked);
+  writeFile(mixed + "/request0002.yaml", request);
+  bench::BenchConfig c;
+  c.problems = {"panda:" + mixed};
+  c.planners = {"JITstar"};
+  c.runs = 1;
+  const auto problems = bench::resolveProblems(c);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].instances, 1u);
+
+  const std::string none = dir.file("none");
+  std::filesystem::create_directories(none);
+  writeFile(none + "/scene0001.yaml", blocked);
+  writeFile(none + "/request0001.yaml", request);
+  c.problems = {"panda:" + none};
+  try {
+    bench::resolveProblems(c);
+    ADD_FAILURE() << "a family without a valid instance was accepted";
+  } catch (const bench::BenchError& e) {
+    EXPECT_NE(std::string(e.what()).find("none of its 1 instances"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace jitstar::testing

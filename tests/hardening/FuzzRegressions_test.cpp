@@ -118,9 +118,9 @@ TEST(FuzzRegressions, BenchConfigSeedOutOfRange) {
 // yaml-cpp throw YAML::BadSubscript out of requestFromYaml (std::terminate in the CLI's
 // caller instead of a SceneError). The same holds for a scene's nested maps.
 TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
-  for (const std::string text : {"start_state:\n  joints_st", "start_state: joints_st\n",
-                                 "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
-                                 "goal_constraints: [7]\n"}) {
+  for (const char* text : {"start_state:\n  joints_st", "start_state: joints_st\n",
+                                  "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
+                                  "goal_constraints: [7]\n"}) {
     try {
       requestFromYaml(text);
       ADD_FAILURE() << "accepted: " << text;
@@ -128,8 +128,8 @@ TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
       EXPECT_NE(std::string(e.what()).find("request"), std::string::npos) << e.what();
     }
   }
-  for (const std::string text : {"world: {collision_objects: [7]}\n",
-                                 "world:\n  collision_objects:\n    - primitives: 3\n"}) {
+  for (const char* text : {"world: {collision_objects: [7]}\n",
+                                  "world:\n  collision_objects:\n    - primitives: 3\n"}) {
     EXPECT_THROW(sceneFromYaml(text), SceneError) << text;
   }
 }
