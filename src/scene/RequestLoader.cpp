@@ -56,13 +56,7 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
 }  // namespace
 
 MotionRequest requestFromYaml(const std::string& text, const std::string& source) {
-  // A node of the wrong kind (a scalar where a map is read) makes yaml-cpp throw its own
-  // exceptions: they are bad input too.
-  try {
-    return parseMotionRequest(text, source);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(source + ": unexpected YAML structure: " + e.what());
-  }
+  return scene::withYamlErrors(source, [&] { return parseMotionRequest(text, source); });
 }
 
 MotionRequest loadRequest(const std::string& path) {

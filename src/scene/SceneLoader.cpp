@@ -103,13 +103,7 @@ Scene parseScene(const std::string& text, const std::string& source) {
 }  // namespace
 
 Scene sceneFromYaml(const std::string& text, const std::string& source) {
-  // A node of the wrong kind (a scalar where a map is read) makes yaml-cpp throw its own
-  // exceptions: they are bad input too.
-  try {
-    return parseScene(text, source);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(source + ": unexpected YAML structure: " + e.what());
-  }
+  return scene::withYamlErrors(source, [&] { return parseScene(text, source); });
 }
 
 Scene loadScene(const std::string& path) {

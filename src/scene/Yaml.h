@@ -21,6 +21,17 @@ inline YAML::Node parseYaml(const std::string& text, const std::string& source) 
   }
 }
 
+/** Runs a reader; a node of the wrong kind (a scalar where a map is read) makes yaml-cpp
+ *  throw its own exceptions, which are bad input too: they become SceneErrors. */
+template <typename Read>
+auto withYamlErrors(const std::string& source, Read&& read) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source + ": unexpected YAML structure: " + e.what());
+  }
+}
+
 inline std::string readFile(const std::string& path, const char* what) {
   std::ifstream in(path);
   if (!in) throw SceneError(std::string("cannot read ") + what + " '" + path + "'");

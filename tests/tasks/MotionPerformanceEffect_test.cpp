@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "jitstar/Bench.h"
+#include "hardening/Sanitizers.h"
 #include "robot/RobotData.h"
 
 namespace jitstar::testing {
@@ -42,6 +43,10 @@ double medianMinSigma(const std::string& spec, const std::string& planner) {
 }
 
 TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnGpitAndPwt) {
+  // A property of the planner's choices, not of memory safety (RobotBench and
+  // CliRobotPlan run the same code under the sanitizers): 4.5 s in a Release build,
+  // 3.5 minutes under ASan. It held in both when measured.
+  if (kUnderSanitizer) GTEST_SKIP() << "statistical planner property; slow under sanitizers";
   for (const std::string& spec :
        {"panda:" + repoData("tasks/gpit"), "two-pandas:" + repoData("tasks/pwt")}) {
     SCOPED_TRACE(spec);
