@@ -72,10 +72,6 @@ std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
   return it->get<T>();
 }
 
-}  // namespace
-
-namespace {
-
 /** Runs the request's refinement on r's exact path until the end of the budget and
  *  reports the refined path if it re-validates (a refined path that does not is a
  *  failed run: refinement must keep paths valid). */
