@@ -25,7 +25,7 @@ struct KpiRow {
   /** Largest CPU time - budget over the runs that recorded CPU time (s): the planner's
    *  own overrun, without the time the machine did not run it. */
   std::optional<double> worstCpuOverrun;
-  std::size_t failures{0};   ///< runs that crashed, were killed or returned an invalid path
+  std::size_t failures{0};  ///< runs that crashed, were killed or returned an invalid path
   double successRate() const { return runs ? double(successes) / double(runs) : 0.0; }
 };
 

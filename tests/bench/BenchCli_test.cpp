@@ -185,8 +185,7 @@ TEST(BenchCli, BadInputIsRejectedAndNothingIsOverwritten) {
   expectError(runCli("bench --config " + dir.file("zero.json") + out), "'runs' must be");
   // An output folder that cannot be created (below a regular file) fails before any run.
   writeFile(dir.file("plain"), "a file");
-  expectError(runCli("bench " + kCampaign + " --out " + dir.file("plain") + "/x"),
-              "cannot create");
+  expectError(runCli("bench " + kCampaign + " --out " + dir.file("plain") + "/x"), "cannot create");
   EXPECT_FALSE(fs::exists(dir.file("x")));
 
   // A folder holding another benchmark, or other files, is left as it is.

@@ -119,8 +119,8 @@ TEST(FuzzRegressions, BenchConfigSeedOutOfRange) {
 // caller instead of a SceneError). The same holds for a scene's nested maps.
 TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
   for (const char* text : {"start_state:\n  joints_st", "start_state: joints_st\n",
-                                  "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
-                                  "goal_constraints: [7]\n"}) {
+                           "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
+                           "goal_constraints: [7]\n"}) {
     try {
       requestFromYaml(text);
       ADD_FAILURE() << "accepted: " << text;
@@ -129,7 +129,7 @@ TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
     }
   }
   for (const char* text : {"world: {collision_objects: [7]}\n",
-                                  "world:\n  collision_objects:\n    - primitives: 3\n"}) {
+                           "world:\n  collision_objects:\n    - primitives: 3\n"}) {
     EXPECT_THROW(sceneFromYaml(text), SceneError) << text;
   }
 }

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "jitstar/Bench.h"
 #include "hardening/Sanitizers.h"
+#include "jitstar/Bench.h"
 #include "robot/RobotData.h"
 
 namespace jitstar::testing {
