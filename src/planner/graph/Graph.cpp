@@ -38,6 +38,8 @@ void Graph::clear() {
   alive_ = 0;
   nn_->clear();
   ++version_;
+  ++epoch_;
+  added_.clear();
 }
 
 VertexId Graph::add(const ompl::base::State* state) {
@@ -55,6 +57,7 @@ VertexId Graph::add(const ompl::base::State* state) {
   v.alive = true;
   ++alive_;
   if (!idsDirty_) ids_.push_back(id);
+  added_.push_back(id);
   if (usesGnat()) nn_->add(id);
   if (realVector_) {
     if (coords_.size() < vertices_.size() * dimension_)
@@ -114,13 +117,24 @@ void Graph::computeNeighbourhoodSize(double informedMeasure) {
 const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   Vertex& v = vertices_[id];
   if (v.neighboursVersion == version_) return v.neighbours;
-  auto& out = v.neighbours;
-  out.clear();
+  auto& out = v.neighbours;  // updateNeighbours reads the previous list before replacing it
   if (scanning()) {
-    scanNeighbours(id, out);
+    const bool update =
+        useKNearest_ && v.neighboursEpoch == epoch_ && v.neighboursK >= k_ && v.neighboursK > 0;
+    if (update) {
+      updateNeighbours(id, out);
+    } else {
+      out.clear();
+      scanNeighbours(id, out);
+    }
     v.neighboursVersion = version_;
+    v.neighboursEpoch = epoch_;
+    v.neighboursSerial = added_.size();
+    v.neighboursK = useKNearest_ ? k_ : 0;
     return out;
   }
+  v.neighboursK = 0;
+  out.clear();
   if (useKNearest_) {
     nn_->nearestK(id, k_ + 2, out);
     // Exact distance ties (collinear JIT Edge surrogates make them) would let the
@@ -183,10 +197,39 @@ void Graph::scanNeighbours(VertexId id, std::vector<VertexId>& out) {
   for (const auto& r : ranked_) out.push_back(r.second);
 }
 
+void Graph::updateNeighbours(VertexId id, std::vector<VertexId>& out) {
+  // Candidates: the previous neighbours (a superset of the k' nearest of the vertices then,
+  // addNow may have appended some) and every vertex added since; the k smallest by
+  // (squared distance, id) are what a full scan would return.
+  Vertex& v = vertices_[id];
+  const double* x = coords_.data() + id * dimension_;
+  const auto d2 = [&](VertexId other) {
+    const double* y = coords_.data() + other * dimension_;
+    double s = 0.0;
+    for (std::size_t i = 0; i < dimension_; ++i) {
+      const double d = x[i] - y[i];
+      s += d * d;
+    }
+    return s;
+  };
+  ranked_.clear();
+  for (VertexId n : v.neighbours) ranked_.emplace_back(d2(n), n);
+  for (std::size_t i = v.neighboursSerial; i < added_.size(); ++i) {
+    if (added_[i] != id) ranked_.emplace_back(d2(added_[i]), added_[i]);
+  }
+  std::sort(ranked_.begin(), ranked_.end());
+  ranked_.erase(std::unique(ranked_.begin(), ranked_.end()), ranked_.end());
+  if (ranked_.size() > k_) ranked_.resize(k_);
+  out.clear();
+  for (const auto& r : ranked_) out.push_back(r.second);
+}
+
 void Graph::rebuildIndex() {
   nn_->clear();
   if (usesGnat()) nn_->add(ids());
   ++version_;
+  ++epoch_;
+  added_.clear();
 }
 
 }  // namespace jitstar::planner

@@ -58,6 +58,9 @@ class Graph {
   bool scanning() const;
   bool usesGnat() const;
   void scanNeighbours(VertexId id, std::vector<VertexId>& out);
+  /** The k nearest from the vertex's previous k' >= k nearest and the vertices added
+   *  since (exact: nothing was removed in between). */
+  void updateNeighbours(VertexId id, std::vector<VertexId>& out);
   void rebuildIndex();
   void computeNeighbourhoodSize(double informedMeasure);
 
@@ -75,6 +78,10 @@ class Graph {
   std::vector<std::pair<double, VertexId>> ranked_;
   Search search_{Search::Auto};
   std::uint64_t version_{1};
+  // Vertices added since the last removal (epoch), in order: a batch only adds vertices,
+  // so a vertex's k nearest change only by those (see updateNeighbours).
+  std::uint64_t epoch_{1};
+  std::vector<VertexId> added_;
   bool useKNearest_{true};
   double rewireFactor_{1.001};
   std::size_t k_{1};

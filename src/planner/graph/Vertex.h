@@ -51,6 +51,10 @@ struct Vertex {
   // Cached RGG neighbours (valid while neighboursVersion matches the graph's version).
   std::uint64_t neighboursVersion{0};
   std::vector<VertexId> neighbours;
+  // How the cached k nearest were found, for updating them after a batch (Graph::neighbours).
+  std::uint64_t neighboursEpoch{0};  ///< the graph's epoch (no removal since) at the scan
+  std::size_t neighboursSerial{0};   ///< vertices added before it (Graph's addition log)
+  std::size_t neighboursK{0};        ///< k then (0: not a k-nearest scan)
 };
 
 }  // namespace jitstar::planner

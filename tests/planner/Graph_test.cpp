@@ -1,0 +1,89 @@
+// Neighbourhoods of the random geometric graph: after each batch (only additions) the
+// k nearest are updated from the previous ones and the new vertices instead of a scan of
+// every vertex; right after a batch they must equal the exact k nearest by (distance,
+// id), also when vertices were added between batches (addNow), after a removal, and for
+// vertices not queried in the previous batch.
+#include "graph/Graph.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace jitstar {
+namespace {
+
+using planner::Graph;
+using planner::VertexId;
+
+struct Space {
+  explicit Space(unsigned dim) : dim(dim) {
+    auto space = std::make_shared<ompl::base::RealVectorStateSpace>(dim);
+    space->setBounds(0.0, 1.0);
+    si = std::make_shared<ompl::base::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ompl::base::State*) { return true; });
+    si->setup();
+  }
+  unsigned dim;
+  ompl::base::SpaceInformationPtr si;
+};
+
+std::vector<VertexId> exactNearest(Graph& g, const std::vector<std::vector<double>>& x,
+                                   VertexId id) {
+  std::vector<std::pair<double, VertexId>> ranked;
+  for (VertexId other : g.ids()) {
+    if (other == id) continue;
+    double d2 = 0.0;
+    for (std::size_t i = 0; i < x[id].size(); ++i)
+      d2 += (x[id][i] - x[other][i]) * (x[id][i] - x[other][i]);
+    ranked.emplace_back(d2, other);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  if (ranked.size() > g.k()) ranked.resize(g.k());
+  std::vector<VertexId> out;
+  for (const auto& r : ranked) out.push_back(r.second);
+  return out;
+}
+
+TEST(Graph, UpdatedNeighbourhoodsEqualExactOnesAcrossBatches) {
+  Space space(8);  // R^8 with few vertices: neighbours are found by scanning
+  Graph g(space.si);
+  g.setNeighbourhood(true, 1.001, 1.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::vector<double>> coords;  // by vertex id
+  const auto add = [&](bool now) {
+    ompl::base::ScopedState<> s(space.si);
+    std::vector<double> x(space.dim);
+    for (unsigned i = 0; i < space.dim; ++i) s[i] = x[i] = u(rng);
+    const VertexId id = now ? g.addNow(s.get()) : g.add(s.get());
+    if (coords.size() <= id) coords.resize(id + 1);
+    coords[id] = x;
+  };
+  std::size_t checked = 0;
+  for (int batch = 0; batch < 12; ++batch) {
+    for (int i = 0; i < 60; ++i) add(false);
+    if (batch == 7) {  // a removal: every cached neighbourhood must be rebuilt
+      std::size_t n = 0;
+      g.removeIf([&n](VertexId) { return ++n % 5 == 0; });
+    }
+    g.startBatch(1.0);
+    // Right after a batch every neighbourhood is the exact k nearest, in order.
+    for (VertexId id : g.ids()) {
+      if (batch % 3 == 1 && id % 2 == 1) continue;  // some stay unqueried for a batch
+      EXPECT_EQ(g.neighbours(id), exactNearest(g, coords, id))
+          << "vertex " << id << " in batch " << batch;
+      ++checked;
+    }
+    // Between batches JIT* adds vertices that join the current neighbourhoods at once.
+    for (int i = 0; i < 3; ++i) add(true);
+  }
+  EXPECT_GT(checked, 3000u);
+}
+
+}  // namespace
+}  // namespace jitstar
