@@ -180,9 +180,9 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     j["problem"] = p;
     j["seed"] = run.seed;
     addRunFields(j, r, run.timeLimit);
-    j["motion_performance"] = o.motionPerformance && bench::usesMotionPerformance(run.planner);
-    j["refine_time"] = r.refineTime ? ordered_json(*r.refineTime) : ordered_json(nullptr);
-    j["unrefined_cost"] = r.unrefinedCost ? ordered_json(*r.unrefinedCost) : ordered_json(nullptr);
+    j["motion_performance"] = static_cast<bool>(request.refine);  // set up with the module
+    j["refine_time"] = orNull(r.refineTime);
+    j["unrefined_cost"] = orNull(r.unrefinedCost);
     j["joint_names"] = robot.jointNames();
     if (sigma.empty()) {
       j["min_sigma_min"] = nullptr;

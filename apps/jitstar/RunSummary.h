@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 
 #include "jitstar/Bench.h"
@@ -25,16 +26,16 @@ inline void printOutcome(std::ostream& os, const bench::RunRecord& r) {
   }
 }
 
+/** A value, or JSON null when there is none. */
+template <typename T>
+nlohmann::ordered_json orNull(const std::optional<T>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
 /** The result fields of a run that `plan` writes for abstract and robot problems alike
  *  (after "problem" and "seed"), in their order. */
 inline void addRunFields(nlohmann::ordered_json& j, const bench::RunRecord& r, double timeLimit) {
   using nlohmann::ordered_json;
-  const auto orNull = [](const std::optional<double>& v) {
-    return v ? ordered_json(*v) : ordered_json(nullptr);
-  };
-  const auto countOrNull = [](const std::optional<std::uint64_t>& v) {
-    return v ? ordered_json(*v) : ordered_json(nullptr);
-  };
   j["solved"] = !r.path.empty();
   j["exact"] = r.exact;
   j["time_limit"] = timeLimit;
@@ -47,9 +48,9 @@ inline void addRunFields(nlohmann::ordered_json& j, const bench::RunRecord& r, d
   for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
   j["cost_history"] = history;
   j["path"] = r.path.empty() ? ordered_json(nullptr) : ordered_json(r.path);
-  j["state_collision_checks"] = countOrNull(r.stateChecks);
-  j["edge_collision_checks"] = countOrNull(r.edgeChecks);
-  j["samples"] = countOrNull(r.samples);
+  j["state_collision_checks"] = orNull(r.stateChecks);
+  j["edge_collision_checks"] = orNull(r.edgeChecks);
+  j["samples"] = orNull(r.samples);
 }
 
 }  // namespace jitstar::cli

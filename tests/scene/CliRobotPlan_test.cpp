@@ -18,13 +18,18 @@ using jitstar::testing::writeFile;
 
 std::string mbm(const std::string& rel) { return testing::sharedData("mbm/panda/" + rel); }
 
+/** `jitstar plan` of the Panda on MBM box problem 0001, 1,500 iterations, seed 11. */
+testing::CliResult planBox(const std::string& extra) {
+  return runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) +
+                " --request " + shellQuote(mbm("box/request0001.yaml")) +
+                " --max-iterations 1500 --seed 11 " + extra);
+}
+
 TEST(CliRobotPlan, PlansAPandaProblemAndWritesJson) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir dir;
   const std::string out = dir.file("result.json");
-  const auto r = runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) +
-                        " --request " + shellQuote(mbm("box/request0001.yaml")) +
-                        " --max-iterations 1500 --seed 11 --out " + shellQuote(out));
+  const auto r = planBox("--out " + shellQuote(out));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(readFile(out));
@@ -62,10 +67,7 @@ TEST(CliRobotPlan, NoMotionPerformancePlansPlainJitStar) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir dir;
   const std::string out = dir.file("result.json");
-  const auto r =
-      runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
-             shellQuote(mbm("box/request0001.yaml")) +
-             " --max-iterations 1500 --seed 11 --no-motion-performance --out " + shellQuote(out));
+  const auto r = planBox("--no-motion-performance --out " + shellQuote(out));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(readFile(out));
   ASSERT_TRUE(j["exact"].get<bool>());
