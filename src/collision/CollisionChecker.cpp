@@ -14,16 +14,18 @@ using collision::PrimitiveSet;
 
 namespace {
 
-/** Per-thread scratch: link frames, world sphere centres (placed lazily, per slot),
- *  bounding sphere centres, and the sphere lists of a self check. */
+/** Per-thread scratch: frames, joint sines and cosines, world sphere centres (placed lazily, per
+ * slot), bounding sphere centres, and the sphere lists of a self check. */
 struct Scratch {
   std::vector<Frame> frames;
+  std::vector<double> trig;
   std::vector<double> x, y, z;
   std::vector<Eigen::Vector3d> bound;
   std::vector<unsigned char> placed;
   std::vector<std::uint32_t> nearA, nearB;
   void resize(const collision::SphereRobot& s) {
-    if (frames.size() < s.numLinks) frames.resize(s.numLinks);
+    if (frames.size() < s.numFrames()) frames.resize(s.numFrames());
+    if (trig.size() < 2 * s.steps.size()) trig.resize(2 * s.steps.size());
     if (x.size() < s.r.size()) {
       x.resize(s.r.size());
       y.resize(s.r.size());
@@ -45,6 +47,14 @@ Scratch& scratch() {
 
 enum : unsigned { kScene = 1u, kSelf = 2u };
 
+/** A primitive a slot can reach: its world-axis-aligned bounding box (centre, half
+ *  extents), type (0 box, 1 cylinder, 2 sphere) and index into its PrimitiveSet. Packed
+ *  per slot so that the bounding-box pre-test reads one contiguous array. */
+struct Candidate {
+  double px, py, pz, ex, ey, ez;
+  std::uint32_t type, k;
+};
+
 /** A contact found: slot and the primitive (scene) or the other slot (self). */
 struct Hit {
   bool found{false};
@@ -57,22 +67,29 @@ struct Hit {
 struct CollisionChecker::Impl {
   Impl(const RobotModel& r, const Scene& s) : robot(r), scene(s), spheres(r), prims(s) {
     const std::size_t slots = spheres.slotLink.size();
-    for (int t = 0; t < 3; ++t) candidates[t].resize(slots);
+    candidateBegin.push_back(0);
     for (std::size_t k = 0; k < slots; ++k) {
       // Everything a slot can reach lies within `reach` of its root link's (fixed) origin:
-      // the lengths of the joint offsets down the chain, prismatic travel, and the slot's
-      // bounding sphere.
+      // the lengths of the joint offsets from the slot's frame up the chain, prismatic
+      // travel, and the slot's bounding sphere in its frame. A slot fixed to the world
+      // has its bounding sphere in world coordinates.
       const auto& links = robot.links();
-      auto li = static_cast<std::size_t>(spheres.slotLink[k]);
       double reach = spheres.slotCenter[k].norm() + spheres.slotRadius[k];
-      while (links[li].parent >= 0) {
-        reach += links[li].origin.translation().norm();
-        if (links[li].type == RobotModel::JointType::Prismatic) {
-          reach += std::max(std::abs(links[li].lower), std::abs(links[li].upper));
+      Eigen::Vector3d anchor = Eigen::Vector3d::Zero();
+      const std::int32_t frameLink =
+          spheres.frameLink[static_cast<std::size_t>(spheres.slotFrame[k])];
+      if (frameLink >= 0) {
+        auto li = static_cast<std::size_t>(frameLink);
+        while (true) {
+          if (links[li].type == RobotModel::JointType::Prismatic) {
+            reach += std::max(std::abs(links[li].lower), std::abs(links[li].upper));
+          }
+          if (links[li].parent < 0) break;
+          reach += links[li].origin.translation().norm();
+          li = static_cast<std::size_t>(links[li].parent);
         }
-        li = static_cast<std::size_t>(links[li].parent);
+        anchor = links[li].origin.translation();
       }
-      const Eigen::Vector3d anchor = links[li].origin.translation();
       reach = reach * (1.0 + 1e-9) + 1e-9;
       const PrimitiveSet* sets[3] = {&prims.boxes, &prims.cylinders, &prims.spheres};
       for (int t = 0; t < 3; ++t) {
@@ -81,9 +98,13 @@ struct CollisionChecker::Impl {
           const double d2 =
               collision::boxDistanceSq(anchor.x() - set.px[j], anchor.y() - set.py[j],
                                        anchor.z() - set.pz[j], set.ex[j], set.ey[j], set.ez[j]);
-          if (d2 <= reach * reach) candidates[t][k].push_back(j);
+          if (d2 <= reach * reach) {
+            candidates.push_back({set.px[j], set.py[j], set.pz[j], set.ex[j], set.ey[j], set.ez[j],
+                                  static_cast<std::uint32_t>(t), j});
+          }
         }
       }
+      candidateBegin.push_back(static_cast<std::uint32_t>(candidates.size()));
     }
   }
 
@@ -91,8 +112,10 @@ struct CollisionChecker::Impl {
   Scene scene;
   collision::SphereRobot spheres;
   collision::Primitives prims;
-  /** Per primitive type and slot: the primitives the slot can reach at all. */
-  std::vector<std::vector<std::uint32_t>> candidates[3];
+  /** The primitives each slot can reach at all: candidates[candidateBegin[slot] ..
+   *  candidateBegin[slot + 1]). */
+  std::vector<Candidate> candidates;
+  std::vector<std::uint32_t> candidateBegin;
 
   void place(std::size_t slot, Scratch& s) const {
     if (s.placed[slot]) return;
@@ -100,25 +123,50 @@ struct CollisionChecker::Impl {
     s.placed[slot] = 1;
   }
 
-  /** Slot against the primitives of one type it can reach: the primitive's world
-   *  bounding box, then the primitive itself, against the slot's bounding sphere; then
-   *  the slot's spheres. */
+  /** The exact test of a slot against one primitive whose bounding box its bounding
+   *  sphere reaches: the primitive against the bounding sphere, then the slot's spheres. */
   template <int Type>
-  bool slotHitsSet(const PrimitiveSet& set, std::size_t slot, Scratch& s,
-                   std::size_t* which) const {
+  bool slotHits(const PrimitiveSet& set, std::uint32_t k, std::size_t slot, Scratch& s) const {
+    const Eigen::Vector3d& b = s.bound[slot];
+    if (!collision::touches<Type>(set, k, b.x(), b.y(), b.z(), spheres.slotRadius[slot])) {
+      return false;
+    }
+    place(slot, s);
+    return collision::anyTouches<Type>(set, k, s.x.data(), s.y.data(), s.z.data(), spheres.r.data(),
+                                       spheres.slotBegin[slot], spheres.slotEnd[slot]);
+  }
+
+  /** Slot against the primitives it can reach: each primitive's world bounding box grown
+   *  by the slot's bounding radius first (|d| <= e + r on every axis), then the exact
+   *  test. */
+  bool slotHitsScene(std::size_t slot, Scratch& s, std::size_t* which) const {
     const Eigen::Vector3d& b = s.bound[slot];
     const double bx = b.x(), by = b.y(), bz = b.z(), br = spheres.slotRadius[slot];
-    for (const std::uint32_t k : candidates[Type][slot]) {
-      // Bounding box grown by the radius: |d| <= e + r on every axis.
-      if (std::abs(bx - set.px[k]) > set.ex[k] + br || std::abs(by - set.py[k]) > set.ey[k] + br ||
-          std::abs(bz - set.pz[k]) > set.ez[k] + br) {
+    const Candidate* c = candidates.data() + candidateBegin[slot];
+    const Candidate* end = candidates.data() + candidateBegin[slot + 1];
+    for (; c != end; ++c) {
+      if (std::abs(bx - c->px) > c->ex + br || std::abs(by - c->py) > c->ey + br ||
+          std::abs(bz - c->pz) > c->ez + br) {
         continue;
       }
-      if (!collision::touches<Type>(set, k, bx, by, bz, br)) continue;
-      place(slot, s);
-      if (collision::anyTouches<Type>(set, k, s.x.data(), s.y.data(), s.z.data(), spheres.r.data(),
-                                      spheres.slotBegin[slot], spheres.slotEnd[slot])) {
-        *which = set.index[k];
+      const PrimitiveSet* set = nullptr;
+      bool hit = false;
+      switch (c->type) {
+        case 0:
+          set = &prims.boxes;
+          hit = slotHits<0>(*set, c->k, slot, s);
+          break;
+        case 1:
+          set = &prims.cylinders;
+          hit = slotHits<1>(*set, c->k, slot, s);
+          break;
+        default:
+          set = &prims.spheres;
+          hit = slotHits<2>(*set, c->k, slot, s);
+          break;
+      }
+      if (hit) {
+        *which = set->index[c->k];
         return true;
       }
     }
@@ -167,10 +215,12 @@ struct CollisionChecker::Impl {
   Hit check(const double* q, unsigned what) const {
     Scratch& s = scratch();
     s.resize(spheres);
-    spheres.forward(q, s.frames.data());
+    s.frames[0].R.setIdentity();
+    s.frames[0].t.setZero();
+    spheres.forward(q, s.frames.data(), s.trig.data());
     const std::size_t slots = spheres.slotLink.size();
     for (std::size_t k = 0; k < slots; ++k) {
-      const Frame& f = s.frames[spheres.slotLink[k]];
+      const Frame& f = s.frames[static_cast<std::size_t>(spheres.slotFrame[k])];
       s.bound[k].noalias() = f.R * spheres.slotCenter[k];
       s.bound[k] += f.t;
       s.placed[k] = 0;
@@ -178,11 +228,7 @@ struct CollisionChecker::Impl {
     if (what & kScene) {
       for (std::size_t k = 0; k < slots; ++k) {
         std::size_t which = 0;
-        if (slotHitsSet<0>(prims.boxes, k, s, &which) ||
-            slotHitsSet<1>(prims.cylinders, k, s, &which) ||
-            slotHitsSet<2>(prims.spheres, k, s, &which)) {
-          return {true, false, k, which};
-        }
+        if (slotHitsScene(k, s, &which)) return {true, false, k, which};
       }
     }
     if (what & kSelf) {

@@ -1,11 +1,34 @@
 #include "collision/SphereRobot.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
+#include "collision/SinCos.h"
+
 namespace jitstar::collision {
 
-SphereRobot::SphereRobot(const RobotModel& robot) : numLinks(robot.links().size()) {
+namespace {
+
+/** A rotation that takes the z axis to `axis` (unit). */
+Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+}
+
+/** The motion of a joint held at a constant value. */
+Eigen::Isometry3d heldMotion(const RobotModel::Link& l) {
+  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+  if (l.type == RobotModel::JointType::Revolute) {
+    m.linear() = Eigen::AngleAxisd(l.fixedValue, l.axis).toRotationMatrix();
+  } else if (l.type == RobotModel::JointType::Prismatic) {
+    m.translation() = l.fixedValue * l.axis;
+  }
+  return m;
+}
+
+}  // namespace
+
+SphereRobot::SphereRobot(const RobotModel& robot) {
   const auto& links = robot.links();
   // Links needed: those with spheres and their ancestors.
   std::vector<char> needed(links.size(), 0);
@@ -13,48 +36,59 @@ SphereRobot::SphereRobot(const RobotModel& robot) : numLinks(robot.links().size(
     if (!links[i].spheres.empty()) needed[i] = 1;
     if (needed[i] && links[i].parent >= 0) needed[static_cast<std::size_t>(links[i].parent)] = 1;
   }
+  // Per link: its frame and the link's pose in that frame. A moving link's frame is the
+  // link frame turned by zTo(axis), so the offset is that rotation's inverse.
+  std::vector<std::int32_t> frameOf(links.size(), 0);
+  std::vector<Eigen::Isometry3d> offset(links.size(), Eigen::Isometry3d::Identity());
+  frameLink.push_back(-1);
   for (std::size_t i = 0; i < links.size(); ++i) {
     if (!needed[i]) continue;
     const auto& l = links[i];
-    KinematicStep s;
-    s.link = static_cast<std::int32_t>(i);
-    s.parent = l.parent;
-    s.coordinate = l.coordinate;
-    s.value = l.fixedValue;
-    s.R0 = l.origin.linear();
-    s.t0 = l.origin.translation();
-    s.axis = l.axis;
-    switch (l.type) {
-      case RobotModel::JointType::Fixed:
-        s.kind = 0;
-        break;
-      case RobotModel::JointType::Revolute:
-        s.kind = (l.axis - Eigen::Vector3d::UnitZ()).norm() < 1e-15 ? 1 : 2;
-        break;
-      case RobotModel::JointType::Prismatic:
-        s.kind = 3;
-        break;
+    const std::size_t p = static_cast<std::size_t>(std::max(l.parent, 0));
+    const Eigen::Isometry3d toJoint = l.parent >= 0 ? offset[p] * l.origin : l.origin;
+    const std::int32_t parentFrame = l.parent >= 0 ? frameOf[p] : 0;
+    if (l.coordinate < 0 || l.type == RobotModel::JointType::Fixed) {
+      frameOf[i] = parentFrame;
+      offset[i] = toJoint * heldMotion(l);
+      continue;
     }
+    KinematicStep s;
+    s.parent = parentFrame;
+    s.coordinate = l.coordinate;
+    s.prismatic = l.type == RobotModel::JointType::Prismatic;
+    const Eigen::Matrix3d turn = s.prismatic ? Eigen::Matrix3d::Identity() : zTo(l.axis);
+    s.R0 = toJoint.linear() * turn;
+    s.t0 = toJoint.translation();
+    s.axis = l.axis;
     steps.push_back(s);
+    frameOf[i] = static_cast<std::int32_t>(steps.size());
+    frameLink.push_back(static_cast<std::int32_t>(i));
+    offset[i] = Eigen::Isometry3d::Identity();
+    offset[i].linear() = turn.transpose();
   }
   for (std::size_t i = 0; i < links.size(); ++i) {
     const auto& spheres = links[i].spheres;
     if (spheres.empty()) continue;
     slotLink.push_back(static_cast<std::int32_t>(i));
+    slotFrame.push_back(frameOf[i]);
     slotBegin.push_back(static_cast<std::uint32_t>(r.size()));
-    Eigen::Vector3d lo = spheres[0].center, hi = spheres[0].center;
-    for (const auto& s : spheres) {
-      cx.push_back(s.center.x());
-      cy.push_back(s.center.y());
-      cz.push_back(s.center.z());
-      r.push_back(s.radius);
-      lo = lo.cwiseMin(s.center);
-      hi = hi.cwiseMax(s.center);
+    std::vector<Eigen::Vector3d> centres;
+    for (const auto& s : spheres) centres.push_back(offset[i] * s.center);
+    Eigen::Vector3d lo = centres[0], hi = centres[0];
+    for (std::size_t k = 0; k < spheres.size(); ++k) {
+      cx.push_back(centres[k].x());
+      cy.push_back(centres[k].y());
+      cz.push_back(centres[k].z());
+      r.push_back(spheres[k].radius);
+      lo = lo.cwiseMin(centres[k]);
+      hi = hi.cwiseMax(centres[k]);
     }
     slotEnd.push_back(static_cast<std::uint32_t>(r.size()));
     const Eigen::Vector3d c = 0.5 * (lo + hi);
     double radius = 0.0;
-    for (const auto& s : spheres) radius = std::max(radius, (s.center - c).norm() + s.radius);
+    for (std::size_t k = 0; k < spheres.size(); ++k) {
+      radius = std::max(radius, (centres[k] - c).norm() + spheres[k].radius);
+    }
     slotCenter.push_back(c);
     slotRadius.push_back(radius * (1.0 + 1e-12) + 1e-12);  // never cull a true contact
   }
@@ -68,46 +102,34 @@ SphereRobot::SphereRobot(const RobotModel& robot) : numLinks(robot.links().size(
   }
 }
 
-void SphereRobot::forward(const double* q, Frame* frames) const {
-  for (const KinematicStep& s : steps) {
-    const double v = s.coordinate >= 0 ? q[s.coordinate] : s.value;
-    Frame& f = frames[s.link];
-    Eigen::Matrix3d R;
-    Eigen::Vector3d t;
-    if (s.parent >= 0) {
-      const Frame& p = frames[s.parent];
-      R.noalias() = p.R * s.R0;
-      t.noalias() = p.R * s.t0;
-      t += p.t;
-    } else {
-      R = s.R0;
-      t = s.t0;
+void SphereRobot::forward(const double* q, Frame* frames, double* trig) const {
+  // The joints' sines and cosines first: they are independent of each other, so their
+  // polynomial chains overlap instead of waiting on the frame products.
+  const std::size_t n = steps.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!steps[k].prismatic) sinCos(q[steps[k].coordinate], trig[2 * k], trig[2 * k + 1]);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const KinematicStep& s = steps[k];
+    const Frame& p = frames[s.parent];
+    Frame& f = frames[k + 1];
+    f.R.noalias() = p.R * s.R0;
+    f.t.noalias() = p.R * s.t0;
+    f.t += p.t;
+    if (s.prismatic) {
+      f.t += f.R * (q[s.coordinate] * s.axis);
+    } else {  // rotation about the frame's z: mix the first two columns
+      const double sn = trig[2 * k], c = trig[2 * k + 1];
+      const Eigen::Vector3d c0 = f.R.col(0), c1 = f.R.col(1);
+      f.R.col(0) = c * c0 + sn * c1;
+      f.R.col(1) = c * c1 - sn * c0;
     }
-    switch (s.kind) {
-      case 1: {  // rotation about local z: mix the first two columns
-        const double c = std::cos(v), sn = std::sin(v);
-        const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
-        R.col(0) = c * c0 + sn * c1;
-        R.col(1) = c * c1 - sn * c0;
-        break;
-      }
-      case 2:
-        R = R * Eigen::AngleAxisd(v, s.axis).toRotationMatrix();
-        break;
-      case 3:
-        t += R * (v * s.axis);
-        break;
-      default:
-        break;
-    }
-    f.R = R;
-    f.t = t;
   }
 }
 
 void SphereRobot::placeSpheres(std::size_t slot, const Frame* frames, double* x, double* y,
                                double* z) const {
-  const Frame& f = frames[slotLink[slot]];
+  const Frame& f = frames[slotFrame[slot]];
   const double r00 = f.R(0, 0), r01 = f.R(0, 1), r02 = f.R(0, 2);
   const double r10 = f.R(1, 0), r11 = f.R(1, 1), r12 = f.R(1, 2);
   const double r20 = f.R(2, 0), r21 = f.R(2, 1), r22 = f.R(2, 2);

@@ -1,6 +1,8 @@
-// A robot compiled for collision checking: the links that carry spheres (and their
-// ancestors) in evaluation order, sphere centres and radii as structure of arrays, one
-// bounding sphere per link, and the link pairs of the self check.
+// A robot compiled for collision checking: one frame per moving joint (fixed joints and
+// joints held at a fixed value are folded into constant offsets, and each revolute
+// joint's frame is turned so that it rotates about its own z axis), the links that carry
+// spheres ("slots") with their centres in their frame as structure of arrays, one
+// bounding sphere per slot, and the slot pairs of the self check.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,34 +18,38 @@ struct Frame {
   Eigen::Vector3d t;
 };
 
-/** One link's step of forward kinematics. */
+/** One moving joint's step of forward kinematics: frame = parent frame * (R0, t0) *
+ *  joint motion. */
 struct KinematicStep {
-  std::int32_t link{0};
-  std::int32_t parent{-1};      ///< -1: world
-  std::int32_t coordinate{-1};  ///< -1: fixed at `value`
-  std::uint8_t kind{0};         ///< 0 fixed, 1 revolute about z, 2 revolute, 3 prismatic
-  double value{0.0};
-  Eigen::Matrix3d R0;  ///< joint frame in the parent
+  std::int32_t parent{0};      ///< frame index; 0 is the world
+  std::int32_t coordinate{0};  ///< index into q
+  bool prismatic{false};       ///< else revolute about the frame's z axis
+  Eigen::Matrix3d R0;
   Eigen::Vector3d t0;
-  Eigen::Vector3d axis;
+  Eigen::Vector3d axis;  ///< prismatic: unit direction in the joint frame
 };
 
 struct SphereRobot {
   explicit SphereRobot(const RobotModel& robot);
 
-  /** World frames of the links in `steps` (frames indexed by link). */
-  void forward(const double* q, Frame* frames) const;
-  /** World sphere centres of link `slot` into x, y, z (indexed like the model arrays). */
+  std::size_t numFrames() const { return steps.size() + 1; }
+  /** Frames 1..numFrames()-1 from q; frames[0] must hold the identity (never written
+   *  here). trig: room for 2 * steps.size() doubles. */
+  void forward(const double* q, Frame* frames, double* trig) const;
+  /** World sphere centres of `slot` into x, y, z (indexed like the model arrays). */
   void placeSpheres(std::size_t slot, const Frame* frames, double* x, double* y, double* z) const;
 
-  std::size_t numLinks{0};
-  std::vector<KinematicStep> steps;
-  // Links with spheres ("slots"): the link, its sphere range and local bounding sphere.
+  std::vector<KinematicStep> steps;  ///< frame k + 1 is computed by steps[k]
+  /** Per frame: the link whose joint moves it (-1 for the world frame). */
+  std::vector<std::int32_t> frameLink;
+  // Links with spheres ("slots"): the link, the frame it moves with, its sphere range and
+  // its bounding sphere in that frame.
   std::vector<std::int32_t> slotLink;
+  std::vector<std::int32_t> slotFrame;
   std::vector<std::uint32_t> slotBegin, slotEnd;
   std::vector<Eigen::Vector3d> slotCenter;
   std::vector<double> slotRadius;
-  // Sphere centres (link frame) and radii, grouped by slot.
+  // Sphere centres (in the slot's frame) and radii, grouped by slot.
   std::vector<double> cx, cy, cz, r;
   // Self-check pairs of slots (a < b).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> selfPairs;
