@@ -11,10 +11,12 @@
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "Commands.h"
 #include "RunSummary.h"
 #include "jitstar/Bench.h"
+#include "jitstar/DangerField.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
@@ -115,8 +117,15 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   request.seed = run.seed;
   request.timeLimit = run.timeLimit;
   request.maxIterations = run.maxIterations;
+  // The danger field fitted to the robot (only when the module runs: it costs a few
+  // thousand self checks).
+  std::optional<DangerFieldFit> field;
+  if (o.motionPerformance && bench::usesMotionPerformance(run.planner)) {
+    field = fitDangerField(robot);
+  }
   bench::addRobotMotionPerformance(request, model, problem.checker, problem.resolution,
-                                   o.motionPerformance);
+                                   o.motionPerformance,
+                                   field ? field->params : DangerFieldParams{});
   const auto checker = problem.checker;
   const RobotQuery query = problem.query;
   const double res = problem.resolution;
@@ -143,6 +152,12 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
      << run.timeLimit << " s";
   if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
   os << ", resolution " << res << " rad\n";
+  if (field && (field->refittedWithin || field->refittedBetween)) {
+    os << "danger field:     kappa refitted for this robot (kappa_links "
+       << field->params.kappaLinks << ", kappa_arms " << field->params.kappaArms << "; "
+       << 100.0 * field->rejectedWithin << " % / " << 100.0 * field->rejectedBetween
+       << " % of collision-free configurations rejected)\n";
+  }
   printOutcome(os, r);
   os << "final cost:       " << (r.finalCost ? formatNumber(*r.finalCost) : "none");
   if (r.unrefinedCost && r.refineTime) {
@@ -181,6 +196,16 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     j["seed"] = run.seed;
     addRunFields(j, r, run.timeLimit);
     j["motion_performance"] = static_cast<bool>(request.refine);  // set up with the module
+    if (field) {
+      ordered_json d;
+      d["kappa_links"] = field->params.kappaLinks;
+      d["kappa_arms"] = field->params.kappaArms;
+      d["lambda"] = field->params.lambda;
+      d["refitted"] = field->refittedWithin || field->refittedBetween;
+      j["danger_field"] = d;
+    } else {
+      j["danger_field"] = nullptr;
+    }
     j["refine_time"] = orNull(r.refineTime);
     j["unrefined_cost"] = orNull(r.unrefinedCost);
     j["joint_names"] = robot.jointNames();

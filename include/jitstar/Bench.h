@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "jitstar/DangerField.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -114,10 +115,11 @@ bool usesMotionPerformance(const std::string& planner);
  *  usesMotionPerformance (and with enabled), JIT*'s manipulability keys and danger-field
  *  sampling (applyMotionPerformance) and the null-space refinement of its solution
  *  within the budget (refineRobotPath at the problem's resolution); other JIT* variants
- *  get the module switched off. Keeps a configure hook already in the request. */
+ *  get the module switched off. Keeps a configure hook already in the request.
+ *  dangerField: the sample filter's parameters (fitDangerField gives them for a robot). */
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
-                               bool enabled = true);
+                               bool enabled = true, const DangerFieldParams& dangerField = {});
 
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {

@@ -81,6 +81,28 @@ std::vector<std::vector<Segment>> armLinks(const RobotModel& model, const Eigen:
 DangerAssessment assessDanger(const RobotModel& model, const Eigen::VectorXd& q,
                               const DangerFieldParams& params);
 
+/** How a field treats a robot's self-collision-free configurations. */
+struct DangerFieldFit {
+  DangerFieldParams params;     ///< the parameters to use
+  double rejectedWithin{0.0};   ///< fraction rejected by the within-arm risk (with params)
+  double rejectedBetween{0.0};  ///< fraction rejected by the between-arms risk (with params)
+  bool refittedWithin{false};   ///< kappaLinks was replaced
+  bool refittedBetween{false};  ///< kappaArms was replaced
+  std::size_t freeSamples{0};   ///< configurations the fractions are over
+};
+
+/** Fits a field to a robot it was not calibrated on. The defaults come from the Panda
+ *  (3.5 % of its collision-free configurations rejected within an arm, 1.7 % between
+ *  two Pandas 0.8 m apart); on a robot with other proportions they can reject nearly
+ *  everything (Baxter's arms, 0.44 m apart at the shoulders, always are "in danger"
+ *  under the Panda's kappaArms). Draws `samples` uniform configurations (seeded), keeps
+ *  those free of self-collision under the robot's sphere model, and where `params`
+ *  reject more than `maxRejected` of them replaces that kappa by the one that rejects
+ *  the Panda's fraction. The Panda keeps its calibration. */
+DangerFieldFit fitDangerField(const RobotModel& model, const DangerFieldParams& params = {},
+                              std::size_t samples = 2000, unsigned seed = 1,
+                              double maxRejected = 0.10);
+
 /** A sample filter for JITstar::setSampleFilter: true (keep) when the configuration's
  *  risks are below lambda. The state space must have model.dof() real coordinates. */
 std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(

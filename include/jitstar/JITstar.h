@@ -51,6 +51,8 @@ struct JITstarStatistics {
   std::uint64_t jitEdgeSurrogates{0};  ///< surrogate vertices inserted on blocked tree edges
   std::uint64_t jitSamples{0};         ///< samples added in lens regions
   std::uint64_t filteredSamples{0};    ///< samples rejected by the sample filter
+  /** Batches finished without the filter after it rejected > 95 % of >= 1,000 draws. */
+  std::uint64_t unfilteredBatches{0};
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
@@ -165,7 +167,7 @@ class JITstar : public ompl::base::Planner {
   struct AtomicCounters {
     std::atomic<std::uint64_t> iterations{0}, stateChecks{0}, edgeChecks{0}, samples{0},
         vertices{0}, batches{0}, reverseRestarts{0}, jitEdgeShortcuts{0}, jitEdgeSurrogates{0},
-        jitSamples{0}, filteredSamples{0};
+        jitSamples{0}, filteredSamples{0}, unfilteredBatches{0};
   };
   AtomicCounters counters_;
   std::atomic<double> bestCostAtomic_{std::numeric_limits<double>::infinity()};

@@ -123,9 +123,10 @@ bool usesMotionPerformance(const std::string& planner) {
 
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
-                               bool enabled) {
+                               bool enabled, const DangerFieldParams& dangerField) {
   MotionPerformanceOptions options;
   options.enabled = enabled && usesMotionPerformance(request.planner);
+  options.dangerField = dangerField;
   auto previous = std::move(request.configure);
   request.configure = [previous, model, options](ompl::base::Planner& planner) {
     if (previous) previous(planner);
@@ -178,6 +179,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   } catch (const std::exception& e) {
     throw BenchError("robot problem '" + spec + "': cannot load the robot: " + e.what());
   }
+  // The danger field fitted once per robot (the Panda keeps its calibration).
+  const DangerFieldParams field = fitDangerField(*robot).params;
   // Load and check every instance now: a broken file fails the campaign before it runs.
   // An instance whose start or goal is invalid under our collision model (a sphere model
   // is coarser than the meshes the problem was made with) is left out, with a note.
@@ -216,7 +219,7 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   np.name = problemName(spec);
   np.instances = loaded->size();
   np.timeLimit = config.time ? *config.time : defaultRobotBudget(robot->numArms());
-  np.make = [robot, loaded](std::size_t index) {
+  np.make = [robot, loaded, field](std::size_t index) {
     const Loaded& l = loaded->at(index);
     auto model = std::make_shared<RobotModel>(*robot);
     const RobotQuery query = resolveRequest(*model, l.request);
@@ -233,8 +236,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
     instance.metrics = [model](const std::vector<std::vector<double>>& path) {
       return pathMetrics(*model, path);
     };
-    instance.prepare = [model, checker, resolution](RunRequest& request) {
-      addRobotMotionPerformance(request, model, checker, resolution);
+    instance.prepare = [model, checker, resolution, field](RunRequest& request) {
+      addRobotMotionPerformance(request, model, checker, resolution, true, field);
     };
     return instance;
   };

@@ -1,11 +1,14 @@
 // The danger field of a robot model's configurations, and the planner's sample filter.
 #include <ompl/base/StateSpace.h>
 
+#include <algorithm>
+#include <random>
 #include <stdexcept>
 #include <string>
 
 #include "jitstar/DangerField.h"
 #include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
 
 namespace jitstar {
 
@@ -27,6 +30,71 @@ std::vector<std::vector<Segment>> armLinks(const RobotModel& model, const Eigen:
 DangerAssessment assessDanger(const RobotModel& model, const Eigen::VectorXd& q,
                               const DangerFieldParams& params) {
   return assessDanger(armLinks(model, q, params.minLinkLength), params);
+}
+
+DangerFieldFit fitDangerField(const RobotModel& model, const DangerFieldParams& params,
+                              std::size_t samples, unsigned seed, double maxRejected) {
+  params.validate();
+  // The Panda calibration's rejection rates of collision-free configurations.
+  constexpr double kTargetWithin = 0.035, kTargetBetween = 0.017;
+  DangerFieldFit fit;
+  fit.params = params;
+  const CollisionChecker self(model, Scene{});
+  std::mt19937 rng(seed);
+  std::vector<double> within, between;  // risks per unit kappa
+  Eigen::VectorXd q(static_cast<Eigen::Index>(model.dof()));
+  for (std::size_t i = 0; i < samples; ++i) {
+    for (Eigen::Index d = 0; d < q.size(); ++d) {
+      q[d] = std::uniform_real_distribution<>(model.lowerLimits()[d], model.upperLimits()[d])(rng);
+    }
+    if (self.selfCollision(q)) continue;
+    const auto arms = armLinks(model, q, params.minLinkLength);
+    double w = 0.0, b = 0.0;
+    for (std::size_t a = 0; a < arms.size(); ++a) {
+      w = std::max(w, withinArmRisk(arms[a], 1.0));
+      for (std::size_t c = a + 1; c < arms.size(); ++c) {
+        b = std::max(b, betweenArmsRisk(arms[a], arms[c], 1.0));
+      }
+    }
+    within.push_back(w);
+    between.push_back(b);
+  }
+  fit.freeSamples = within.size();
+  if (within.empty()) return fit;
+  const auto rejected = [](const std::vector<double>& risks, double kappa, double lambda) {
+    const auto n =
+        std::count_if(risks.begin(), risks.end(), [&](double r) { return kappa * r >= lambda; });
+    return static_cast<double>(n) / static_cast<double>(risks.size());
+  };
+  // The kappa that rejects `target`: lambda over the risk quantile at 1 - target.
+  const auto kappaFor = [](std::vector<double> risks, double target, double lambda) {
+    const auto k = static_cast<std::size_t>(
+        std::floor((1.0 - target) * static_cast<double>(risks.size() - 1)));
+    std::nth_element(risks.begin(), risks.begin() + static_cast<std::ptrdiff_t>(k), risks.end());
+    const double quantile = risks[k];
+    return quantile > 0.0 ? lambda / quantile : 0.0;
+  };
+  fit.rejectedWithin = rejected(within, fit.params.kappaLinks, fit.params.lambda);
+  if (fit.rejectedWithin > maxRejected) {
+    const double kappa = kappaFor(within, kTargetWithin, fit.params.lambda);
+    if (kappa > 0.0) {
+      fit.params.kappaLinks = kappa;
+      fit.refittedWithin = true;
+      fit.rejectedWithin = rejected(within, kappa, fit.params.lambda);
+    }
+  }
+  if (model.numArms() > 1) {
+    fit.rejectedBetween = rejected(between, fit.params.kappaArms, fit.params.lambda);
+    if (fit.rejectedBetween > maxRejected) {
+      const double kappa = kappaFor(between, kTargetBetween, fit.params.lambda);
+      if (kappa > 0.0) {
+        fit.params.kappaArms = kappa;
+        fit.refittedBetween = true;
+        fit.rejectedBetween = rejected(between, kappa, fit.params.lambda);
+      }
+    }
+  }
+  return fit;
 }
 
 std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(

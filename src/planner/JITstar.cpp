@@ -138,15 +138,17 @@ JITstarStatistics JITstar::statistics() const {
   s.jitEdgeSurrogates = counters_.jitEdgeSurrogates.load(std::memory_order_relaxed);
   s.jitSamples = counters_.jitSamples.load(std::memory_order_relaxed);
   s.filteredSamples = counters_.filteredSamples.load(std::memory_order_relaxed);
+  s.unfilteredBatches = counters_.unfilteredBatches.load(std::memory_order_relaxed);
   s.bestCost = bestCost();
   return s;
 }
 
 void JITstar::resetCounters() {
-  for (auto* c : {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks,
-                  &counters_.samples, &counters_.vertices, &counters_.batches,
-                  &counters_.reverseRestarts, &counters_.jitEdgeShortcuts,
-                  &counters_.jitEdgeSurrogates, &counters_.jitSamples, &counters_.filteredSamples})
+  for (auto* c :
+       {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
+        &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
+        &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples,
+        &counters_.filteredSamples, &counters_.unfilteredBatches})
     c->store(0, std::memory_order_relaxed);
   bestCostAtomic_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }

@@ -184,6 +184,7 @@ void JITstar::Impl::publish() {
   c.jitEdgeSurrogates.store(jitSurrogates_, std::memory_order_relaxed);
   c.jitSamples.store(jitSamples_, std::memory_order_relaxed);
   c.filteredSamples.store(filteredSamples_, std::memory_order_relaxed);
+  c.unfilteredBatches.store(unfilteredBatches_, std::memory_order_relaxed);
 }
 
 std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& distanceToGoal) const {

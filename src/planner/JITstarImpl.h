@@ -86,7 +86,7 @@ class JITstar::Impl {
   // Motion-performance hooks, fixed when the problem starts.
   StatePenaltyFn penalty_;       // empty: no penalty, alpha has no effect
   SampleFilterFn sampleFilter_;  // empty: every sample passes
-  std::uint64_t filteredSamples_{0};
+  std::uint64_t filteredSamples_{0}, unfilteredBatches_{0};
 
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty. */
   double mixKey(double cost, double penalty) const {

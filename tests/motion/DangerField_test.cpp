@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "jitstar/Robot.h"
+#include "robot/RobotData.h"
 
 namespace jitstar {
 namespace {
@@ -108,6 +112,37 @@ TEST(DangerField, ParamsValidate) {
   params = {};
   params.minLinkLength = -1.0;
   EXPECT_THROW(params.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace jitstar
+
+namespace jitstar {
+namespace {
+
+TEST(DangerFieldFit, PandaKeepsItsCalibrationBaxterIsRefitted) {
+  JITSTAR_REQUIRE_SHARED("robots/baxter/baxter_spherized.urdf");
+  const DangerFieldFit panda = fitDangerField(RobotModel::panda());
+  EXPECT_FALSE(panda.refittedWithin);
+  EXPECT_FALSE(panda.refittedBetween);
+  EXPECT_EQ(panda.params.kappaLinks, DangerFieldParams{}.kappaLinks);
+  EXPECT_GT(panda.freeSamples, 1000u);
+  // The Panda calibration rejected 3.5 % (20,000 states); 2,000 states land nearby.
+  EXPECT_GT(panda.rejectedWithin, 0.01);
+  EXPECT_LT(panda.rejectedWithin, 0.07);
+
+  const RobotModel baxterModel = RobotModel::baxter();
+  const DangerFieldFit baxter = fitDangerField(baxterModel);
+  EXPECT_GT(baxter.freeSamples, 500u);
+  // The Panda's kappas reject most collision-free Baxter states; the refit rejects
+  // the Panda's fractions.
+  const DangerFieldFit unfitted = fitDangerField(baxterModel, {}, 2000, 1, 1.0);
+  EXPECT_GT(std::max(unfitted.rejectedWithin, unfitted.rejectedBetween), 0.5);
+  EXPECT_TRUE(baxter.refittedWithin || baxter.refittedBetween);
+  EXPECT_NEAR(baxter.rejectedWithin, 0.035, 0.01);
+  EXPECT_NEAR(baxter.rejectedBetween, 0.017, 0.01);
+  // Seeded: the same fit twice.
+  EXPECT_EQ(fitDangerField(baxterModel).params.kappaArms, baxter.params.kappaArms);
 }
 
 }  // namespace

@@ -107,6 +107,32 @@ TEST(JITstarMotionHook, FilteredSamplesNeverEnterTheGraph) {
   EXPECT_GT(stats.filteredSamples, stats.samples / 4);
 }
 
+TEST(JITstarMotionHook, AFilterThatRejectsEverythingDoesNotStopTheSearch) {
+  auto setup = makeSetup(openSquare());
+  JITstar planner(setup.si);
+  planner.setSeed(5);
+  planner.setSampleFilter([](const ob::State*) { return false; });
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  ASSERT_EQ(planner.solve(ob::IterationTerminationCondition(2000)),
+            ob::PlannerStatus::EXACT_SOLUTION);
+  const auto stats = planner.statistics();
+  EXPECT_GT(stats.vertices, 50u);
+  EXPECT_GT(stats.unfilteredBatches, 0u);
+  EXPECT_EQ(stats.unfilteredBatches, stats.batches);
+  // Each batch gave the filter its 1,000 draws before drawing without it.
+  EXPECT_GE(stats.filteredSamples, 1000u * stats.batches);
+  // A filter that rejects half of the square is never bypassed.
+  auto other = makeSetup(openSquare());
+  JITstar half(other.si);
+  half.setSeed(5);
+  half.setSampleFilter([](const ob::State* s) { return std::abs(coords(s)[1]) <= 0.5; });
+  half.setProblemDefinition(other.pdef);
+  half.setup();
+  half.solve(ob::IterationTerminationCondition(2000));
+  EXPECT_EQ(half.statistics().unfilteredBatches, 0u);
+}
+
 double bump(const ob::State* s) {
   const double* x = coords(s);
   return 5.0 * std::exp(-(x[0] * x[0] + x[1] * x[1]) / 0.05);

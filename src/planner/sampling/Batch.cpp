@@ -47,11 +47,27 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   if (owner_.useGraphPruning_) prune();
   const unsigned int batch = owner_.batchSize_;
   unsigned int added = 0;
+  // The sample filter biases sampling; it must not stop it. When it has rejected at least
+  // kFilterProbe draws of this batch and more than 95 % of them, the rest of the batch is
+  // drawn without it (a filter tuned for another robot can reject nearly everything).
+  constexpr std::uint64_t kFilterProbe = 1000;
+  std::uint64_t filtered = 0, kept = 0;
+  bool filtering = true;
   for (std::uint64_t draw = 1; added < batch; ++draw) {
     // Valid samples can be scarce: never let a batch outlive the time budget.
     if (draw % 256 == 0 && ptc()) break;
     if (!sampleInformed(scratch_)) continue;
-    if (!passesSampleFilter(scratch_)) continue;
+    if (filtering) {
+      if (!passesSampleFilter(scratch_)) {
+        ++filtered;
+        if (filtered >= kFilterProbe && filtered > 19 * kept) {
+          filtering = false;
+          ++unfilteredBatches_;
+        }
+        continue;
+      }
+      ++kept;
+    }
     if (!validator_.isValid(scratch_)) continue;
     addVertex(scratch_, false);
     ++added;
