@@ -17,6 +17,7 @@
 #include "RunSummary.h"
 #include "jitstar/Bench.h"
 #include "jitstar/DangerField.h"
+#include "jitstar/MotionPerformance.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
@@ -39,27 +40,6 @@ RobotModel loadRobot(const RobotPlanOptions& o) {
 
 /** Smallest sigma_min per arm over the waypoints and the points between them at the
  *  motion resolution. */
-std::vector<double> minSigmaMin(const RobotModel& robot,
-                                const std::vector<std::vector<double>>& path, double res) {
-  std::vector<double> best(robot.numArms(), std::numeric_limits<double>::infinity());
-  const auto n = static_cast<Eigen::Index>(robot.dof());
-  const auto visit = [&](const Eigen::VectorXd& q) {
-    for (std::size_t a = 0; a < robot.numArms(); ++a)
-      best[a] = std::min(best[a], robot.sigmaMin(a, q));
-  };
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const Eigen::Map<const Eigen::VectorXd> a(path[i].data(), n);
-    visit(a);
-    if (i + 1 == path.size()) break;
-    const Eigen::Map<const Eigen::VectorXd> b(path[i + 1].data(), n);
-    const std::size_t steps = segmentSteps((b - a).norm(), res);
-    for (std::size_t s = 1; s < steps; ++s) {
-      visit(a + (b - a) * (static_cast<double>(s) / static_cast<double>(steps)));
-    }
-  }
-  return best;
-}
-
 template <typename T>
 std::string countString(const std::optional<T>& v) {
   return v ? std::to_string(*v) : std::string("n/a");
@@ -139,7 +119,9 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   std::vector<double> sigma;
   if (!r.path.empty()) {
     check = validateRobotPath(*checker, query, r.path, res);
-    sigma = minSigmaMin(robot, r.path, res);
+    std::vector<Eigen::VectorXd> q;
+    for (const auto& p : r.path) q.push_back(Eigen::Map<const Eigen::VectorXd>(p.data(), p.size()));
+    sigma = minSigmaMinPerArm(robot, q, res);
   }
 
   std::ostream& os = std::cout;

@@ -124,6 +124,10 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
 /** The path with extra states so that no step is longer than resolution (L2, rad). */
 std::vector<Eigen::VectorXd> interpolatePath(const std::vector<Eigen::VectorXd>& path,
                                              double resolution);
+/** Per arm, the smallest sigma_min over the path interpolated at resolution. */
+std::vector<double> minSigmaMinPerArm(const RobotModel& model,
+                                      const std::vector<Eigen::VectorXd>& path,
+                                      double resolution = 0.05);
 /** min over the arms and over the path interpolated at resolution of sigma_min. */
 double minSigmaMinAlongPath(const RobotModel& model, const std::vector<Eigen::VectorXd>& path,
                             double resolution = 0.05);

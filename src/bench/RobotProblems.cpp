@@ -97,13 +97,10 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vector<double>>& path) {
   std::vector<Eigen::VectorXd> q;
   for (const auto& p : path) q.push_back(Eigen::Map<const Eigen::VectorXd>(p.data(), p.size()));
-  const auto dense = interpolatePath(q, kMetricResolution);
-  std::vector<double> sigma(robot.numArms(), std::numeric_limits<double>::infinity());
+  const std::vector<double> sigma = minSigmaMinPerArm(robot, q, kMetricResolution);
   double risk = 0.0;
   const DangerFieldParams danger;
-  for (const auto& x : dense) {
-    for (std::size_t a = 0; a < robot.numArms(); ++a)
-      sigma[a] = std::min(sigma[a], robot.sigmaMin(a, x));
+  for (const auto& x : interpolatePath(q, kMetricResolution)) {
     const auto d = assessDanger(robot, x, danger);
     risk = std::max({risk, d.maxWithinArm, d.maxBetweenArms});
   }

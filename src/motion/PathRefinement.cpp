@@ -82,13 +82,22 @@ std::vector<Eigen::VectorXd> interpolatePath(const std::vector<Eigen::VectorXd>&
   return dense;
 }
 
+std::vector<double> minSigmaMinPerArm(const RobotModel& model,
+                                      const std::vector<Eigen::VectorXd>& path, double resolution) {
+  requirePath(model, path);
+  std::vector<double> best(model.numArms(), std::numeric_limits<double>::infinity());
+  for (const auto& q : interpolatePath(path, resolution)) {
+    for (std::size_t a = 0; a < model.numArms(); ++a)
+      best[a] = std::min(best[a], model.sigmaMin(a, q));
+  }
+  return best;
+}
+
 double minSigmaMinAlongPath(const RobotModel& model, const std::vector<Eigen::VectorXd>& path,
                             double resolution) {
-  requirePath(model, path);
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& q : interpolatePath(path, resolution))
-    best = std::min(best, minSigmaMin(model, q));
-  return best;
+  const auto perArm = minSigmaMinPerArm(model, path, resolution);
+  return perArm.empty() ? std::numeric_limits<double>::infinity()
+                        : *std::min_element(perArm.begin(), perArm.end());
 }
 
 PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen::VectorXd>& path,

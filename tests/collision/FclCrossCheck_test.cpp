@@ -1,4 +1,5 @@
-// Our sphere checker against FCL on random Panda states in a MotionBenchMaker scene.
+// Our sphere checker against FCL on random Panda and Baxter states in MotionBenchMaker
+// scenes.
 // FCL sees the same spheres, placed by RobotModel::linkPoses (not the checker's own
 // kinematics), and the scene primitives as fcl::Box/Cylinder/Sphere.
 //
@@ -11,8 +12,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <iostream>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
@@ -107,21 +111,22 @@ struct FclWorld {
   }
 };
 
-TEST(FclCrossCheck, PandaAgreesOnTenThousandRandomStates) {
-  JITSTAR_REQUIRE_SHARED("mbm/panda/cage/scene0001.yaml");
-  const RobotModel robot = RobotModel::panda();
-  const Scene scene = loadScene(testing::sharedData("mbm/panda/cage/scene0001.yaml"));
+/** n uniform states of `robot` in the scene at `scenePath` (a shared-data path): scene
+ *  and self verdicts must equal FCL's outside the boundary band. */
+void expectFclAgreement(const RobotModel& robot, const std::string& scenePath, int n,
+                        std::uint32_t seed) {
+  const Scene scene = loadScene(testing::sharedData(scenePath));
   ASSERT_GE(scene.primitives.size(), 5u);
   const CollisionChecker checker(robot, scene);
   FclWorld fcl(robot, scene);
+  const auto dof = static_cast<Eigen::Index>(robot.dof());
 
-  std::mt19937 rng(20261214);
-  int sceneHits = 0, selfHits = 0, sceneBand = 0, selfBand = 0;
+  std::mt19937 rng(seed);
+  int sceneHits = 0, selfHits = 0, sceneBand = 0;
   int sceneMismatch = 0, selfMismatch = 0;
-  const int n = 10000;
   for (int k = 0; k < n; ++k) {
-    Eigen::VectorXd q(7);
-    for (Eigen::Index i = 0; i < 7; ++i) {
+    Eigen::VectorXd q(dof);
+    for (Eigen::Index i = 0; i < dof; ++i) {
       q[i] = std::uniform_real_distribution<double>(robot.lowerLimits()[i],
                                                     robot.upperLimits()[i])(rng);
     }
@@ -151,12 +156,24 @@ TEST(FclCrossCheck, PandaAgreesOnTenThousandRandomStates) {
   EXPECT_GT(selfHits, n / 50);
   EXPECT_EQ(sceneMismatch, 0);
   EXPECT_EQ(selfMismatch, 0);
-  RecordProperty("scene_collisions", sceneHits);
-  RecordProperty("self_collisions", selfHits);
-  RecordProperty("boundary_band_cases", sceneBand + selfBand);
-  std::cout << "[ FCL      ] " << n << " states: scene collisions " << sceneHits
-            << ", self collisions " << selfHits << ", disagreements in the 1e-9 band "
-            << sceneBand + selfBand << ", outside it " << sceneMismatch + selfMismatch << "\n";
+  ::testing::Test::RecordProperty("scene_collisions", sceneHits);
+  ::testing::Test::RecordProperty("self_collisions", selfHits);
+  ::testing::Test::RecordProperty("boundary_band_cases", sceneBand);
+  std::cout << "[ FCL      ] " << robot.name() << ", " << n << " states: scene collisions "
+            << sceneHits << ", self collisions " << selfHits << ", disagreements in the 1e-9 band "
+            << sceneBand << ", outside it " << sceneMismatch + selfMismatch << "\n";
+}
+
+TEST(FclCrossCheck, PandaAgreesOnTenThousandRandomStates) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/cage/scene0001.yaml");
+  expectFclAgreement(RobotModel::panda(), "mbm/panda/cage/scene0001.yaml", 10000, 20261214);
+}
+
+TEST(FclCrossCheck, BaxterAgreesOnTenThousandRandomStates) {
+  // 14 joints, 75 spheres, head and torso spheres fixed to the world, SRDF pairs.
+  JITSTAR_REQUIRE_SHARED("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml");
+  expectFclAgreement(RobotModel::baxter(),
+                     "mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml", 10000, 20261215);
 }
 
 TEST(FclCrossCheck, PandaAgreesNearContactBoundaries) {
