@@ -69,6 +69,7 @@ class JITstar::Impl {
   planner::EdgeQueue forwardQueue_;
   std::uint64_t reverseTag_{1};
   std::uint64_t forwardTag_{1};
+  double prunedAtCost_{planner::kInf};  ///< the best cost of the last pruning
   std::uint32_t sparseLevel_{1};
   bool costOrdered_{false};  // forward suboptimality factor: false = infinity, true = 1
   bool initialised_{false};
@@ -121,6 +122,8 @@ class JITstar::Impl {
   bool forwardValid(VertexId v) const { return graph_[v].forwardTag == forwardTag_; }
   double g(VertexId v) const { return forwardValid(v) ? graph_[v].costToCome : planner::kInf; }
   void restartForwardSearch();
+  /** The vertex's queued-incoming list of the current forward search. */
+  std::vector<VertexId>& queuedInto(VertexId t);
   bool continueForwardSearch() const;
   void iterateForwardSearch();
   void expandForward(VertexId v);

@@ -39,7 +39,10 @@ struct Vertex {
   double costToCome{kInf};       ///< g: true cost from the start through the forward tree
   double forwardEdgeCost{kInf};  ///< true cost of the edge from forwardParent
   std::vector<VertexId> forwardChildren;
-  std::vector<VertexId> queuedIncoming;  ///< sources of forward-queue edges into this vertex
+  /** Sources of forward-queue edges into this vertex; valid while queuedTag matches the
+   *  forward search's tag (cleared on first use after a restart, not by a scan). */
+  std::vector<VertexId> queuedIncoming;
+  std::uint64_t queuedTag{0};
 
   // Reverse tree (valid only while reverseTag matches the search's tag).
   std::uint64_t reverseTag{0};

@@ -29,7 +29,11 @@ bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
 }
 
 void JITstar::Impl::prune() {
-  if (!(bestCost_ < kInf)) return;
+  // Only a better solution makes vertices prunable: samples are drawn inside the informed
+  // set of the current cost (a surrogate vertex outside it waits for the next
+  // improvement). This keeps the scan over all vertices out of every batch.
+  if (!(bestCost_ < prunedAtCost_)) return;
+  prunedAtCost_ = bestCost_;
   const std::size_t removed = graph_.removeIf([this](VertexId id) {
     const auto& v = graph_[id];
     return !v.isStart && !v.isGoal && v.costToComeHeuristic + v.costToGoHeuristic >= bestCost_;

@@ -34,15 +34,25 @@ EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
   return key;
 }
 
+std::vector<planner::VertexId>& JITstar::Impl::queuedInto(VertexId t) {
+  auto& v = graph_[t];
+  if (v.queuedTag != forwardTag_) {
+    v.queuedIncoming.clear();
+    v.queuedTag = forwardTag_;
+  }
+  return v.queuedIncoming;
+}
+
 void JITstar::Impl::queueForward(VertexId s, VertexId t) {
   if (graph_[t].isStart || graph_[s].forwardParent == t) return;
   if (validator_.knownInvalid(s, t)) return;
-  if (!forwardQueue_.contains(s, t)) graph_[t].queuedIncoming.push_back(s);
+  auto& incoming = queuedInto(t);
+  if (!forwardQueue_.contains(s, t)) incoming.push_back(s);
   forwardQueue_.pushOrUpdate(s, t, forwardKey(s, t));
 }
 
 void JITstar::Impl::updateForwardKeysInto(VertexId t) {
-  auto& incoming = graph_[t].queuedIncoming;
+  auto& incoming = queuedInto(t);
   std::size_t kept = 0;
   for (VertexId s : incoming) {
     if (!forwardQueue_.contains(s, t)) continue;
@@ -61,8 +71,7 @@ void JITstar::Impl::expandForward(VertexId v) {
 
 void JITstar::Impl::restartForwardSearch() {
   ++forwardTag_;
-  forwardQueue_.clear();
-  for (VertexId id : graph_.ids()) graph_[id].queuedIncoming.clear();
+  forwardQueue_.clear();  // queued-incoming lists go stale with the tag (queuedInto)
   closestToGoal_ = kNoVertex;
   closestDistance_ = kInf;
   for (VertexId start : starts_) {
