@@ -111,11 +111,17 @@ struct PathRefinementResult {
   std::vector<Eigen::VectorXd> path;  ///< interpolated and refined; same start and goal
   unsigned int moved{0};              ///< accepted state changes
   unsigned int rejected{0};           ///< changes undone (invalid or lower sigma_min)
+  /** The interpolated path failed a motion check before any change (its new states lie
+   *  on the given segments, but their checks fall between the points at which the
+   *  segments were checked and can touch a thin obstacle): the path is returned as given. */
+  bool keptOriginal{false};
 };
 
 /** Interpolates the path and moves interior states along (I - J^+ J) grad sigma_min;
  *  a change is kept only if the state and both adjacent motions are valid and the
- *  state's min sigma_min over the arms does not drop. */
+ *  state's min sigma_min over the arms does not drop. With motionValid, every motion of
+ *  the interpolated path is checked first (see keptOriginal), so the result passes
+ *  motionValid on every segment. */
 PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen::VectorXd>& path,
                                 const ConfigurationValidityFn& valid,
                                 const MotionValidityFn& motionValid,

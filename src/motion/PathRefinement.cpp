@@ -111,6 +111,17 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
   result.path = interpolatePath(path, options.resolution);
   if (!options.enabled) return result;
   auto& states = result.path;
+  if (motionValid) {
+    for (std::size_t k = 1; k < states.size(); ++k) {
+      const bool stopped = options.stop && options.stop();
+      if (stopped || !motionValid(states[k - 1], states[k])) {
+        // Unchecked or invalid: the given path, which the caller has checked.
+        result.path = path;
+        result.keptOriginal = !stopped;
+        return result;
+      }
+    }
+  }
   std::mt19937 rng(options.seed);
   std::normal_distribution<double> stepScale(options.stepMean, options.stepStddev);
   std::vector<std::vector<std::size_t>> joints;

@@ -178,6 +178,38 @@ TEST(NullSpacePath, RefinedPathsStayValidAndNeverLowerMinSigma) {
   }
 }
 
+TEST(NullSpacePath, AnInterpolatedPathThatFailsAMotionCheckIsReturnedAsGiven) {
+  // One segment along joint 1 from 0.1 to 0.4 (refinement interpolates at 0.05 rad). A
+  // thin obstacle around q1 of the fourth interpolated state lies between the segment's
+  // own check points (motionValid below checks only the ends of a motion, as a coarse
+  // checker would) but on that state.
+  VectorXd a = VectorXd::Zero(7), b = VectorXd::Zero(7);
+  a << 0.1, -0.5, 0.0, -2.0, 0.0, 1.5, 0.7;
+  b = a;
+  b[0] = 0.4;
+  const double wall = interpolatePath({a, b}, PathRefinementOptions{}.resolution).at(3)[0];
+  const auto thin = [wall](const VectorXd& x) { return std::abs(x[0] - wall) > 1e-6; };
+  const auto ends = [&](const VectorXd& p, const VectorXd& q) { return thin(p) && thin(q); };
+  ASSERT_TRUE(ends(a, b));
+  const std::vector<VectorXd> path{a, b};
+  const auto result = refinePath(panda(), path, thin, ends);
+  EXPECT_TRUE(result.keptOriginal);
+  ASSERT_EQ(result.path.size(), 2u);
+  EXPECT_EQ(result.path[0], a);
+  EXPECT_EQ(result.path[1], b);
+  EXPECT_EQ(result.moved, 0u);
+  // Without the obstacle the path is interpolated and refined.
+  const auto free = refinePath(panda(), path, nullptr, nullptr);
+  EXPECT_FALSE(free.keptOriginal);
+  EXPECT_GT(free.path.size(), 2u);
+  // Stopped before the motions were checked: the path as given, not an unchecked one.
+  PathRefinementOptions stopNow;
+  stopNow.stop = [] { return true; };
+  const auto stopped = refinePath(panda(), path, thin, ends, stopNow);
+  EXPECT_FALSE(stopped.keptOriginal);
+  EXPECT_EQ(stopped.path.size(), 2u);
+}
+
 TEST(NullSpacePath, InterpolationAndBadInput) {
   const std::vector<VectorXd> path{VectorXd::Zero(7), VectorXd::Constant(7, 0.1)};
   const auto dense = interpolatePath(path, 0.05);
