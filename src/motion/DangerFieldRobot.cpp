@@ -74,25 +74,20 @@ DangerFieldFit fitDangerField(const RobotModel& model, const DangerFieldParams& 
     const double quantile = risks[k];
     return quantile > 0.0 ? lambda / quantile : 0.0;
   };
-  fit.rejectedWithin = rejected(within, fit.params.kappaLinks, fit.params.lambda);
-  if (fit.rejectedWithin > maxRejected) {
-    const double kappa = kappaFor(within, kTargetWithin, fit.params.lambda);
-    if (kappa > 0.0) {
-      fit.params.kappaLinks = kappa;
-      fit.refittedWithin = true;
-      fit.rejectedWithin = rejected(within, kappa, fit.params.lambda);
-    }
-  }
+  // One risk: its rejection rate with `kappa`, and a refit when it is above maxRejected.
+  const auto fitOne = [&](const std::vector<double>& risks, double target, double& kappa,
+                          double& rejectedFraction, bool& refitted) {
+    rejectedFraction = rejected(risks, kappa, fit.params.lambda);
+    if (!(rejectedFraction > maxRejected)) return;
+    const double k = kappaFor(risks, target, fit.params.lambda);
+    if (!(k > 0.0)) return;
+    kappa = k;
+    refitted = true;
+    rejectedFraction = rejected(risks, k, fit.params.lambda);
+  };
+  fitOne(within, kTargetWithin, fit.params.kappaLinks, fit.rejectedWithin, fit.refittedWithin);
   if (model.numArms() > 1) {
-    fit.rejectedBetween = rejected(between, fit.params.kappaArms, fit.params.lambda);
-    if (fit.rejectedBetween > maxRejected) {
-      const double kappa = kappaFor(between, kTargetBetween, fit.params.lambda);
-      if (kappa > 0.0) {
-        fit.params.kappaArms = kappa;
-        fit.refittedBetween = true;
-        fit.rejectedBetween = rejected(between, kappa, fit.params.lambda);
-      }
-    }
+    fitOne(between, kTargetBetween, fit.params.kappaArms, fit.rejectedBetween, fit.refittedBetween);
   }
   return fit;
 }
