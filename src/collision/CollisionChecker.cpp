@@ -14,8 +14,8 @@ using collision::PrimitiveSet;
 
 namespace {
 
-/** Per-thread scratch: frames, joint sines and cosines, world sphere centres (placed lazily, per
- * slot), bounding sphere centres, and the sphere lists of a self check. */
+/** Per-thread scratch: frames, joint sines and cosines, world sphere centres (placed
+ *  lazily, per slot), bounding sphere centres, and the sphere lists of a self check. */
 struct Scratch {
   std::vector<Frame> frames;
   std::vector<double> trig;
