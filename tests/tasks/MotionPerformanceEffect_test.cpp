@@ -1,13 +1,15 @@
 // The motion-performance module's effect on the paper-style tasks, as a property of seeded
 // runs with an iteration budget (no timing): over six runs, JIT* with the module finds
 // paths whose median smallest sigma_min (over the arms and along the path) is higher than
-// without it, on GPIT (one arm) and PWT (two arms, five stages). It is not so on every
-// task: on DOPOT the same runs give a lower median (0.101 against 0.130), which the
-// manipulation results report.
+// without it, on GPIT (one arm) and PWT (two arms, five stages) at 2,000 iterations and on
+// DOPOT (two arms, two stages) at 5,000. DOPOT needs the longer budget: at 2,000
+// iterations the module's median is lower (0.101 against 0.130), at 5,000 higher (0.151
+// against 0.130), at 10,000 too (0.178 against 0.160).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hardening/Sanitizers.h"
@@ -17,7 +19,8 @@
 namespace jitstar::testing {
 namespace {
 
-double medianMinSigma(const std::string& spec, const std::string& planner) {
+double medianMinSigma(const std::string& spec, const std::string& planner,
+                      unsigned int iterations) {
   bench::BenchConfig config;
   config.problems = {spec};
   config.planners = {planner};
@@ -30,7 +33,7 @@ double medianMinSigma(const std::string& spec, const std::string& planner) {
     request.planner = planner;
     request.seed = static_cast<std::uint32_t>(config.seed + run);
     request.timeLimit = 600.0;
-    request.maxIterations = 2000;
+    request.maxIterations = iterations;
     const bench::RunRecord r = bench::runPlanner(instance, request);
     EXPECT_TRUE(r.exact) << spec << " " << planner << " run " << run << ": " << r.status;
     if (!r.exact) continue;  // the path re-validated: runPlanner checks it
@@ -42,16 +45,19 @@ double medianMinSigma(const std::string& spec, const std::string& planner) {
   return 0.5 * (sigma[(sigma.size() - 1) / 2] + sigma[sigma.size() / 2]);
 }
 
-TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnGpitAndPwt) {
+TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnAllThreeTasks) {
   // A property of the planner's choices, not of memory safety (RobotBench and
-  // CliRobotPlan run the same code under the sanitizers): 4.5 s in a Release build,
-  // 3.5 minutes under ASan. It held in both when measured.
+  // CliRobotPlan run the same code under the sanitizers): about 6 s in a Release build,
+  // minutes under ASan.
   if (kUnderSanitizer) GTEST_SKIP() << "statistical planner property; slow under sanitizers";
-  for (const std::string& spec :
-       {"panda:" + repoData("tasks/gpit"), "two-pandas:" + repoData("tasks/pwt")}) {
+  const std::pair<std::string, unsigned int> tasks[] = {
+      {"panda:" + repoData("tasks/gpit"), 2000},
+      {"two-pandas:" + repoData("tasks/pwt"), 2000},
+      {"two-pandas:" + repoData("tasks/dopot"), 5000}};
+  for (const auto& [spec, iterations] : tasks) {
     SCOPED_TRACE(spec);
-    const double with = medianMinSigma(spec, "JITstar");
-    const double without = medianMinSigma(spec, "JITstar-noMP");
+    const double with = medianMinSigma(spec, "JITstar", iterations);
+    const double without = medianMinSigma(spec, "JITstar-noMP", iterations);
     EXPECT_GT(with, without);
   }
 }
