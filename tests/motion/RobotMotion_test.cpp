@@ -43,6 +43,7 @@ bool motionValid(const VectorXd& a, const VectorXd& b) {
 }
 
 TEST(PandaDangerField, ZeroConfigurationByHand) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   // At q = 0 the joint origins are (0,0,0), (0,0,0.333) twice, (0,0,0.649),
   // (0.0825,0,0.649), (0,0,1.033) twice, (0.088,0,1.033) and the hand (0.088,0,0.926).
   // Merging links shorter than 0.1 leaves 4 links: z 0-0.333, 0.333-0.649, 0.649-1.033
@@ -67,6 +68,7 @@ TEST(PandaDangerField, ZeroConfigurationByHand) {
 }
 
 TEST(PandaDangerField, FilterAndPenaltyOnStates) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   auto model = std::make_shared<const RobotModel>(panda());
   auto space = std::make_shared<ompl::base::RealVectorStateSpace>(7);
   const auto filter = makeDangerFieldFilter(model, space);
@@ -88,6 +90,7 @@ TEST(PandaDangerField, FilterAndPenaltyOnStates) {
 }
 
 TEST(NullSpaceGoal, KeepsThePoseAndNeverLowersSigmaMin) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   std::mt19937 rng(3);
   int tried = 0, improved = 0;
   while (tried < 12) {
@@ -112,6 +115,7 @@ TEST(NullSpaceGoal, KeepsThePoseAndNeverLowersSigmaMin) {
 }
 
 TEST(NullSpaceGoal, ThresholdValidityAndBadInput) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   std::mt19937 rng(5);
   VectorXd goal;
   do goal = randomConfiguration(panda(), rng);
@@ -135,6 +139,7 @@ TEST(NullSpaceGoal, ThresholdValidityAndBadInput) {
 }
 
 TEST(NullSpacePath, RefinedPathsStayValidAndNeverLowerMinSigma) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   std::mt19937 rng(8);
   for (int trial = 0; trial < 3; ++trial) {
     VectorXd a, b;
@@ -179,6 +184,7 @@ TEST(NullSpacePath, RefinedPathsStayValidAndNeverLowerMinSigma) {
 }
 
 TEST(NullSpacePath, AnInterpolatedPathThatFailsAMotionCheckIsReturnedAsGiven) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   // One segment along joint 1 from 0.1 to 0.4 (refinement interpolates at 0.05 rad). A
   // thin obstacle around q1 of the fourth interpolated state lies between the segment's
   // own check points (motionValid below checks only the ends of a motion, as a coarse
@@ -211,6 +217,7 @@ TEST(NullSpacePath, AnInterpolatedPathThatFailsAMotionCheckIsReturnedAsGiven) {
 }
 
 TEST(NullSpacePath, InterpolationAndBadInput) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   const std::vector<VectorXd> path{VectorXd::Zero(7), VectorXd::Constant(7, 0.1)};
   const auto dense = interpolatePath(path, 0.05);
   // Length 0.1 sqrt(7) = 0.2646: 6 pieces.

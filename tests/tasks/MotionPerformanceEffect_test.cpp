@@ -50,6 +50,7 @@ TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnAllThreeTasks) {
   // CliRobotPlan run the same code under the sanitizers): about 6 s in a Release build,
   // minutes under ASan.
   if (kUnderSanitizer) GTEST_SKIP() << "statistical planner property; slow under sanitizers";
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   const std::pair<std::string, unsigned int> tasks[] = {
       {"panda:" + repoData("tasks/gpit"), 2000},
       {"two-pandas:" + repoData("tasks/pwt"), 2000},
