@@ -11,6 +11,7 @@
 #include "jitstar/DangerField.h"
 #include "jitstar/MotionPerformance.h"
 #include "jitstar/Robot.h"
+#include "robot/RobotData.h"
 
 namespace jitstar {
 namespace {
