@@ -27,7 +27,7 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
                      " names but " + std::to_string(positions.size()) + " positions");
   }
   for (std::size_t i = 0; i < names.size(); ++i) {
-    r.start.emplace_back(scene::toString(names[i], source + ": start_state.joint_state.name[" +
+    r.start.emplace_back(scene::toName(names[i], source + ": start_state.joint_state.name[" +
                                                        std::to_string(i) + "]"),
                          positions[i]);
   }
@@ -47,7 +47,7 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
     const std::string where =
         source + ": goal_constraints[0].joint_constraints[" + std::to_string(i) + "]";
     if (!jc[i].IsMap()) throw SceneError(where + " must be a map");
-    r.goal.emplace_back(scene::toString(jc[i]["joint_name"], where + ".joint_name"),
+    r.goal.emplace_back(scene::toName(jc[i]["joint_name"], where + ".joint_name"),
                         scene::toNumber(jc[i]["position"], where + ".position"));
   }
   return r;

@@ -57,6 +57,13 @@ inline std::string toString(const YAML::Node& n, const std::string& where) {
   return n.Scalar();
 }
 
+/** A non-empty string (a joint name; `!tag` without a value parses as an empty one). */
+inline std::string toName(const YAML::Node& n, const std::string& where) {
+  std::string s = toString(n, where);
+  if (s.empty()) throw SceneError(where + " must be a non-empty name");
+  return s;
+}
+
 inline std::vector<double> toNumbers(const YAML::Node& n, const std::string& where) {
   if (!n || !n.IsSequence()) throw SceneError(where + " must be a list of numbers");
   std::vector<double> out;

@@ -134,5 +134,25 @@ TEST(FuzzRegressions, YamlScalarWhereAMapIsRead) {
   }
 }
 
+TEST(FuzzRegressions, EmptyJointNamesAreRejected) {
+  // `!panda_finger_joint2` is a YAML tag without a value: an empty joint name.
+  const char* start =
+      "start_state:\n  joint_state:\n    name: [a, !b]\n    position: [0, 1]\n"
+      "goal_constraints:\n  - joint_constraints:\n"
+      "      - {joint_name: a, position: 0}\n";
+  const char* goal =
+      "start_state:\n  joint_state:\n    name: [a]\n    position: [0]\n"
+      "goal_constraints:\n  - joint_constraints:\n"
+      "      - {joint_name: '', position: 0}\n";
+  for (const char* text : {start, goal}) {
+    try {
+      requestFromYaml(text);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("non-empty name"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace jitstar
