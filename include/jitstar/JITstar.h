@@ -53,6 +53,9 @@ struct JITstarStatistics {
   std::uint64_t filteredSamples{0};    ///< samples rejected by the sample filter
   /** Batches finished without the filter after it rejected > 95 % of >= 1,000 draws. */
   std::uint64_t unfilteredBatches{0};
+  /** Batches begun while the reverse search could not reach the start (no solution yet). */
+  std::uint64_t stalledBatches{0};
+  std::uint64_t expansionSamples{0};  ///< samples placed next to the stalled reverse tree
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
@@ -99,6 +102,12 @@ class JITstar : public ompl::base::Planner {
   /** m_max: at most this many samples per lens. */
   void setMaxJitSamples(unsigned int m) { maxJitSamples_ = m; }
   unsigned int getMaxJitSamples() const { return maxJitSamples_; }
+  /** Share of a batch (0..1) drawn as expansion samples while the reverse search cannot
+   *  reach the start and no solution is known: a short step from the reverse tree (or
+   *  the start) toward a uniform sample, the step halved after every batch in which the
+   *  reverse tree did not grow (0.5; 0 = off). The rest of the batch stays uniform. */
+  void setExpansionFraction(double f);
+  double getExpansionFraction() const { return expansionFraction_; }
   /** alpha of the key mixing (1 = plain cost keys). */
   void setAlpha(double a);
   double getAlpha() const { return alpha_; }
@@ -152,6 +161,7 @@ class JITstar : public ompl::base::Planner {
   bool useJitSample_{true};
   double jitSampleDensity_{2.0};
   unsigned int maxJitSamples_{50};
+  double expansionFraction_{0.5};
   double alpha_{1.0};
   std::uint32_t seed_{0};
   double manipulabilityEta_{0.1};
@@ -167,7 +177,8 @@ class JITstar : public ompl::base::Planner {
   struct AtomicCounters {
     std::atomic<std::uint64_t> iterations{0}, stateChecks{0}, edgeChecks{0}, samples{0},
         vertices{0}, batches{0}, reverseRestarts{0}, jitEdgeShortcuts{0}, jitEdgeSurrogates{0},
-        jitSamples{0}, filteredSamples{0}, unfilteredBatches{0};
+        jitSamples{0}, filteredSamples{0}, unfilteredBatches{0}, stalledBatches{0},
+        expansionSamples{0};
   };
   AtomicCounters counters_;
   std::atomic<double> bestCostAtomic_{std::numeric_limits<double>::infinity()};

@@ -44,6 +44,8 @@ void JITstar::declareParameters() {
                        &JITstar::getJitSampleDensity, "1.0:0.5:100.0");
   declareParam<unsigned int>("max_jit_samples", this, &JITstar::setMaxJitSamples,
                              &JITstar::getMaxJitSamples, "1:1:10000");
+  declareParam<double>("expansion_fraction", this, &JITstar::setExpansionFraction,
+                       &JITstar::getExpansionFraction, "0.0:0.05:1.0");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
   declareParam<double>("manipulability_eta", this, &JITstar::setManipulabilityEta,
                        &JITstar::getManipulabilityEta, "0.001:0.001:10.0");
@@ -89,6 +91,12 @@ void JITstar::setJitSampleDensity(double rho) {
   if (!(rho >= 1.0) || !std::isfinite(rho))
     throw ompl::Exception(getName(), "jit_sample_density must be >= 1");
   jitSampleDensity_ = rho;
+}
+
+void JITstar::setExpansionFraction(double f) {
+  if (!(f >= 0.0 && f <= 1.0))
+    throw ompl::Exception(getName(), "expansion_fraction must be in [0, 1]");
+  expansionFraction_ = f;
 }
 
 void JITstar::setAlpha(double a) {
@@ -139,6 +147,8 @@ JITstarStatistics JITstar::statistics() const {
   s.jitSamples = counters_.jitSamples.load(std::memory_order_relaxed);
   s.filteredSamples = counters_.filteredSamples.load(std::memory_order_relaxed);
   s.unfilteredBatches = counters_.unfilteredBatches.load(std::memory_order_relaxed);
+  s.stalledBatches = counters_.stalledBatches.load(std::memory_order_relaxed);
+  s.expansionSamples = counters_.expansionSamples.load(std::memory_order_relaxed);
   s.bestCost = bestCost();
   return s;
 }
@@ -148,7 +158,8 @@ void JITstar::resetCounters() {
        {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
         &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
         &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples,
-        &counters_.filteredSamples, &counters_.unfilteredBatches})
+        &counters_.filteredSamples, &counters_.unfilteredBatches, &counters_.stalledBatches,
+        &counters_.expansionSamples})
     c->store(0, std::memory_order_relaxed);
   bestCostAtomic_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }

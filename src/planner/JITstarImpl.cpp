@@ -185,6 +185,8 @@ void JITstar::Impl::publish() {
   c.jitSamples.store(jitSamples_, std::memory_order_relaxed);
   c.filteredSamples.store(filteredSamples_, std::memory_order_relaxed);
   c.unfilteredBatches.store(unfilteredBatches_, std::memory_order_relaxed);
+  c.stalledBatches.store(stalledBatches_, std::memory_order_relaxed);
+  c.expansionSamples.store(expansionSamples_, std::memory_order_relaxed);
 }
 
 std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& distanceToGoal) const {

@@ -89,6 +89,13 @@ class JITstar::Impl {
   SampleFilterFn sampleFilter_;  // empty: every sample passes
   std::uint64_t filteredSamples_{0}, unfilteredBatches_{0};
 
+  // Expansion sampling (sampling/ExpansionSampling.cpp): the vertices the current reverse
+  // search reached, and the step while it cannot reach the start.
+  std::vector<VertexId> reverseTree_;
+  double expansionStep_{0.0};       ///< 0: no stalled batch yet
+  std::size_t stalledTreeSize_{0};  ///< reverse-tree size at the last stalled batch
+  std::uint64_t stalledBatches_{0}, expansionSamples_{0};
+
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty. */
   double mixKey(double cost, double penalty) const {
     const double alpha = owner_.alpha_;
@@ -145,6 +152,11 @@ class JITstar::Impl {
 
   // Batches (Batch.cpp).
   void improveApproximation(const ompl::base::PlannerTerminationCondition& ptc);
+  /** True when the finished reverse search did not reach the start (no solution yet). */
+  bool reverseSearchStalled() const;
+  /** Adds up to `count` expansion samples next to the reverse tree; returns how many. */
+  unsigned int sampleExpansion(unsigned int count,
+                               const ompl::base::PlannerTerminationCondition& ptc);
   bool sampleInformed(ompl::base::State* out);
   void prune();
 };

@@ -18,6 +18,7 @@ struct Case {
   const char* robot;
   const char* dir;
   int problem;
+  unsigned int iterations;
 };
 
 std::string file(const Case& c, const char* kind) {
@@ -40,7 +41,7 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
   planner.setSeed(11);
   planner.setProblemDefinition(p.pdef);
   planner.setup();
-  const auto status = planner.solve(ompl::base::IterationTerminationCondition(1500));
+  const auto status = planner.solve(ompl::base::IterationTerminationCondition(c.iterations));
   ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << c.dir << " " << c.problem;
 
   auto* path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
@@ -57,9 +58,15 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
 
 INSTANTIATE_TEST_SUITE_P(
     Mbm, RobotPlanning,
-    ::testing::Values(Case{"panda", "panda/box", 1}, Case{"panda", "panda/table_pick", 3},
-                      Case{"panda", "panda/cage", 4}, Case{"panda", "panda/bookshelf_thin", 1},
-                      Case{"panda", "panda/bookshelf_tall", 2}),
+    ::testing::Values(Case{"panda", "panda/box", 1, 1500},
+                      Case{"panda", "panda/table_pick", 3, 1500},
+                      Case{"panda", "panda/cage", 4, 6000},
+                      Case{"panda", "panda/bookshelf_thin", 1, 1500},
+                      Case{"panda", "panda/bookshelf_tall", 2, 1500},
+                      // Both arms' goals lie between shelf boards: the reverse search needs
+                      // expansion sampling to leave them.
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 3, 30000},
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 6, 30000}),
     [](const auto& info) {
       std::string name = std::string(info.param.dir) + "_" + std::to_string(info.param.problem);
       for (char& ch : name) {

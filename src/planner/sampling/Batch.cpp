@@ -1,6 +1,8 @@
 // Batches of informed samples and graph pruning.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <cmath>
+
 #include "JITstarImpl.h"
 
 namespace jitstar {
@@ -51,6 +53,11 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   if (owner_.useGraphPruning_) prune();
   const unsigned int batch = owner_.batchSize_;
   unsigned int added = 0;
+  if (owner_.expansionFraction_ > 0.0 && reverseSearchStalled()) {
+    const auto share = static_cast<unsigned int>(
+        std::lround(owner_.expansionFraction_ * static_cast<double>(batch)));
+    added = sampleExpansion(std::min(share, batch), ptc);
+  }
   // The sample filter biases sampling; it must not stop it. When it has rejected at least
   // kFilterProbe draws of this batch and more than 95 % of them, the rest of the batch is
   // drawn without it (a filter tuned for another robot can reject nearly everything).

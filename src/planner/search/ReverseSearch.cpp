@@ -27,6 +27,7 @@ EdgeKey JITstar::Impl::reverseKey(VertexId s, VertexId t) const {
 void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double costToGo) {
   auto& c = graph_[child];
   const auto& p = graph_[parent];
+  if (c.reverseTag != reverseTag_) reverseTree_.push_back(child);
   c.reverseTag = reverseTag_;
   c.reverseParent = parent;
   c.costToGo = costToGo;
@@ -46,6 +47,7 @@ void JITstar::Impl::restartReverseSearch() {
   ++reverseTag_;
   ++reverseRestarts_;
   reverseQueue_.clear();
+  reverseTree_.assign(goals_.begin(), goals_.end());
   for (VertexId goal : goals_) {
     auto& v = graph_[goal];
     v.reverseTag = reverseTag_;

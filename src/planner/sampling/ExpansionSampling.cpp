@@ -1,0 +1,103 @@
+// Expansion sampling: while the reverse search cannot reach the start and no solution is
+// known, part of each batch is placed a short step from the reverse tree (or the start)
+// toward a uniform sample, as an RRT extends its tree. A goal in a narrow pocket (a
+// gripper between shelf boards) has no valid edge to uniform samples, which lie far apart
+// in high dimensions; the reverse search then ends at the goal batch after batch, the
+// forward search never starts, and JIT Sample (which needs a blocked forward edge) never
+// fires. Short steps give the reverse tree edges it can validate.
+//
+// The step adapts like an expansive planner's: it starts at the graph's r-disc radius,
+// is halved after every stalled batch in which the reverse tree did not grow (down to two
+// collision-checking steps) and grows by half (up to that radius) after one in which it
+// did. The rest of every batch stays uniform, so the sample set stays dense everywhere.
+#include <algorithm>
+#include <cmath>
+
+#include "JITstarImpl.h"
+
+namespace jitstar {
+
+namespace {
+/** Centres compared per expansion sample (all of a smaller tree). */
+constexpr std::size_t kCentreCandidates = 64;
+/** Share of expansion steps taken toward the start. */
+constexpr double kStartBias = 0.05;
+/** Share of expansion steps taken from the start. */
+constexpr double kStartShare = 0.1;
+}  // namespace
+
+bool JITstar::Impl::reverseSearchStalled() const {
+  return !hasExactSolution() && batches_ > 0 && !reverseValid(starts_.front());
+}
+
+unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
+                                            const ompl::base::PlannerTerminationCondition& ptc) {
+  if (count == 0) return 0;
+  ++stalledBatches_;
+  // The tree of the finished reverse search (entries may have been pruned since).
+  std::vector<VertexId> tree;
+  tree.reserve(reverseTree_.size() + 1);
+  for (VertexId id : reverseTree_)
+    if (graph_[id].alive && reverseValid(id)) tree.push_back(id);
+
+  const double maxStep = graph_.radius();
+  const double minStep = 2.0 * si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+  if (!(expansionStep_ > 0.0)) {
+    expansionStep_ = maxStep;
+  } else if (tree.size() > stalledTreeSize_) {
+    expansionStep_ = std::min(1.5 * expansionStep_, maxStep);
+  } else {
+    expansionStep_ = std::max(0.5 * expansionStep_, minStep);
+  }
+  stalledTreeSize_ = tree.size();
+  if (!(expansionStep_ > 0.0) || !std::isfinite(expansionStep_)) return 0;
+
+  const int last = static_cast<int>(tree.size()) - 1;
+  ompl::base::State* target = si_->allocState();
+  unsigned int added = 0;
+  const std::size_t maxDraws = 10 * static_cast<std::size_t>(count);
+  for (std::size_t draw = 1; draw <= maxDraws && added < count; ++draw) {
+    if (draw % 256 == 0 && ptc()) break;
+    // Toward the start now and then (RRT's goal bias), else toward a uniform sample.
+    if (rng_.uniform01() < kStartBias) {
+      si_->copyState(target, graph_[starts_.front()].state);
+    } else if (!sampleInformed(target)) {
+      continue;
+    }
+    // The centre: the nearest of (a random subset of) the tree to the uniform sample, so
+    // that the tree grows toward the space it has not reached (RRT's Voronoi bias); now
+    // and then the start, for a start in a pocket (in the tree's competition the start
+    // would win most draws: it usually lies amid the space, the goal at its edge).
+    VertexId centre = planner::kNoVertex;
+    double best = planner::kInf;
+    const bool fromStart = rng_.uniform01() < kStartShare;
+    const bool all = fromStart || tree.size() <= kCentreCandidates;
+    const std::size_t candidates = fromStart ? 0 : all ? tree.size() : kCentreCandidates;
+    if (fromStart) {
+      centre = starts_.front();
+      best = si_->distance(graph_[centre].state, target);
+    }
+    for (std::size_t i = 0; i < candidates; ++i) {
+      const auto pick = all ? i : static_cast<std::size_t>(rng_.uniformInt(0, last));
+      const VertexId id = tree[pick];
+      const double d = si_->distance(graph_[id].state, target);
+      if (d < best) {
+        best = d;
+        centre = id;
+      }
+    }
+    if (centre == planner::kNoVertex || !(best > 0.0)) continue;
+    si_->getStateSpace()->interpolate(graph_[centre].state, target,
+                                      std::min(1.0, expansionStep_ / best), scratch_);
+    if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
+    if (!passesSampleFilter(scratch_)) continue;
+    if (!validator_.isValid(scratch_)) continue;
+    addVertex(scratch_, false);
+    ++added;
+  }
+  si_->freeState(target);
+  expansionSamples_ += added;
+  return added;
+}
+
+}  // namespace jitstar
