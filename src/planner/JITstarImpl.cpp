@@ -84,7 +84,6 @@ JITstar::Impl::VertexId JITstar::Impl::addVertex(const ompl::base::State* s, boo
   for (VertexId goal : goals_)
     v.costToGoHeuristic = std::min(
         v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
-  if (penalty_) v.penalty = penalty_(v.state);
   ++sampleCount_;
   return id;
 }
@@ -124,14 +123,12 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
     v.effortToComeHeuristic = 0.0;
     for (VertexId goal : goals_)
       v.costToGoHeuristic = std::min(v.costToGoHeuristic, costHeuristic(id, goal));
-    if (penalty_) v.penalty = penalty_(v.state);
   }
   for (VertexId id : goals_) {
     auto& v = graph_[id];
     v.costToComeHeuristic = costHeuristic(starts_.front(), id);
     v.effortToComeHeuristic = validator_.segmentEffort(graph_[starts_.front()].state, v.state);
     v.costToGoHeuristic = 0.0;
-    if (penalty_) v.penalty = penalty_(v.state);
   }
   if (realVector_ && goals_.size() == 1) {
     using RV = ompl::base::RealVectorStateSpace::StateType;

@@ -8,6 +8,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -93,13 +94,21 @@ class JITstar::Impl {
   // search reached, and the step while it cannot reach the start.
   std::vector<VertexId> reverseTree_;
   double expansionStep_{0.0};       ///< 0: no stalled batch yet
+  bool expanding_{false};           ///< this batch began stalled
   std::size_t stalledTreeSize_{0};  ///< reverse-tree size at the last stalled batch
   std::uint64_t stalledBatches_{0}, expansionSamples_{0};
 
-  /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty. */
-  double mixKey(double cost, double penalty) const {
+  /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty of
+   *  the edge's target t. */
+  double mixKey(double cost, VertexId t) const {
     const double alpha = owner_.alpha_;
-    return alpha >= 1.0 || !penalty_ ? cost : alpha * cost + (1.0 - alpha) * penalty;
+    return alpha >= 1.0 || !penalty_ ? cost : alpha * cost + (1.0 - alpha) * penalty(t);
+  }
+  /** The vertex's penalty, computed on first use. */
+  double penalty(VertexId v) const {
+    const auto& x = graph_[v];
+    if (std::isnan(x.penalty)) x.penalty = penalty_ ? penalty_(x.state) : 0.0;
+    return x.penalty;
   }
   /** The sample filter's verdict (counts rejections). */
   bool passesSampleFilter(const ompl::base::State* s) {

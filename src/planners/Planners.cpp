@@ -68,6 +68,9 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   auto p = std::make_shared<JITstar>(si, name);
   p->setUseJitEdge(edge);
   p->setUseJitSample(sample);
+  // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
+  // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
+  if (!sample) p->setExpansionFraction(0.0);
   if (seed != 0) p->setSeed(seed);
   return p;
 }

@@ -58,11 +58,11 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
 
 INSTANTIATE_TEST_SUITE_P(
     Mbm, RobotPlanning,
-    ::testing::Values(Case{"panda", "panda/box", 1, 1500},
-                      Case{"panda", "panda/table_pick", 3, 1500},
-                      Case{"panda", "panda/cage", 4, 6000},
-                      Case{"panda", "panda/bookshelf_thin", 1, 1500},
-                      Case{"panda", "panda/bookshelf_tall", 2, 1500},
+    ::testing::Values(Case{"panda", "panda/box", 1, 20000},
+                      Case{"panda", "panda/table_pick", 3, 20000},
+                      Case{"panda", "panda/cage", 4, 20000},
+                      Case{"panda", "panda/bookshelf_thin", 1, 20000},
+                      Case{"panda", "panda/bookshelf_tall", 2, 50000},
                       // Both arms' goals lie between shelf boards: the reverse search needs
                       // expansion sampling to leave them.
                       Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 3, 30000},

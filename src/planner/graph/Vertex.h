@@ -31,7 +31,9 @@ struct Vertex {
   double costToComeHeuristic{kInf};    ///< g^: admissible cost from the start
   double costToGoHeuristic{kInf};      ///< h^: admissible cost to the nearest goal
   double effortToComeHeuristic{kInf};  ///< d^: checks on the straight line from the start
-  double penalty{0.0};                 ///< motion-performance term of the keys (0 without model)
+  /** Motion-performance term of the keys; computed when a key first needs it (NaN until
+   *  then), as most samples never enter a search. */
+  mutable double penalty{std::numeric_limits<double>::quiet_NaN()};
 
   // Forward tree (valid only while forwardTag matches the search's tag).
   std::uint64_t forwardTag{0};

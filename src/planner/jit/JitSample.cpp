@@ -37,8 +37,8 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
     if (!jit::drawInLens(rng_, xs.data(), xt.data(), c, dimension_, point_.data())) continue;
     std::copy(point_.begin(), point_.end(), values);
     if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
-    if (!passesSampleFilter(scratch_)) continue;
     if (!validator_.isValid(scratch_)) continue;
+    if (!passesSampleFilter(scratch_)) continue;
     addVertex(scratch_, true);
     ++added;
   }

@@ -53,14 +53,15 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   if (owner_.useGraphPruning_) prune();
   const unsigned int batch = owner_.batchSize_;
   unsigned int added = 0;
-  if (owner_.expansionFraction_ > 0.0 && reverseSearchStalled()) {
+  expanding_ = owner_.expansionFraction_ > 0.0 && reverseSearchStalled();
+  if (expanding_) {
     const auto share = static_cast<unsigned int>(
         std::lround(owner_.expansionFraction_ * static_cast<double>(batch)));
     added = sampleExpansion(std::min(share, batch), ptc);
   }
   // The sample filter biases sampling; it must not stop it. When it has rejected at least
-  // kFilterProbe draws of this batch and more than 95 % of them, the rest of the batch is
-  // drawn without it (a filter tuned for another robot can reject nearly everything).
+  // kFilterProbe valid draws of this batch and more than 95 % of them, the rest of the
+  // batch is drawn without it (a filter tuned for another robot can reject nearly all).
   constexpr std::uint64_t kFilterProbe = 1000;
   std::uint64_t filtered = 0, kept = 0;
   bool filtering = true;
@@ -68,6 +69,8 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
     // Valid samples can be scarce: never let a batch outlive the time budget.
     if (draw % 256 == 0 && ptc()) break;
     if (!sampleInformed(scratch_)) continue;
+    // Collision first: it is the cheaper test, and the filter then sees valid states only.
+    if (!validator_.isValid(scratch_)) continue;
     if (filtering) {
       if (!passesSampleFilter(scratch_)) {
         ++filtered;
@@ -79,7 +82,6 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
       }
       ++kept;
     }
-    if (!validator_.isValid(scratch_)) continue;
     addVertex(scratch_, false);
     ++added;
   }

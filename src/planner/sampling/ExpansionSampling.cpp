@@ -10,6 +10,9 @@
 // is halved after every stalled batch in which the reverse tree did not grow (down to two
 // collision-checking steps) and grows by half (up to that radius) after one in which it
 // did. The rest of every batch stays uniform, so the sample set stays dense everywhere.
+// Expansion samples skip the sample filter (the danger field): they are placed for
+// connectivity, and a goal between shelf boards is often a risky state itself. JIT Edge
+// rests in the reverse search of a stalled batch (ReverseSearch.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -90,7 +93,6 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     si_->getStateSpace()->interpolate(graph_[centre].state, target,
                                       std::min(1.0, expansionStep_ / best), scratch_);
     if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
-    if (!passesSampleFilter(scratch_)) continue;
     if (!validator_.isValid(scratch_)) continue;
     addVertex(scratch_, false);
     ++added;

@@ -23,7 +23,7 @@ EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
   const double estimate = gs + edge + (reached ? vt.costToGoEstimate : kInf);
   const double effort = (reached ? vt.effortToGo : kInf) + validator_.effort(s, t);
   if (costOrdered_) {
-    key.primary = mixKey(key.costBound, vt.penalty);
+    key.primary = mixKey(key.costBound, t);
     key.secondary = estimate;
     key.tertiary = effort;
   } else {

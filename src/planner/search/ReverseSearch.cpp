@@ -18,7 +18,7 @@ EdgeKey JITstar::Impl::reverseKey(VertexId s, VertexId t) const {
   const auto& vt = graph_[t];
   EdgeKey key;
   key.costBound = vs.costToGo + costHeuristic(s, t) + vt.costToComeHeuristic;
-  key.primary = mixKey(key.costBound, vt.penalty);
+  key.primary = mixKey(key.costBound, t);
   key.secondary = vs.effortToGo + validator_.effort(s, t) + vt.effortToComeHeuristic;
   key.tertiary = 0.0;
   return key;
@@ -95,7 +95,9 @@ void JITstar::Impl::iterateReverseSearch() {
   setReverseParent(t, s, costToGo);
   updateForwardKeysInto(t);
   expandReverse(t);
-  if (owner_.useJitEdge_) jitEdgeReverse(s, t);
+  // While the search is stalled its batches restart it often and it must reach the start
+  // before shortcuts matter: JIT Edge waits for a batch that is not stalled.
+  if (owner_.useJitEdge_ && !expanding_) jitEdgeReverse(s, t);
 }
 
 }  // namespace jitstar
