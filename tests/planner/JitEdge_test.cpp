@@ -131,5 +131,37 @@ TEST_F(JitEdgeTest, BlockedWalkSpendsAtMostTauChecks) {
   EXPECT_LE(connectGoalAndWalk(), tau_);
 }
 
+TEST_F(JitEdgeTest, AReverseSurrogateClaimsNoChecksOfItsOwnEdgeItDidNotMake) {
+  // Reverse tree by hand: goal <- s <- t. The edge (goal, t) is blocked at its midpoint,
+  // so the walk tries a surrogate p at the midpoint of the tree edge (goal, s), which sees
+  // t. A sliver thinner than one checking step sits at the midpoint of (goal, p): only
+  // that point of (goal, p)'s discretisation touches it. The sparse check of (goal, s)
+  // never looked there; a record saying (goal, p) was sparse-checked would let the full
+  // check skip exactly that point, and a path through p would collide.
+  build({{{0.4, 0.3}, {0.1, 0.1}}, {{0.6, 0.0}, {0.0005, 0.02}}}, {{0.0, 0.6}, {0.8, 0.0}});
+  const VertexId goal = impl_->goals_.front();
+  ompl::base::ScopedState<> x(setup_.si);
+  x[0] = 0.0;
+  x[1] = 0.0;
+  const VertexId s = impl_->addVertex(x.get(), true);
+  x[1] = 0.6;
+  const VertexId t = impl_->addVertex(x.get(), true);
+  impl_->setReverseParent(s, goal, impl_->costHeuristic(goal, s));
+  impl_->setReverseParent(t, s, impl_->h(s) + impl_->costHeuristic(s, t));
+  impl_->jitEdgeReverse(s, t);
+  std::size_t surrogates = 0;
+  for (VertexId id : impl_->graph_.ids()) {
+    if (!impl_->graph_[id].isSurrogate) continue;
+    ++surrogates;
+    const auto* v = impl_->graph_[id].state->as<ompl::base::RealVectorStateSpace::StateType>();
+    const PathCheck independent =
+        validatePath(problem_, {problem_.goal, {v->values[0], v->values[1]}}, 1e-9);
+    EXPECT_FALSE(independent.valid);  // the sliver
+    EXPECT_FALSE(impl_->reverseValid(id) && impl_->graph_[id].reverseParent == goal);
+    EXPECT_FALSE(impl_->validator_.fullValid(goal, id));
+  }
+  EXPECT_EQ(surrogates, 1u);
+}
+
 }  // namespace
 }  // namespace jitstar

@@ -66,7 +66,10 @@ INSTANTIATE_TEST_SUITE_P(
                       // Both arms' goals lie between shelf boards: the reverse search needs
                       // expansion sampling to leave them.
                       Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 3, 30000},
-                      Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 6, 30000}),
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_easy", 6, 30000},
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_medium", 6, 30000},
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_hard", 2, 30000},
+                      Case{"baxter", "baxter/bookshelf_tall_both_arms_hard", 8, 30000}),
     [](const auto& info) {
       std::string name = std::string(info.param.dir) + "_" + std::to_string(info.param.problem);
       for (char& ch : name) {

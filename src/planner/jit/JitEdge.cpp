@@ -68,8 +68,11 @@ struct ReverseTree {
     impl.reverseQueue_.pushOrUpdate(a, t, impl.reverseKey(a, t));
   }
   void adopt(VertexId p, VertexId a, VertexId /*previous*/, VertexId t) {
-    impl.validator_.markSparse(a, p, impl.sparseLevel_);
-    impl.validator_.markSparse(p, t, impl.sparseLevel_);
+    // p lies on a tree edge that was checked at that edge's sparse points, which are not
+    // the sparse points of (a, p): check those (a record claiming them would let a later
+    // full check skip them).
+    if (!impl.validator_.sparseValid(a, p, impl.sparseLevel_)) return;
+    impl.validator_.markSparse(p, t, impl.sparseLevel_);  // checked by motionValid
     impl.setReverseParent(p, a, impl.h(a) + impl.costHeuristic(a, p));
     offer(p, t);
     impl.expandReverse(p);
