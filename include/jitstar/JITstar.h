@@ -53,7 +53,8 @@ struct JITstarStatistics {
   std::uint64_t filteredSamples{0};    ///< samples rejected by the sample filter
   /** Batches finished without the filter after it rejected > 95 % of >= 1,000 draws. */
   std::uint64_t unfilteredBatches{0};
-  /** Batches begun while the reverse search could not reach the start (no solution yet). */
+  /** Batches that drew expansion samples: begun while no solution was known and the
+   *  reverse search could not reach the start, with expansion_fraction > 0. */
   std::uint64_t stalledBatches{0};
   std::uint64_t expansionSamples{0};  ///< samples placed next to the stalled reverse tree
   double bestCost{std::numeric_limits<double>::infinity()};
