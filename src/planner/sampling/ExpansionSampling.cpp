@@ -73,21 +73,20 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     // would win most draws: it usually lies amid the space, the goal at its edge).
     VertexId centre = planner::kNoVertex;
     double best = planner::kInf;
-    const bool fromStart = rng_.uniform01() < kStartShare;
-    const bool all = fromStart || tree.size() <= kCentreCandidates;
-    const std::size_t candidates = fromStart ? 0 : all ? tree.size() : kCentreCandidates;
-    if (fromStart) {
-      centre = starts_.front();
-      best = si_->distance(graph_[centre].state, target);
-    }
-    for (std::size_t i = 0; i < candidates; ++i) {
-      const auto pick = all ? i : static_cast<std::size_t>(rng_.uniformInt(0, last));
-      const VertexId id = tree[pick];
+    const auto consider = [&](VertexId id) {
       const double d = si_->distance(graph_[id].state, target);
       if (d < best) {
         best = d;
         centre = id;
       }
+    };
+    if (rng_.uniform01() < kStartShare) {
+      consider(starts_.front());
+    } else if (tree.size() <= kCentreCandidates) {
+      for (VertexId id : tree) consider(id);
+    } else {
+      for (std::size_t i = 0; i < kCentreCandidates; ++i)
+        consider(tree[static_cast<std::size_t>(rng_.uniformInt(0, last))]);
     }
     if (centre == planner::kNoVertex || !(best > 0.0)) continue;
     si_->getStateSpace()->interpolate(graph_[centre].state, target,
