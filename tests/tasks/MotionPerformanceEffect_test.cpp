@@ -2,9 +2,11 @@
 // runs with an iteration budget (no timing): over six runs, JIT* with the module finds
 // paths whose median smallest sigma_min (over the arms and along the path) is higher than
 // without it, on GPIT (one arm) and PWT (two arms, five stages) at 2,000 iterations and on
-// DOPOT (two arms, two stages) at 5,000. DOPOT needs the longer budget: at 2,000
-// iterations the module's median is lower (0.101 against 0.130), at 5,000 higher (0.151
-// against 0.130), at 10,000 too (0.178 against 0.160).
+// DOPOT (two arms, two stages) at 5,000. Measured at commit 5b48ce4: GPIT 0.1815 against
+// 0.1812 (a margin of 3e-4; 0.180 against 0.169 before expansion sampling), PWT 0.205
+// against 0.177, DOPOT 0.163 against 0.119. DOPOT got the longer budget when, before
+// expansion sampling, its median at 2,000 iterations was lower with the module (0.101
+// against 0.130).
 #include <gtest/gtest.h>
 
 #include <algorithm>
