@@ -8,6 +8,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Rebuilds (CI, sanitizer trees, several checkouts) reuse compiled objects through ccache
+# when it is installed. Paths are made relative to the source tree so that clones in other
+# folders share the cache; the sloppiness lets precompiled headers be cached.
+option(JITSTAR_CCACHE "Compile through ccache when it is installed" ON)
+find_program(JITSTAR_CCACHE_PROGRAM ccache)
+if(JITSTAR_CCACHE AND JITSTAR_CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER
+      ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
+      CCACHE_NOHASHDIR=1 ${JITSTAR_CCACHE_PROGRAM})
+endif()
+
 option(JITSTAR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(JITSTAR_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 option(JITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)

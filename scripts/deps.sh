@@ -5,7 +5,7 @@ set -euo pipefail
 
 # clang, libclang-rt-dev (libFuzzer and sanitizer runtimes), llvm (symbolizer): scripts/fuzz.sh.
 packages=(
-  build-essential cmake
+  build-essential cmake ccache
   libompl-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev
