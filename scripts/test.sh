@@ -6,6 +6,8 @@
 # scripts/fuzz.sh then reuses);
 # JITSTAR_TSAN=1 builds only the concurrent tests (tests/hardening/CMakeLists.txt) under
 # ThreadSanitizer and runs them (default build directory build-tsan); any report fails.
+# JITSTAR_OMPL_PREFIX=DIR builds against the OMPL installed under DIR (for example OMPL
+# 2.0.2 unpacked there) instead of Debian's, in build-ompl2 by default.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -29,6 +31,9 @@ elif [[ "$tsan" == 1 ]]; then
   config=(-DCMAKE_BUILD_TYPE=Sanitize "-DCMAKE_CXX_FLAGS=-O1 -g1" -DJITSTAR_TSAN=ON
     -DJITSTAR_BUILD_TESTS=OFF)
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:exitcode=66:suppressions=$root/tests/hardening/tsan.supp}
+elif [[ -n "${JITSTAR_OMPL_PREFIX:-}" ]]; then
+  build_dir=${JITSTAR_BUILD_DIR:-build-ompl2}
+  config=("-DCMAKE_PREFIX_PATH=$JITSTAR_OMPL_PREFIX")
 else
   build_dir=${JITSTAR_BUILD_DIR:-build}
   config=()

@@ -109,6 +109,11 @@ class JITstar : public ompl::base::Planner {
    *  reverse tree did not grow (0.5; 0 = off). The rest of the batch stays uniform. */
   void setExpansionFraction(double f);
   double getExpansionFraction() const { return expansionFraction_; }
+  /** Random shortcuts tried on each new solution and once per batch on the best one
+   *  (0 = off): two points on the path joined by a straight motion when that is cheaper
+   *  and valid (beyond the paper; see docs/planner.md). */
+  void setShortcutAttempts(unsigned int n) { shortcutAttempts_ = n; }
+  unsigned int getShortcutAttempts() const { return shortcutAttempts_; }
   /** alpha of the key mixing (1 = plain cost keys). */
   void setAlpha(double a);
   double getAlpha() const { return alpha_; }
@@ -163,6 +168,7 @@ class JITstar : public ompl::base::Planner {
   double jitSampleDensity_{2.0};
   unsigned int maxJitSamples_{50};
   double expansionFraction_{0.5};
+  unsigned int shortcutAttempts_{0};
   double alpha_{1.0};
   std::uint32_t seed_{0};
   double manipulabilityEta_{0.1};

@@ -1,5 +1,6 @@
 #include "bench/CostLogger.h"
 
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/rrt/RRTXstatic.h>
@@ -74,13 +75,43 @@ BestCostReader bestCostReader(const ompl::base::PlannerPtr& planner) {
   return {};
 }
 
-CostPoller::CostPoller(CostHistory& history, BestCostReader reader, double frequency) {
-  if (!reader) return;
+BestCostReader solutionReader(const ompl::base::ProblemDefinitionPtr& pdef) {
+  namespace ob = ompl::base;
+  if (!pdef || !std::dynamic_pointer_cast<const ob::PathLengthOptimizationObjective>(
+                   pdef->getOptimizationObjective())) {
+    return {};
+  }
+  // Called from the polling thread only: the cached count and best length are its own.
+  struct Seen {
+    std::size_t count{0};
+    double best{std::numeric_limits<double>::infinity()};
+  };
+  auto seen = std::make_shared<Seen>();
+  return {[pdef, seen] {
+            const std::size_t count = pdef->getSolutionCount();
+            if (count != seen->count) {
+              seen->count = count;
+              seen->best = std::numeric_limits<double>::infinity();
+              for (const ob::PlannerSolution& s : pdef->getSolutions()) {
+                if (!s.approximate_) seen->best = std::min(seen->best, s.length_);
+              }
+            }
+            return seen->best;
+          },
+          true};
+}
+
+CostPoller::CostPoller(CostHistory& history, std::vector<BestCostReader> readers,
+                       double frequency) {
+  readers.erase(std::remove_if(readers.begin(), readers.end(),
+                               [](const BestCostReader& r) { return !r; }),
+                readers.end());
+  if (readers.empty()) return;
   const auto period = std::chrono::duration<double>(1.0 / std::max(frequency, 1e-3));
-  thread_ = std::thread([this, &history, reader = std::move(reader), period] {
+  thread_ = std::thread([this, &history, readers = std::move(readers), period] {
     auto next = std::chrono::steady_clock::now();
     while (!stop_.load(std::memory_order_relaxed)) {
-      history.record(reader.read(), reader.exact);
+      for (const BestCostReader& reader : readers) history.record(reader.read(), reader.exact);
       next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
       std::this_thread::sleep_until(next);
     }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
 
 #include <atomic>
 #include <chrono>
@@ -45,10 +46,18 @@ struct BestCostReader {
  *  way to (BIT* and ABIT* on OMPL 1.5.2: OMPL issue 779). */
 BestCostReader bestCostReader(const ompl::base::PlannerPtr& planner);
 
-/** Polls a reader at a fixed rate on its own thread until destroyed. */
+/** Reads the best exact solution that the problem definition holds, for path-length
+ *  objectives (an empty reader otherwise). Some planners (AORRTC) report solutions only by
+ *  adding them there, without the intermediate-solution callback or a cost accessor; every
+ *  run watches it so that all planners' first solutions are timed the same way. Only the
+ *  lengths that OMPL stores when a solution is added are read (the paths themselves may be
+ *  simplified in place by the planning thread). */
+BestCostReader solutionReader(const ompl::base::ProblemDefinitionPtr& pdef);
+
+/** Polls readers at a fixed rate on its own thread until destroyed. */
 class CostPoller {
  public:
-  CostPoller(CostHistory& history, BestCostReader reader, double frequency);
+  CostPoller(CostHistory& history, std::vector<BestCostReader> readers, double frequency);
   ~CostPoller() { stop(); }
   CostPoller(const CostPoller&) = delete;
   CostPoller& operator=(const CostPoller&) = delete;

@@ -145,22 +145,25 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
 
   ob::PlannerStatus status;
   {
-    CostPoller poller(history, bestCostReader(planner), request.logFrequency);
+    CostPoller poller(history, {bestCostReader(planner), solutionReader(pdef)},
+                      request.logFrequency);
     status = planner->solve(ptc);
   }
   r.elapsed = history.now();
   r.cpuTime = threadCpuTime() - cpu0;
   r.status = status.asString();
 
-  const auto type = static_cast<ob::PlannerStatus::StatusType>(status);
-  if (status && pdef->hasSolution()) {
+  // Success is judged by the exact solution the problem definition holds, not by the
+  // returned status: AORRTC returns "Invalid goal" for some problems it has solved.
+  const bool exactSolution = pdef->hasExactSolution();
+  if (exactSolution || (status && pdef->hasSolution())) {
     if (auto pg = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath())) {
       const auto n = si->getStateDimension();
       for (const ob::State* s : pg->getStates()) {
         const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
         r.path.emplace_back(v, v + n);
       }
-      if (type == ob::PlannerStatus::EXACT_SOLUTION && !r.path.empty()) {
+      if (exactSolution && !r.path.empty()) {
         const std::string problem = validate ? validate(r.path) : std::string();
         if (problem.empty()) {
           r.exact = true;

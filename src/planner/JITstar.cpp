@@ -46,6 +46,8 @@ void JITstar::declareParameters() {
                              &JITstar::getMaxJitSamples, "1:1:10000");
   declareParam<double>("expansion_fraction", this, &JITstar::setExpansionFraction,
                        &JITstar::getExpansionFraction, "0.0:0.05:1.0");
+  declareParam<unsigned int>("shortcut_attempts", this, &JITstar::setShortcutAttempts,
+                             &JITstar::getShortcutAttempts, "0:1:100000");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
   declareParam<double>("manipulability_eta", this, &JITstar::setManipulabilityEta,
                        &JITstar::getManipulabilityEta, "0.001:0.001:10.0");

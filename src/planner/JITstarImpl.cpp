@@ -41,6 +41,14 @@ JITstar::Impl::Impl(JITstar& owner, ompl::base::SpaceInformationPtr si,
     penalty_ = owner.statePenalty_;
   }
   sampleFilter_ = owner.sampleFilter_;
+  if (owner.shortcutAttempts_ > 0) {
+    shortcut_ = std::make_unique<refine::PathShortcut>(
+        si_, objective_,
+        [this](const ompl::base::State* a, const ompl::base::State* b) {
+          return validator_.motionValid(a, b);
+        },
+        [this](const ompl::base::State* s) { return validator_.isValid(s); });
+  }
 }
 
 JITstar::Impl::~Impl() {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "graph/EdgeValidator.h"
+#include "refine/PathShortcut.h"
 #include "graph/Graph.h"
 #include "jitstar/JITstar.h"
 #include "sampling/InformedSampling.h"
@@ -80,6 +81,14 @@ class JITstar::Impl {
   std::vector<ompl::base::State*> bestPath_;
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};
+
+  // Solution shortcutting (refine/SolutionShortcut.cpp); empty when off.
+  std::unique_ptr<refine::PathShortcut> shortcut_;
+  std::uint64_t shortcutsKept_{0};
+  /** Shortcuts the best path with this many attempts; reports an improvement. */
+  void shortenSolution(unsigned int attempts);
+  /** Makes bestPath_ (cost bestCost_) the reported solution. */
+  void reportSolution();
 
   // Counters not kept by the validator.
   std::uint64_t batches_{0}, reverseRestarts_{0}, jitShortcuts_{0}, jitSurrogates_{0},

@@ -50,6 +50,7 @@ void JITstar::Impl::prune() {
 }
 
 void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
+  if (shortcut_ && !bestPath_.empty()) shortenSolution(owner_.shortcutAttempts_);
   if (owner_.useGraphPruning_) prune();
   const unsigned int batch = owner_.batchSize_;
   unsigned int added = 0;

@@ -139,12 +139,17 @@ void JITstar::Impl::handleSolution(VertexId goal) {
   for (VertexId v = goal; v != kNoVertex; v = graph_[v].forwardParent)
     bestPath_.push_back(si_->cloneState(graph_[v].state));
   std::reverse(bestPath_.begin(), bestPath_.end());
+  reportSolution();
+  setCostOrdered(true);
+  if (shortcut_) shortenSolution(owner_.shortcutAttempts_);
+}
+
+void JITstar::Impl::reportSolution() {
   owner_.bestCostAtomic_.store(bestCost_, std::memory_order_relaxed);
   if (const auto& callback = pdef_->getIntermediateSolutionCallback()) {
     std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
     callback(&owner_, states, ompl::base::Cost(bestCost_));
   }
-  setCostOrdered(true);
 }
 
 void JITstar::Impl::iterateForwardSearch() {

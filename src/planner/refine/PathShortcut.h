@@ -1,0 +1,58 @@
+// Shortcutting of a solution path through free space (beyond the paper).
+//
+// A solution found in the random geometric graph zig-zags between samples; in high
+// dimensions the graph needs very many samples before its paths straighten. Planners that
+// simplify each solution (AORRTC uses OMPL's PathSimplifier) converge much faster. This is
+// the same idea inside JIT*: two random points on the path (positions drawn uniformly by
+// cost along it, or waypoints), joined by a straight motion when that is cheaper and
+// valid; the part of the path between them is replaced. A change is kept only when it
+// lowers the objective's cost, so the cost never rises, whatever the objective.
+//
+// Works on OMPL states through the space information (interpolation) and the objective
+// (motion costs); collision checks go through the caller's checks so that they are
+// counted with the planner's other checks. Every segment a kept shortcut creates is
+// checked as a whole at the resolution, with its end states: the two points split
+// segments of the old path, whose checked points were those of the old segment, and a
+// returned path must pass any checker of the same resolution.
+#pragma once
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <functional>
+#include <vector>
+
+namespace jitstar::refine {
+
+/** Check of the straight motion between two states at the space's resolution (interior
+ *  points; the end states are checked separately). */
+using MotionCheck = std::function<bool(const ompl::base::State*, const ompl::base::State*)>;
+/** Validity of one state. */
+using StateCheck = std::function<bool(const ompl::base::State*)>;
+
+class PathShortcut {
+ public:
+  PathShortcut(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
+               MotionCheck motionValid, StateCheck stateValid);
+
+  /** Additive cost of a path (sum of the objective's motion costs). */
+  double cost(const std::vector<ompl::base::State*>& path) const;
+
+  /** Tries `attempts` random shortcuts on `path`, a valid path whose states the caller owns
+   *  (allocated with the space information; states removed from it are freed, states added
+   *  are allocated). The first and last states never change. Returns the number of
+   *  shortcuts kept. */
+  unsigned int shorten(std::vector<ompl::base::State*>& path, unsigned int attempts,
+                       ompl::RNG& rng) const;
+
+ private:
+  double motionCost(const ompl::base::State* a, const ompl::base::State* b) const;
+
+  ompl::base::SpaceInformationPtr si_;
+  ompl::base::OptimizationObjectivePtr objective_;
+  MotionCheck motionValid_;
+  StateCheck stateValid_;
+};
+
+}  // namespace jitstar::refine

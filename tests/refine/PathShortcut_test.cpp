@@ -1,0 +1,181 @@
+// The solution shortcutter against an independent reference: exact segment-box tests and
+// the analytic shortest path around a box in the plane.
+#include "refine/PathShortcut.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/objectives/StateCostIntegralObjective.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace ob = ompl::base;
+
+namespace {
+
+using Point = std::vector<double>;
+
+/** The open box (lo, hi) in the plane. */
+struct Box {
+  Point lo, hi;
+};
+
+/** Exact test of the segment a-b against an open box (slab method): true when they meet. */
+bool segmentHitsBox(const Point& a, const Point& b, const Box& box) {
+  double t0 = 0.0, t1 = 1.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const double d = b[i] - a[i];
+    if (std::abs(d) < 1e-15) {
+      if (a[i] <= box.lo[i] || a[i] >= box.hi[i]) return false;
+      continue;
+    }
+    double u = (box.lo[i] - a[i]) / d, v = (box.hi[i] - a[i]) / d;
+    if (u > v) std::swap(u, v);
+    t0 = std::max(t0, u);
+    t1 = std::min(t1, v);
+    if (!(t0 < t1)) return false;
+  }
+  return true;
+}
+
+class PathShortcutTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(-20.0, 20.0);
+    si_ = std::make_shared<ob::SpaceInformation>(space);
+    si_->setStateValidityChecker([](const ob::State*) { return true; });
+    si_->setup();
+  }
+  Point point(const ob::State* s) const {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    return {v[0], v[1]};
+  }
+  std::vector<ob::State*> makePath(const std::vector<Point>& points) const {
+    std::vector<ob::State*> path;
+    for (const auto& p : points) {
+      ob::State* s = si_->allocState();
+      auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+      v[0] = p[0];
+      v[1] = p[1];
+      path.push_back(s);
+    }
+    return path;
+  }
+  void freePath(std::vector<ob::State*>& path) const {
+    for (auto* s : path) si_->freeState(s);
+    path.clear();
+  }
+  jitstar::refine::PathShortcut shortcutter(const ob::OptimizationObjectivePtr& objective,
+                                            const Box& box) {
+    return jitstar::refine::PathShortcut(
+        si_, objective,
+        [this, box](const ob::State* a, const ob::State* b) {
+          ++checks_;
+          return !segmentHitsBox(point(a), point(b), box);
+        },
+        [](const ob::State*) { return true; });
+  }
+  ob::SpaceInformationPtr si_;
+  unsigned int checks_{0};
+};
+
+TEST_F(PathShortcutTest, ConvergesToTheShortestPathAroundABox) {
+  const Box box{{4.0, -1.0}, {6.0, 1.0}};
+  // A zig-zag path over the box, as a random geometric graph would give.
+  auto path = makePath({{0, 0}, {1, 2}, {2, -0.5}, {3, 3}, {5, 1.5}, {5.5, 4}, {7, 1.2},
+                        {8, -1}, {9, 2}, {10, 0}});
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+  auto shortcut = shortcutter(objective, box);
+  const double before = shortcut.cost(path);
+  ompl::RNG rng(7);
+  const unsigned int kept = shortcut.shorten(path, 3000, rng);
+  EXPECT_GT(kept, 0u);
+  const double after = shortcut.cost(path);
+  // Over the box's upper corners: 2 sqrt(17) + 2.
+  const double optimum = 2.0 * std::sqrt(17.0) + 2.0;
+  EXPECT_LT(after, before);
+  EXPECT_GE(after, optimum - 1e-9);
+  EXPECT_LT(after, optimum * 1.01);
+  // Endpoints fixed, every segment free (checked independently of the shortcutter).
+  EXPECT_EQ(point(path.front()), (Point{0, 0}));
+  EXPECT_EQ(point(path.back()), (Point{10, 0}));
+  for (std::size_t i = 1; i < path.size(); ++i)
+    EXPECT_FALSE(segmentHitsBox(point(path[i - 1]), point(path[i]), box)) << "segment " << i;
+  freePath(path);
+}
+
+TEST_F(PathShortcutTest, IsRepeatableForASeed) {
+  const Box box{{4.0, -1.0}, {6.0, 1.0}};
+  const std::vector<Point> points = {{0, 0}, {2, 3}, {5, 2}, {8, 3}, {10, 0}};
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+  auto shortcut = shortcutter(objective, box);
+  std::vector<std::vector<Point>> results;
+  for (int run = 0; run < 2; ++run) {
+    auto path = makePath(points);
+    ompl::RNG rng(3);
+    shortcut.shorten(path, 200, rng);
+    std::vector<Point> out;
+    for (auto* s : path) out.push_back(point(s));
+    results.push_back(out);
+    freePath(path);
+  }
+  EXPECT_EQ(results[0], results[1]);
+}
+
+TEST_F(PathShortcutTest, NeverRaisesTheCostOfAnotherObjective) {
+  // Cost of a state: high near the x axis, so the straight line is not the cheapest path.
+  class Penalty : public ob::StateCostIntegralObjective {
+   public:
+    explicit Penalty(const ob::SpaceInformationPtr& si) : ob::StateCostIntegralObjective(si, true) {}
+    ob::Cost stateCost(const ob::State* s) const override {
+      const double y = s->as<ob::RealVectorStateSpace::StateType>()->values[1];
+      return ob::Cost(1.0 + 10.0 * std::exp(-y * y));
+    }
+  };
+  auto objective = std::make_shared<Penalty>(si_);
+  const Box nothing{{100, 100}, {101, 101}};
+  auto shortcut = shortcutter(objective, nothing);
+  auto path = makePath({{0, 0}, {0, 3}, {5, 3.5}, {10, 3}, {10, 0}});
+  double cost = shortcut.cost(path);
+  ompl::RNG rng(11);
+  for (int round = 0; round < 20; ++round) {
+    shortcut.shorten(path, 20, rng);
+    const double next = shortcut.cost(path);
+    EXPECT_LE(next, cost * (1.0 + 1e-12));
+    cost = next;
+  }
+  freePath(path);
+}
+
+TEST_F(PathShortcutTest, LeavesAStraightOrBlockedPathAlone) {
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+  const Box nothing{{100, 100}, {101, 101}};
+  auto unblocked = shortcutter(objective, nothing);
+  // A straight line with a waypoint in the middle cannot get shorter.
+  auto straight = makePath({{0, 0}, {1, 0}, {2, 0}});
+  ompl::RNG rng(5);
+  EXPECT_EQ(unblocked.shorten(straight, 100, rng), 0u);
+  EXPECT_EQ(straight.size(), 3u);
+  freePath(straight);
+  // Every motion blocked: shortcuts are tried, none is kept.
+  unsigned int tried = 0;
+  jitstar::refine::PathShortcut blocked(
+      si_, objective,
+      [&tried](const ob::State*, const ob::State*) {
+        ++tried;
+        return false;
+      },
+      [](const ob::State*) { return true; });
+  auto path = makePath({{0, 0}, {5, 11}, {10, 0}});
+  EXPECT_EQ(blocked.shorten(path, 100, rng), 0u);
+  EXPECT_GT(tried, 0u);
+  ASSERT_EQ(path.size(), 3u);
+  EXPECT_EQ(point(path[1]), (Point{5, 11}));
+  freePath(path);
+}
+
+}  // namespace
