@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "Commands.h"
+#include "SlurmCommand.h"
 #include "jitstar/Bench.h"
 
 namespace jitstar::cli {
@@ -120,8 +121,9 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   return c;
 }
 
-int runBench(const BenchOptions& o, const CLI::App& app) {
+int runBench(const BenchOptions& o, const CLI::App& app, const SlurmCli& slurm) {
   const bench::BenchConfig config = buildConfig(o, app);
+  if (slurmRequested(app)) return runSlurmCampaign(config, slurm, app, o.out, o.jobs, !o.noFigures);
   if (o.out.empty()) throw UsageError("give an output folder (--out DIR)");
   if (o.jobs < 1 || o.jobs > 1024) throw UsageError("--jobs must be at least 1");
   const auto [shard, shards] = parseShard(o.shard);
@@ -167,22 +169,25 @@ Command addBenchCommand(CLI::App& parent) {
   app->add_option("--shard", opts->shard, "Run the K-th of N disjoint slices: K/N (1/1)");
   app->add_flag("--resume", opts->resume, "Continue an interrupted benchmark in --out");
   app->add_flag("--no-figures", opts->noFigures, "Do not render figures (data is still written)");
+  const auto slurm = addSlurmOptions(*app);
 
   CLI::App* merge = app->add_subcommand("merge", "Join shard folders into one report");
   merge->add_option("folders", opts->mergeInputs, "Shard folders")->required();
   merge->add_option("--out", opts->mergeOut, "Output folder (new)")->required();
   merge->add_flag("--no-figures", opts->noFigures, "Do not render figures");
+  const CampaignCommands campaign = addCampaignCommands(*app);
 
   Command cmd;
   cmd.app = app;
-  cmd.run = [opts, app, merge]() {
+  cmd.run = [opts, app, merge, slurm, campaign]() {
+    if (campaign.parsed()) return campaign.run();
     if (merge->parsed()) {
       bench::mergeCampaigns(opts->mergeInputs, opts->mergeOut, !opts->noFigures);
       std::cout << "merged " << opts->mergeInputs.size() << " folders into " << opts->mergeOut
                 << "\n";
       return 0;
     }
-    return runBench(*opts, *app);
+    return runBench(*opts, *app, *slurm);
   };
   return cmd;
 }
