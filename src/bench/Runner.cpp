@@ -237,6 +237,13 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
       const NamedProblem& problem = *byName.at(it->key.problem);
       const RunRequest request = requestFor(config, problem, it->key);
       const bool wrote = std::filesystem::exists(storage.runFile(it->key));
+      // A run stopped by SIGTERM or SIGINT was stopped from outside: a scheduler cancelling
+      // the job signals all of its processes, a terminal's Ctrl-C the whole process group.
+      // That interrupts the campaign (resume reruns the run); it is no crash of the run.
+      if (!wrote && WIFSIGNALED(status) &&
+          (WTERMSIG(status) == SIGTERM || WTERMSIG(status) == SIGINT)) {
+        gInterrupted = 1;
+      }
       if (!wrote) {
         std::string why = "crashed";
         if (WIFSIGNALED(status)) {
