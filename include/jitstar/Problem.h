@@ -21,6 +21,17 @@ class ProblemError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/** The largest dimension of a problem, generated or read from a file: beyond it setup
+ *  alone (OMPL's state space, the boxes) outruns any planning budget. */
+constexpr std::size_t kMaxProblemDimension = 1000;
+/** Problem files are read only up to this size (64 MiB; R^1000 with 50 boxes is 2 MB). */
+constexpr std::size_t kMaxProblemFileBytes = std::size_t{64} << 20;
+/** Bounds: every coordinate within +-kMaxBoundMagnitude and every width hi - lo at least
+ *  kMinBoundWidth, so that widths, extents and OMPL's sampling stay finite, normal
+ *  numbers. */
+constexpr double kMaxBoundMagnitude = 1e9;
+constexpr double kMinBoundWidth = 1e-9;
+
 /** An axis-aligned box obstacle. */
 struct Box {
   std::vector<double> center;
@@ -29,7 +40,7 @@ struct Box {
 
 /** A problem in R^n: bounds, start, goal, box obstacles, collision resolution. */
 struct Problem {
-  std::string type{"custom"};         ///< "np", "rr", "rr-pdt" or "custom"
+  std::string type{"custom"};         ///< "np", "rr", "rr-pdt" or "custom" (nothing else)
   std::optional<std::uint64_t> seed;  ///< the generator's seed, for generated problems
   std::vector<std::pair<double, double>> bounds;
   std::vector<double> start;
@@ -39,9 +50,9 @@ struct Problem {
   std::optional<double> optimalCost;  ///< known optimum, if any (NP: 0.423607)
 
   std::size_t dimension() const { return bounds.size(); }
-  /** Throws ProblemError naming the first thing that is wrong (dimensions, NaN,
-   *  empty bounds, non-positive widths or resolution, start/goal out of bounds or
-   *  inside an obstacle). */
+  /** Throws ProblemError naming the first thing that is wrong (type, dimensions, NaN,
+   *  bounds beyond the limits above, non-positive widths, resolution outside
+   *  [1e-7, 0.5], start/goal out of bounds or inside an obstacle). */
   void validate() const;
   /** True when the point is inside the bounds and outside every box. */
   bool isValid(const double* x) const;
@@ -58,8 +69,9 @@ Problem makeProblem(const std::string& type, std::size_t dimension, std::uint64_
 nlohmann::json toJson(const Problem& p);
 /** Parses and validates; throws ProblemError with the field at fault. */
 Problem problemFromJson(const nlohmann::json& j);
+/** Reads a regular file of at most kMaxProblemFileBytes; throws ProblemError. */
 Problem loadProblem(const std::string& path);
-/** Writes the problem file atomically (FILE.tmp, then renamed). */
+/** Writes the problem file atomically (jitstar/Files.h: writeFileAtomically). */
 void saveProblem(const Problem& p, const std::string& path);
 /** toJson with the fields in the documented order (type, seed, bounds, start, goal,
  *  boxes, resolution, optimal_cost). */
@@ -83,8 +95,9 @@ struct PathCheck {
   double length{0.0};
 };
 /** Checks that the path starts at the start and ends at the goal (within tol), every
- *  waypoint is in bounds, and every segment is collision-free when discretised at the
- *  problem's resolution (step = resolution * max extent of the space). */
+ *  waypoint is in bounds, every segment misses every (closed) box exactly (segment
+ *  against box, no discretisation: a coarse resolution cannot hide a crossing), and the
+ *  length is not below the problem's known optimum (which no valid path can beat). */
 PathCheck validatePath(const Problem& p, const std::vector<std::vector<double>>& path,
                        double tol = 1e-9);
 

@@ -7,6 +7,8 @@
 #include <iostream>
 #include <sstream>
 
+#include "jitstar/Files.h"
+
 namespace fs = std::filesystem;
 
 namespace jitstar::bench {
@@ -26,23 +28,10 @@ std::string readText(const fs::path& path) {
 }  // namespace
 
 void writeFileAtomically(const fs::path& path, const std::string& text) {
-  const fs::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc | std::ios::binary);
-    if (!out) throw BenchError("cannot write '" + tmp.string() + "': " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) {
-      const std::string err = std::strerror(errno);
-      out.close();
-      std::remove(tmp.c_str());
-      throw BenchError("cannot write '" + tmp.string() + "': " + err);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw BenchError("cannot rename '" + tmp.string() + "' to '" + path.string() + "': " + err);
+  try {
+    jitstar::writeFileAtomically(path.string(), text);
+  } catch (const FileError& e) {
+    throw BenchError(e.what());
   }
 }
 

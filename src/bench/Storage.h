@@ -11,7 +11,8 @@
 
 namespace jitstar::bench {
 
-/** Writes PATH.tmp, then renames it to PATH: readers never see a partial file. */
+/** jitstar::writeFileAtomically (an exclusive temporary file beside PATH, renamed over
+ *  it: readers never see a partial file); throws BenchError. */
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 /** The folder of a campaign. */

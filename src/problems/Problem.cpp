@@ -3,15 +3,17 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <string>
 
+#include "jitstar/Files.h"
+
 namespace jitstar {
 namespace {
 
-constexpr std::size_t kMaxGeneratedDimension = 1000;
 constexpr std::size_t kPdtUniformBoxes = 35;
 constexpr std::size_t kStraddlingBoxes = 15;
 constexpr double kMinBoxWidth = 0.1;
@@ -19,11 +21,17 @@ constexpr double kMaxBoxWidth = 0.2;
 constexpr double kStraddleOffset = 0.05;
 constexpr int kMaxRedraws = 1000000;
 
+/** The shortest text that reads back as v: exact, and 0.1 stays "0.1". */
 std::string str(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  std::string text;
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::ostringstream os;
+    os.precision(precision);
+    os << v;
+    text = os.str();
+    if (std::strtod(text.c_str(), nullptr) == v) break;
+  }
+  return text;
 }
 
 std::string indexed(const std::string& name, std::size_t i) {
@@ -51,8 +59,8 @@ bool containsStartOrGoal(const Box& b, const Problem& p) {
 }
 
 void checkDimension(std::size_t dimension) {
-  if (dimension < 2 || dimension > kMaxGeneratedDimension) {
-    throw ProblemError("dimension must be between 2 and " + std::to_string(kMaxGeneratedDimension) +
+  if (dimension < 2 || dimension > kMaxProblemDimension) {
+    throw ProblemError("dimension must be between 2 and " + std::to_string(kMaxProblemDimension) +
                        " (got " + std::to_string(dimension) + ")");
   }
 }
@@ -90,9 +98,14 @@ void checkPoint(const Problem& p, const std::vector<double>& x, const std::strin
 }  // namespace
 
 void Problem::validate() const {
+  if (type != "np" && type != "rr" && type != "rr-pdt" && type != "custom") {
+    throw ProblemError("type: unknown problem type '" + printable(type) +
+                       "' (valid types: np, rr, rr-pdt, custom)");
+  }
   const std::size_t n = dimension();
-  if (n < 2) {
-    throw ProblemError("bounds: the dimension must be at least 2 (got " + std::to_string(n) + ")");
+  if (n < 2 || n > kMaxProblemDimension) {
+    throw ProblemError("bounds: the dimension must be between 2 and " +
+                       std::to_string(kMaxProblemDimension) + " (got " + std::to_string(n) + ")");
   }
   for (std::size_t d = 0; d < n; ++d) {
     const auto& [lo, hi] = bounds[d];
@@ -102,6 +115,17 @@ void Problem::validate() const {
     if (!(lo < hi)) {
       throw ProblemError(indexed("bounds", d) + ": lower bound " + str(lo) +
                          " must be below upper bound " + str(hi));
+    }
+    // Beyond these the width overflows or is denormal, and OMPL's extent, sampling and
+    // resolution degenerate (a timeout with no samples, or an OMPL error).
+    if (std::abs(lo) > kMaxBoundMagnitude || std::abs(hi) > kMaxBoundMagnitude) {
+      throw ProblemError(indexed("bounds", d) + ": [" + str(lo) + ", " + str(hi) +
+                         "] exceeds the limit: every bound must be within +-" +
+                         str(kMaxBoundMagnitude));
+    }
+    if (!(hi - lo >= kMinBoundWidth)) {
+      throw ProblemError(indexed("bounds", d) + ": the width " + str(hi - lo) +
+                         " is below the limit " + str(kMinBoundWidth));
     }
   }
   // OMPL refuses fractions below machine epsilon or near 1; below 1e-7 one edge check

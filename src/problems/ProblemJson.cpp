@@ -1,14 +1,11 @@
 // Problem <-> JSON, and problem files.
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "jitstar/Files.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -119,7 +116,7 @@ Problem problemFromJson(const nlohmann::json& j) {
 
   if (const auto it = j.find("type"); it != j.end()) {
     if (!it->is_string()) throw ProblemError("type: expected a string, got " + typeName(*it));
-    p.type = it->get<std::string>();
+    p.type = it->get<std::string>();  // validate() refuses unknown types
   }
   if (const auto it = j.find("seed"); it != j.end() && !it->is_null()) {
     if (!it->is_number_unsigned()) {
@@ -131,6 +128,12 @@ Problem problemFromJson(const nlohmann::json& j) {
   const json& bounds = requireField(j, "bounds");
   if (!bounds.is_array()) {
     throw ProblemError("bounds: expected an array of [lo, hi] pairs, got " + typeName(bounds));
+  }
+  // Before anything of size n is read: a file in R^10000 is refused at once.
+  if (bounds.size() > kMaxProblemDimension) {
+    throw ProblemError("bounds: the dimension must be between 2 and " +
+                       std::to_string(kMaxProblemDimension) + " (got " +
+                       std::to_string(bounds.size()) + ")");
   }
   for (std::size_t d = 0; d < bounds.size(); ++d) {
     const std::string where = "bounds[" + std::to_string(d) + "]";
@@ -176,37 +179,31 @@ Problem problemFromJson(const nlohmann::json& j) {
 }
 
 Problem loadProblem(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ProblemError("cannot open problem file '" + path + "': " + std::strerror(errno));
+  std::string text;
+  try {
+    text = readInputFile(path, kMaxProblemFileBytes, "problem file");
+  } catch (const FileError& e) {
+    throw ProblemError(e.what());
   }
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {  // syntax errors, and numbers too large for a double
-    throw ProblemError("problem file '" + path + "' is not valid JSON: " + e.what());
+    throw ProblemError("problem file '" + printable(path) + "' is not valid JSON: " + e.what());
   }
   try {
     return problemFromJson(j);
   } catch (const ProblemError& e) {
-    throw ProblemError("problem file '" + path + "': " + e.what());
+    throw ProblemError("problem file '" + printable(path) + "': " + e.what());
   }
 }
 
 void saveProblem(const Problem& p, const std::string& path) {
   p.validate();
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw ProblemError("cannot write '" + tmp + "': " + std::strerror(errno));
-    out << formatJson(toOrderedJson(p));
-    out.flush();
-    if (!out) throw ProblemError("cannot write '" + tmp + "': " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw ProblemError("cannot rename '" + tmp + "' to '" + path + "': " + err);
+  try {
+    writeFileAtomically(path, formatJson(toOrderedJson(p)), "problem file");
+  } catch (const FileError& e) {
+    throw ProblemError(e.what());
   }
 }
 

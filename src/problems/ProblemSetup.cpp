@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -86,6 +87,34 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
   return std::sqrt(s);
 }
 
+/** Relative slack below a known optimum for rounding (a path of the optimum's length,
+ *  summed over its segments, may come out a few ulps shorter). */
+constexpr double kOptimumTolerance = 1e-9;
+
+/** The smallest t in [0, 1] at which a + t (b - a) lies in the closed box, if any: the
+ *  intersection of the segment's parameter intervals inside each slab (exact up to
+ *  rounding, whatever the segment's length or the problem's resolution). */
+std::optional<double> segmentHitsBox(const std::vector<double>& a, const std::vector<double>& b,
+                                     const Box& box) {
+  double t0 = 0.0, t1 = 1.0;
+  for (std::size_t d = 0; d < a.size(); ++d) {
+    // Same expressions as Problem::isValid, so both tests agree on the box's faces.
+    const double half = 0.5 * box.widths[d];
+    const double lo = box.center[d] - half, hi = box.center[d] + half;
+    const double delta = b[d] - a[d];
+    if (delta == 0.0) {
+      if (a[d] < lo || a[d] > hi) return std::nullopt;  // parallel to the slab, outside it
+      continue;
+    }
+    double enter = (lo - a[d]) / delta, leave = (hi - a[d]) / delta;
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+    if (t0 > t1) return std::nullopt;
+  }
+  return t0;
+}
+
 PathCheck fail(std::string reason) {
   PathCheck c;
   c.valid = false;
@@ -121,36 +150,34 @@ PathCheck validatePath(const Problem& p, const std::vector<std::vector<double>>&
                 pointString(p.goal) + " (distance " + std::to_string(e) + ")");
   }
 
-  // OMPL's resolution is a fraction of the space's maximum extent.
-  double extent2 = 0.0;
-  for (const auto& [lo, hi] : p.bounds) extent2 += (hi - lo) * (hi - lo);
-  const double step = p.resolution * std::sqrt(extent2);
-
   PathCheck result;
-  std::vector<double> x(n);
   if (!p.isValid(path.front().data())) {
     return fail("waypoint 0 " + pointString(path.front()) + " is in collision");
   }
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     const auto& a = path[i];
     const auto& b = path[i + 1];
-    const double length = distance(a, b);
-    result.length += length;
-    const auto steps = static_cast<std::size_t>(std::max(1.0, std::ceil(length / step)));
-    for (std::size_t s = 1; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / static_cast<double>(steps);
-      if (s == steps) {
-        x = b;
-      } else {
-        for (std::size_t d = 0; d < n; ++d) x[d] = a[d] + t * (b[d] - a[d]);
-      }
-      if (!p.isValid(x.data())) {
+    result.length += distance(a, b);
+    // Bounds are convex and both waypoints are inside them: only the boxes can be hit.
+    for (std::size_t k = 0; k < p.boxes.size(); ++k) {
+      if (const auto t = segmentHitsBox(a, b, p.boxes[k])) {
+        std::vector<double> x(n);
+        for (std::size_t d = 0; d < n; ++d) x[d] = a[d] + *t * (b[d] - a[d]);
         std::ostringstream os;
-        os << "segment " << i << " (waypoint " << i << " to " << i + 1 << ") is in collision at "
-           << pointString(x) << " (fraction " << t << " of the segment)";
+        os << "segment " << i << " (waypoint " << i << " to " << i + 1
+           << ") is in collision: it enters boxes[" << k << "] at " << pointString(x)
+           << " (fraction " << *t << " of the segment)";
         return fail(os.str());
       }
     }
+  }
+  // A relative tolerance for the rounding of a sum of segment lengths.
+  if (p.optimalCost && result.length < *p.optimalCost * (1.0 - kOptimumTolerance)) {
+    std::ostringstream os;
+    os.precision(9);
+    os << "the path's length " << result.length << " is below the problem's known optimum "
+       << *p.optimalCost << ": no valid path is that short";
+    return fail(os.str());
   }
   result.valid = true;
   return result;

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -224,6 +226,49 @@ TEST(ProblemJson, RejectsStartOrGoalOutOfBoundsOrInCollision) {
                  {"goal", "boxes[0]"});
 }
 
+TEST(ProblemJson, RejectsBoundsWhoseWidthOverflowsOrIsDenormal) {
+  // The width of [-1e308, 1.7e308] is inf: OMPL ran to the timeout with 0 samples.
+  expectRejected(modified([](json& j) {
+                   j["bounds"][0] = json::array({-1e308, 1.7e308});
+                 }),
+                 {"bounds[0]", "+-1e+09"});
+  expectRejected(modified([](json& j) {
+                   j["bounds"][1] = json::array({-1e10, 1});
+                 }),
+                 {"bounds[1]", "exceeds the limit"});
+  // A denormal width reached an OMPL error (exit 1).
+  expectRejected(modified([](json& j) {
+                   j["bounds"][1] = json::array({0.0, 4.9e-320});
+                   j["start"][1] = 0.0;
+                   j["goal"][1] = 0.0;
+                   j["boxes"] = json::array();
+                 }),
+                 {"bounds[1]", "width", "below the limit 1e-09"});
+  EXPECT_NO_THROW(problemFromJson(modified([](json& j) {
+    j["bounds"][0] = json::array({-1e9, 1e9});
+  })));
+}
+
+TEST(ProblemJson, RejectsAnUnknownType) {
+  expectRejected(modified([](json& j) { j["type"] = "nq"; }),
+                 {"type", "unknown problem type 'nq'", "custom"});
+  // The name reaches the message escaped.
+  expectRejected(modified([](json& j) { j["type"] = "\x1b[31mred"; }), {"'\\x1b[31mred'"});
+  for (const char* type : {"np", "rr", "rr-pdt", "custom"}) {
+    EXPECT_EQ(problemFromJson(modified([&](json& j) { j["type"] = type; })).type, type);
+  }
+}
+
+TEST(ProblemJson, CapsTheDimensionLikeTheGenerators) {
+  // R^10000 took 31 s and 2.3 GB under a 0.2 s limit; the generators stop at 1000.
+  json j = validJson();
+  j["bounds"] = json::array();
+  for (int d = 0; d < 1001; ++d) j["bounds"].push_back(json::array({-1, 1}));
+  expectRejected(j, {"bounds", "between 2 and 1000", "1001"});
+  EXPECT_THROW(makeNarrowPassage(1001), ProblemError);
+  EXPECT_EQ(makeNarrowPassage(1000).dimension(), 1000u);
+}
+
 TEST(ProblemValidate, NamesTheFieldForHandBuiltProblems) {
   Problem p = makeNarrowPassage(4);
   p.start.pop_back();
@@ -259,6 +304,27 @@ TEST(ProblemFile, ReportsMissingFileWithPath) {
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find("cannot open"), std::string::npos) << what;
   }
+}
+
+TEST(ProblemFile, RefusesDevicesFifosAndOversizedFiles) {
+  TempDir dir;
+  const auto message = [](const std::string& path) {
+    try {
+      loadProblem(path);
+    } catch (const ProblemError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  // /dev/zero was read without end.
+  EXPECT_NE(message("/dev/zero").find("problem file '/dev/zero' is a device"), std::string::npos);
+  const std::string fifo = dir.file("fifo.json");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(message(fifo).find("is a FIFO, not a regular file"), std::string::npos);
+  const std::string big = dir.file("big.json");
+  { std::ofstream(big) << ' '; }
+  std::filesystem::resize_file(big, kMaxProblemFileBytes + 1);
+  EXPECT_NE(message(big).find("larger than the limit"), std::string::npos) << message(big);
 }
 
 TEST(ProblemFile, ReportsSyntaxErrorWithPath) {

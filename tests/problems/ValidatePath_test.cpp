@@ -46,18 +46,56 @@ TEST_F(ValidatePathTest, CatchesPathThroughTheWall) {
 }
 
 TEST_F(ValidatePathTest, CatchesWallThinnerThanAnyWaypointSpacing) {
-  // A wall much thinner than the segment: only a discretisation at the problem's
-  // resolution (step 5e-6 * sqrt(4) = 1e-5 here) finds it.
+  // A wall much thinner than the segment and than the step of a discretised check at
+  // the problem's resolution (5e-6 * sqrt(4) = 1e-5 here).
   Problem thin = np;
-  thin.boxes = {Box{{0.0312345, 0.0, 0.0, 0.0}, {1.2e-5, 1.0, 1.0, 1.0}}};
+  thin.boxes = {Box{{0.0312345, 0.0, 0.0, 0.0}, {1.2e-7, 1.0, 1.0, 1.0}}};
   const PathCheck c = validatePath(thin, {thin.start, thin.goal});
   EXPECT_FALSE(c.valid);
   EXPECT_TRUE(mentions(c, "segment 0")) << c.reason;
+  EXPECT_TRUE(mentions(c, "boxes[0]")) << c.reason;
 
-  // With a coarse resolution the same wall is stepped over: the resolution matters.
-  thin.resolution = 0.01;
-  const std::vector<double> a = {-0.2, 0.0, 0.0, 0.0}, b = {0.2, 0.0, 0.0, 0.0};
-  EXPECT_TRUE(validatePath(thin, {a, b}).valid);
+  // The check is exact: a coarse resolution does not let the segment step over it.
+  thin.resolution = 0.5;
+  EXPECT_FALSE(validatePath(thin, {thin.start, thin.goal}).valid);
+}
+
+TEST_F(ValidatePathTest, CoarseResolutionDoesNotHideTheWall) {
+  // At resolution 0.5 a discretised check of the straight line tests its end points
+  // only, and the straight line through the NP wall came out VALID.
+  Problem coarse = np;
+  coarse.resolution = 0.5;
+  const PathCheck c = validatePath(coarse, {coarse.start, coarse.goal});
+  EXPECT_FALSE(c.valid);
+  EXPECT_TRUE(mentions(c, "collision")) << c.reason;
+  EXPECT_TRUE(validatePath(coarse, {coarse.start, pt(-0.1, 0.1), pt(0.1, 0.1), coarse.goal}).valid);
+}
+
+TEST_F(ValidatePathTest, CatchesACornerClippedBetweenAnyTwoChecks) {
+  // Segment 1 runs down the diagonal past the upper wall's corner (-0.1, 0.15), both its
+  // waypoints clear of the wall; shifted by (d, d) it cuts the corner by about d, a
+  // chord of 3e-9 that no sampling at the problem's resolution (step 1e-5) sees.
+  const auto around = [&](double d) {
+    return Path{np.start, pt(-0.11 + d, 0.16 + d), pt(-0.09 + d, 0.14 + d), pt(0.1, 0.1), np.goal};
+  };
+  const PathCheck c = validatePath(np, around(1e-9));
+  EXPECT_FALSE(c.valid);
+  EXPECT_TRUE(mentions(c, "segment 1")) << c.reason;
+  EXPECT_TRUE(mentions(c, "boxes[1]")) << c.reason;
+  // Shifted the other way it passes the corner at the same distance, outside.
+  EXPECT_TRUE(pathIsValid(np, around(-1e-9)));
+}
+
+TEST_F(ValidatePathTest, RejectsALengthBelowTheKnownOptimum) {
+  // No valid path beats the optimum: a shorter one means the problem or the check lies.
+  Problem wrong = np;
+  wrong.boxes.clear();
+  wrong.optimalCost = 0.5;  // the straight line is 0.4
+  const PathCheck c = validatePath(wrong, {wrong.start, wrong.goal});
+  EXPECT_FALSE(c.valid);
+  EXPECT_TRUE(mentions(c, "below the problem's known optimum")) << c.reason;
+  wrong.optimalCost = 0.4;  // exactly the optimum is fine
+  EXPECT_TRUE(validatePath(wrong, {wrong.start, wrong.goal}).valid);
 }
 
 TEST_F(ValidatePathTest, CatchesPathOffTheGoalOrStart) {
