@@ -121,6 +121,16 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
                                bool enabled = true, const DangerFieldParams& dangerField = {});
 
+/** Limits of a campaign (configs, the CLI): runs per problem and planner, runs in all
+ *  (the run list is built before the first run), OMPL's iteration counter (unsigned
+ *  int), the first seed (as the CLI's --seed; seed + run stays within 32 bits), and the
+ *  size of a config file. */
+constexpr std::size_t kMaxRuns = 100000;
+constexpr std::size_t kMaxScheduledRuns = 1000000;
+constexpr std::uint64_t kMaxIterations = 4294967295u;
+constexpr std::uint32_t kMaxSeed = 4000000000u;
+constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {
   std::vector<std::string> problems;  ///< "np4", "rr8@7", "rr-pdt16", or problem files
@@ -129,9 +139,16 @@ struct BenchConfig {
   std::optional<double> time;  ///< budget for every problem; default: the paper's
   std::optional<std::uint64_t> maxIterations;
   double logFrequency{1000.0};
-  std::uint32_t seed{1};    ///< run r uses seed + r, for every planner
+  std::uint32_t seed{1};    ///< run r uses seed + r (runSeed), for every planner
   double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
 };
+
+/** The seed of run `run` of a campaign: seed + run, computed without wrapping; throws
+ *  BenchError beyond 32 bits. */
+std::uint32_t runSeed(const BenchConfig& config, std::size_t run);
+
+/** Reads and parses a config file (a regular file of at most kMaxConfigFileBytes). */
+BenchConfig loadConfig(const std::string& path);
 
 /** The names of the presets: "quick" and "paper". */
 std::vector<std::string> presetNames();

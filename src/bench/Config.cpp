@@ -9,6 +9,7 @@
 
 #include "bench/RobotProblems.h"
 #include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 #include "jitstar/Planners.h"
 
 #ifndef JITSTAR_REPO_DATA_DIR
@@ -92,6 +93,33 @@ const std::vector<std::string> kBaxterFamilies = {"bookshelf_tall_both_arms_easy
                                                   "bookshelf_tall_both_arms_medium",
                                                   "bookshelf_tall_both_arms_hard"};
 
+/** A field converted to T; a JSON type error names the field and what it must be. */
+template <typename T>
+T fieldAs(const nlohmann::json& j, const char* key, const char* expected) {
+  const nlohmann::json& v = j.at(key);
+  try {
+    return v.get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw BenchError(std::string("benchmark config: '") + key + "' must be " + expected + " (got " +
+                     v.type_name() + (v.is_primitive() ? " " + v.dump() : "") + ")");
+  }
+}
+
+/** An integer field in [lo, hi]; nlohmann converts any number to an integer type
+ *  (out-of-range floats are undefined behaviour), so only JSON integers are accepted. */
+std::uint64_t integerField(const nlohmann::json& j, const char* key, std::uint64_t lo,
+                           std::uint64_t hi) {
+  const nlohmann::json& v = j.at(key);
+  const bool integer =
+      v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+  if (!integer || v.get<std::uint64_t>() < lo || v.get<std::uint64_t>() > hi) {
+    throw BenchError(std::string("benchmark config: '") + key + "' must be an integer between " +
+                     std::to_string(lo) + " and " + std::to_string(hi) + " (got " +
+                     (v.is_primitive() ? v.dump() : std::string(v.type_name())) + ")");
+  }
+  return v.get<std::uint64_t>();
+}
+
 }  // namespace
 
 std::vector<std::string> presetNames() {
@@ -143,41 +171,60 @@ BenchConfig configFromJson(const nlohmann::json& j) {
     }
   }
   BenchConfig c;
-  try {
-    if (j.contains("preset")) c = preset(j.at("preset").get<std::string>());
-    if (j.contains("problems")) c.problems = j.at("problems").get<std::vector<std::string>>();
-    if (j.contains("planners")) c.planners = j.at("planners").get<std::vector<std::string>>();
-    if (j.contains("runs")) {
-      const auto& runs = j.at("runs");
-      if (!runs.is_number_integer() || runs.get<std::int64_t>() < 1) {
-        throw BenchError("benchmark config: 'runs' must be a positive integer");
-      }
-      c.runs = runs.get<std::size_t>();
-    }
-    if (j.contains("time") && !j.at("time").is_null()) c.time = j.at("time").get<double>();
-    if (j.contains("max_iterations") && !j.at("max_iterations").is_null()) {
-      const auto& it = j.at("max_iterations");
-      if (!it.is_number_integer() || it.get<std::int64_t>() < 1) {
-        throw BenchError("benchmark config: 'max_iterations' must be a positive integer");
-      }
-      c.maxIterations = it.get<std::uint64_t>();
-    }
-    if (j.contains("log_frequency")) c.logFrequency = j.at("log_frequency").get<double>();
-    if (j.contains("seed")) {
-      // nlohmann converts any number to an unsigned type (out-of-range floats are
-      // undefined behaviour): accept integers in range only.
-      const auto& seed = j.at("seed");
-      const bool ok = seed.is_number_unsigned()
-                          ? seed.get<std::uint64_t>() <= 0xffffffffu
-                          : seed.is_number_integer() && seed.get<std::int64_t>() >= 0;
-      if (!ok) throw BenchError("benchmark config: 'seed' must be an integer in [0, 4294967295]");
-      c.seed = seed.get<std::uint32_t>();
-    }
-    if (j.contains("warmup_time")) c.warmupTime = j.at("warmup_time").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw BenchError(std::string("benchmark config: ") + e.what());
+  if (j.contains("preset")) c = preset(fieldAs<std::string>(j, "preset", "a preset name"));
+  if (j.contains("problems")) {
+    c.problems = fieldAs<std::vector<std::string>>(j, "problems", "an array of problem names");
+  }
+  if (j.contains("planners")) {
+    c.planners = fieldAs<std::vector<std::string>>(j, "planners", "an array of planner names");
+  }
+  if (j.contains("runs")) {
+    c.runs = static_cast<std::size_t>(integerField(j, "runs", 1, kMaxRuns));
+  }
+  if (j.contains("time") && !j.at("time").is_null()) {
+    c.time = fieldAs<double>(j, "time", "a number of seconds");
+  }
+  if (j.contains("max_iterations") && !j.at("max_iterations").is_null()) {
+    c.maxIterations = integerField(j, "max_iterations", 1, kMaxIterations);
+  }
+  if (j.contains("log_frequency")) {
+    c.logFrequency = fieldAs<double>(j, "log_frequency", "a number of Hz");
+  }
+  // As the CLI's --seed: 0 would make runs 0 and 1 both use OMPL's seed 1.
+  if (j.contains("seed")) c.seed = static_cast<std::uint32_t>(integerField(j, "seed", 1, kMaxSeed));
+  if (j.contains("warmup_time")) {
+    c.warmupTime = fieldAs<double>(j, "warmup_time", "a number of seconds");
   }
   return c;
+}
+
+std::uint32_t runSeed(const BenchConfig& c, std::size_t run) {
+  const std::uint64_t seed = static_cast<std::uint64_t>(c.seed) + run;
+  if (seed > std::numeric_limits<std::uint32_t>::max()) {
+    throw BenchError("run " + std::to_string(run) + " of first seed " + std::to_string(c.seed) +
+                     " would need seed " + std::to_string(seed) + ", beyond 32 bits");
+  }
+  return static_cast<std::uint32_t>(seed);
+}
+
+BenchConfig loadConfig(const std::string& path) {
+  std::string text;
+  try {
+    text = readInputFile(path, kMaxConfigFileBytes, "config file");
+  } catch (const FileError& e) {
+    throw BenchError(e.what());
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    throw BenchError("config file '" + printable(path) + "' is not valid JSON: " + e.what());
+  }
+  try {
+    return configFromJson(j);
+  } catch (const BenchError& e) {
+    throw BenchError("config file '" + printable(path) + "': " + e.what());
+  }
 }
 
 nlohmann::ordered_json toJson(const BenchConfig& c) {
@@ -211,6 +258,28 @@ std::optional<double> paperBudget(const Problem& problem) {
 
 std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   if (c.runs == 0) throw BenchError("the number of runs must be at least 1");
+  if (c.runs > kMaxRuns) {
+    throw BenchError("the number of runs must be at most " + std::to_string(kMaxRuns) + " (got " +
+                     std::to_string(c.runs) + ")");
+  }
+  if (c.maxIterations && *c.maxIterations > kMaxIterations) {
+    throw BenchError("the iteration limit must be at most " + std::to_string(kMaxIterations) +
+                     " (got " + std::to_string(*c.maxIterations) + ")");
+  }
+  if (c.seed < 1 || c.seed > kMaxSeed) {
+    throw BenchError("the first seed must be between 1 and " + std::to_string(kMaxSeed) + " (got " +
+                     std::to_string(c.seed) + ")");
+  }
+  // The run list is built before the first run: bound it (runs are capped above, and
+  // problems x planners here) instead of letting it grow for minutes.
+  const double scheduled = static_cast<double>(c.runs) * static_cast<double>(c.problems.size()) *
+                           static_cast<double>(c.planners.size());
+  if (scheduled > static_cast<double>(kMaxScheduledRuns)) {
+    throw BenchError("the campaign has " + std::to_string(c.problems.size()) + " problems x " +
+                     std::to_string(c.planners.size()) + " planners x " + std::to_string(c.runs) +
+                     " runs, more than the limit of " + std::to_string(kMaxScheduledRuns) +
+                     " runs: split it into several campaigns");
+  }
   if (c.problems.empty()) throw BenchError("no problems given");
   if (c.planners.empty()) throw BenchError("no planners given");
   // OMPL's deadline (now + budget) overflows beyond about 7e9 s: cap budgets at 1e6 s.

@@ -60,6 +60,22 @@ std::optional<std::uint64_t> progressInteger(const ob::PlannerPtr& planner, cons
   }
 }
 
+/** Puts the space information's own validity checker back when a run ends (also by an
+ *  exception): a second run on the same object must not count through the first run's
+ *  counter. */
+class CheckerRestorer {
+ public:
+  explicit CheckerRestorer(ob::SpaceInformationPtr si)
+      : si_(std::move(si)), original_(si_->getStateValidityChecker()) {}
+  ~CheckerRestorer() { si_->setStateValidityChecker(original_); }
+  CheckerRestorer(const CheckerRestorer&) = delete;
+  CheckerRestorer& operator=(const CheckerRestorer&) = delete;
+
+ private:
+  ob::SpaceInformationPtr si_;
+  ob::StateValidityCheckerPtr original_;
+};
+
 template <typename T>
 nlohmann::json orNull(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -111,7 +127,14 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
 
 RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                      const RunRequest& request, const PathValidator& validate) {
+  // OMPL counts iterations in an unsigned int: a larger limit would wrap (2^32 -> 0).
+  if (request.maxIterations && *request.maxIterations > std::numeric_limits<unsigned int>::max()) {
+    throw BenchError("the iteration limit must be at most " +
+                     std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
+                     std::to_string(*request.maxIterations) + ")");
+  }
   auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
+  const CheckerRestorer restore(si);
   si->setStateValidityChecker(counter);
 
   ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);

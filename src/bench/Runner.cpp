@@ -21,6 +21,7 @@
 
 #include "bench/Storage.h"
 #include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 
 namespace jitstar::bench {
 namespace {
@@ -64,8 +65,7 @@ std::vector<int> availableCpus() {
 RunRequest requestFor(const BenchConfig& c, const NamedProblem& p, const RunKey& key) {
   RunRequest r;
   r.planner = key.planner;
-  r.seed = c.seed + static_cast<std::uint32_t>(key.run);
-  if (r.seed == 0) r.seed = 1;  // OMPL cannot use 0
+  r.seed = runSeed(c, key.run);  // never 0: configs start at seed 1
   r.timeLimit = p.timeLimit;
   r.maxIterations = c.maxIterations;
   r.logFrequency = c.logFrequency;
@@ -189,6 +189,11 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
 
   const std::vector<int> cpus = availableCpus();
   const bool pin = options.jobs > 1 && cpus.size() >= options.jobs;
+  if (options.jobs > 1 && !pin) {
+    std::cerr << "note: --jobs " << options.jobs << " is more than the " << cpus.size()
+              << " cores this process may use: runs are not pinned to cores, and concurrent "
+                 "runs share them (their timings interfere)\n";
+  }
   const bool showProgress = options.progress && isatty(STDERR_FILENO);
   std::vector<Child> running;
   std::vector<bool> slotBusy(options.jobs, false);
@@ -253,7 +258,9 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
       budgetDone += std::min(problem.timeLimit, 1e4);
       budgetLeft -= std::min(problem.timeLimit, 1e4);
       ++done;
-      lastLabel = it->key.problem + " " + it->key.planner + " #" + std::to_string(it->key.run);
+      // Problem names come from file names: no control character reaches the terminal.
+      lastLabel =
+          printable(it->key.problem + " " + it->key.planner + " #" + std::to_string(it->key.run));
       slotBusy[it->slot] = false;
       running.erase(it);
       printProgress(true);

@@ -170,7 +170,7 @@ TEST(BenchCli, BadInputIsRejectedAndNothingIsOverwritten) {
   expectError(runCli("bench --problems np5x --planners JITstar --runs 1" + out),
               "unknown problem 'np5x'");
   expectError(runCli("bench --problems np4 --planners JITstar --runs 0" + out),
-              "--runs must be at least 1");
+              "--runs must be between 1 and 100000 (got 0)");
   expectError(runCli("bench --problems np5 --planners JITstar --runs 1" + out),
               "has no paper budget");
   expectError(runCli("bench --preset huge" + out), "unknown preset 'huge'");
@@ -202,6 +202,55 @@ TEST(BenchCli, BadInputIsRejectedAndNothingIsOverwritten) {
   writeFile(dir.file("full") + "/notes.txt", "mine");
   expectError(runCli("bench " + kCampaign + " --out " + dir.file("full")), "is not empty");
   EXPECT_EQ(readFile(dir.file("full") + "/notes.txt"), "mine");
+}
+
+TEST(BenchCli, LimitsHoldBeforeAnyWork) {
+  TempDir dir;
+  const auto expectError = [](const CliResult& r, const std::string& text) {
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
+  };
+  const std::string out = " --out " + dir.file("x");
+  // 10^9 runs grew the run list to 0.5 GB before the first run.
+  expectError(runCli("bench --problems np4 --planners JITstar --runs 1000000000" + out),
+              "--runs must be between 1 and 100000 (got 1000000000)");
+  // Config files are regular files of bounded size (/dev/zero was read without end).
+  expectError(runCli("bench --config /dev/zero" + out), "config file '/dev/zero' is a device");
+  expectError(runCli("bench --config " + dir.path().string() + out), "is a folder");
+  const auto config = [&](const std::string& name, const std::string& text) {
+    writeFile(dir.file(name), text);
+    return runCli("bench --config " + dir.file(name) + out);
+  };
+  expectError(config("string.json", R"({"problems": "np4", "planners": ["JITstar"], "runs": 1})"),
+              "'problems' must be an array of problem names (got string \"np4\")");
+  // Seed 0 gave runs 0 and 1 the same seed; 4294967295 + run wrapped.
+  expectError(config("seed0.json", R"({"problems": ["np4"], "planners": ["JITstar"], "seed": 0})"),
+              "'seed' must be an integer between 1 and 4000000000 (got 0)");
+  expectError(
+      config("wrap.json", R"({"problems": ["np4"], "planners": ["JITstar"], "seed": 4294967295})"),
+      "'seed' must be an integer between 1 and 4000000000");
+  expectError(config("iter.json",
+                     R"({"problems": ["np4"], "planners": ["JITstar"], "runs": 1,
+                         "max_iterations": 4294967296})"),
+              "'max_iterations' must be an integer between 1 and 4294967295");
+  expectError(runCli("bench " + kCampaign + " --out ''"), "--out: the folder name is empty");
+  EXPECT_FALSE(fs::exists(dir.file("x")));
+}
+
+TEST(BenchCli, JobsAboveTheCoresSayPinningIsOff) {
+  TempDir dir;
+  const CliResult r = runCli(
+      "bench --problems np4 --planners RRTConnect --runs 1 --max-iterations 200 --time 30 "
+      "--warmup 0 --no-figures --jobs 1024 --out " +
+      dir.file("b"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("runs are not pinned to cores"), std::string::npos) << r.err;
+  const CliResult one = runCli(
+      "bench --problems np4 --planners RRTConnect --runs 1 --max-iterations 200 --time 30 "
+      "--warmup 0 --no-figures --jobs 1 --out " +
+      dir.file("c"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_EQ(one.err.find("pinned"), std::string::npos) << one.err;
 }
 
 }  // namespace

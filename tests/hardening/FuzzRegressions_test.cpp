@@ -100,7 +100,7 @@ TEST(FuzzRegressions, UrdfJointLoopIsRejected) {
 
 // fuzz_bench_config: a seed of 7.4e22 reached nlohmann's float-to-unsigned conversion,
 // undefined behaviour (UBSan: "outside the range of representable values"). Seeds must
-// be integers in [0, 2^32 - 1].
+// be integers in [1, 4e9].
 TEST(FuzzRegressions, BenchConfigSeedOutOfRange) {
   for (const char* seed : {"74444444444444888888777", "4294967296", "-1", "1.5", "\"7\""}) {
     const std::string text = std::string(R"({"log_frequency": 100, "seed": )") + seed + "}";
@@ -111,7 +111,9 @@ TEST(FuzzRegressions, BenchConfigSeedOutOfRange) {
       EXPECT_NE(std::string(e.what()).find("seed"), std::string::npos) << e.what();
     }
   }
-  EXPECT_EQ(bench::configFromJson(json::parse(R"({"seed": 4294967295})")).seed, 4294967295u);
+  // The largest first seed is the CLI's (4e9), so that seed + run never wraps.
+  EXPECT_EQ(bench::configFromJson(json::parse(R"({"seed": 4000000000})")).seed, 4000000000u);
+  EXPECT_THROW(bench::configFromJson(json::parse(R"({"seed": 4294967295})")), bench::BenchError);
 }
 
 // fuzz_request_yaml: a scalar where a map is read ("start_state: joints_st") made
