@@ -3,13 +3,13 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "Commands.h"
 #include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 
 namespace jitstar::cli {
 namespace {
@@ -71,15 +71,7 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   bench::BenchConfig c;
   bool any = false;
   if (!o.config.empty()) {
-    std::ifstream in(o.config);
-    if (!in) throw UsageError("cannot read config file '" + o.config + "'");
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::exception& e) {
-      throw UsageError("config file '" + o.config + "' is not valid JSON: " + e.what());
-    }
-    c = bench::configFromJson(j);
+    c = bench::loadConfig(o.config);
     any = true;
   }
   if (app.count("--preset")) {
@@ -92,8 +84,10 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
     throw UsageError("give --preset quick|paper, --config FILE, or --problems and --planners");
   }
   if (app.count("--runs")) {
-    if (o.runs < 1)
-      throw UsageError("--runs must be at least 1 (got " + std::to_string(o.runs) + ")");
+    if (o.runs < 1 || o.runs > static_cast<std::int64_t>(bench::kMaxRuns)) {
+      throw UsageError("--runs must be between 1 and " + std::to_string(bench::kMaxRuns) +
+                       " (got " + std::to_string(o.runs) + ")");
+    }
     c.runs = static_cast<std::size_t>(o.runs);
   }
   if (c.runs == 0) throw UsageError("give the number of runs (--runs N, at least 1)");
@@ -105,15 +99,20 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
     c.time = o.time;
   }
   if (app.count("--max-iterations")) {
-    if (o.maxIterations < 1 || o.maxIterations > 4294967295LL) {
-      throw UsageError("--max-iterations must be between 1 and 4294967295");
+    if (o.maxIterations < 1 ||
+        static_cast<std::uint64_t>(o.maxIterations) > bench::kMaxIterations) {
+      throw UsageError("--max-iterations must be between 1 and " +
+                       std::to_string(bench::kMaxIterations) + " (got " +
+                       std::to_string(o.maxIterations) + ")");
     }
     c.maxIterations = static_cast<std::uint64_t>(o.maxIterations);
   }
   if (app.count("--log-frequency")) c.logFrequency = o.logFrequency;
   if (app.count("--seed")) {
-    if (o.seed < 1 || o.seed > 4000000000LL)
-      throw UsageError("--seed must be between 1 and 4000000000");
+    if (o.seed < 1 || o.seed > static_cast<std::int64_t>(bench::kMaxSeed)) {
+      throw UsageError("--seed must be between 1 and " + std::to_string(bench::kMaxSeed) +
+                       " (got " + std::to_string(o.seed) + ")");
+    }
     c.seed = static_cast<std::uint32_t>(o.seed);
   }
   if (app.count("--warmup")) c.warmupTime = o.warmup;
@@ -122,8 +121,11 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
 
 int runBench(const BenchOptions& o, const CLI::App& app) {
   const bench::BenchConfig config = buildConfig(o, app);
+  if (app.count("--out") && o.out.empty()) throw UsageError("--out: the folder name is empty");
   if (o.out.empty()) throw UsageError("give an output folder (--out DIR)");
-  if (o.jobs < 1 || o.jobs > 1024) throw UsageError("--jobs must be at least 1");
+  if (o.jobs < 1 || o.jobs > 1024) {
+    throw UsageError("--jobs must be between 1 and 1024 (got " + std::to_string(o.jobs) + ")");
+  }
   const auto [shard, shards] = parseShard(o.shard);
   bench::RunnerOptions r;
   r.outDir = o.out;
@@ -135,7 +137,8 @@ int runBench(const BenchOptions& o, const CLI::App& app) {
   r.figures = !o.noFigures;
   const int status = bench::runCampaign(config, r);
   if (status == 0) {
-    std::cout << "results in " << o.out << ": results.json, kpi.md, kpi.csv, figures/, ompl/\n";
+    std::cout << "results in " << printable(o.out)
+              << ": results.json, kpi.md, kpi.csv, figures/, ompl/\n";
   }
   return status;
 }

@@ -5,8 +5,8 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <functional>
 #include <sstream>
 #include <stdexcept>
@@ -47,27 +47,23 @@ inline std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {
   return value;
 }
 
-/** A number for messages: shortest form, no trailing zeros. */
+/** A number for messages: the shortest text that reads back as the same double, so that
+ *  a value just over a limit never prints as the limit itself. */
 inline std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
+  std::string text;
+  for (int precision = 1; precision <= 17; ++precision) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+    text = buffer;
+    if (std::strtod(buffer, nullptr) == v) break;
+  }
+  return text;
 }
 
-/** Writes FILE.tmp, then renames it to FILE, so readers never see a partial file. */
-inline void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw UsageError("cannot write '" + tmp + "': " + std::strerror(errno));
-    out << text;
-    out.flush();
-    if (!out) throw UsageError("cannot write '" + tmp + "': " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string err = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw UsageError("cannot rename '" + tmp + "' to '" + path + "': " + err);
+/** Refuses an empty value of an option that was given (`--out ""`). */
+inline void requireNonEmpty(const CLI::App& app, const char* option, const std::string& value) {
+  if (app.count(option) > 0 && value.empty()) {
+    throw UsageError(std::string(option) + ": the file name is empty");
   }
 }
 

@@ -15,12 +15,14 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "Commands.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
 #include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
@@ -76,7 +78,7 @@ std::string countString(const std::optional<T>& v) {
 void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o, double timeLimit,
                   const bench::RunRecord& r) {
   os << std::setprecision(6);
-  os << "problem:          " << problem.type << " in R^" << problem.dimension();
+  os << "problem:          " << printable(problem.type) << " in R^" << problem.dimension();
   if (problem.seed) os << " (seed " << *problem.seed << ")";
   os << ", " << problem.boxes.size() << " boxes\n";
   os << "planner:          " << o.planner << " (seed " << o.seed << "), time limit " << timeLimit
@@ -108,8 +110,42 @@ void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o
   }
 }
 
-int runPlan(PlanOptions& o) {
+/** The robot's URDF file, unless --robot names a preset. */
+bool robotIsFile(const RobotPlanOptions& o) {
+  return o.given() && o.robot != "panda" && o.robot != "baxter" && o.robot != "two-pandas";
+}
+
+/** Output files are checked before any planning: each can be written (jitstar/Files.h:
+ *  checkOutputFile), none is an input file or another output. */
+void checkOutputs(const CLI::App& app, const PlanOptions& o) {
+  requireNonEmpty(app, "--out", o.out);
+  requireNonEmpty(app, "--view", o.robot.view);
+  const std::vector<std::pair<const char*, std::string>> inputs = {
+      {"--problem", o.problemFile},
+      {"--robot", robotIsFile(o.robot) ? o.robot.robot : std::string()},
+      {"--srdf", o.robot.srdf},
+      {"--scene", o.robot.scene},
+      {"--request", o.robot.request}};
+  const std::vector<std::pair<const char*, std::string>> outputs = {{"--out", o.out},
+                                                                    {"--view", o.robot.view}};
+  for (const auto& [option, path] : outputs) {
+    if (path.empty()) continue;
+    for (const auto& [input, inputPath] : inputs) {
+      if (!inputPath.empty() && sameFile(path, inputPath)) {
+        throw UsageError(std::string(option) + " '" + printable(path) + "' is the " + input +
+                         " file: refusing to overwrite an input");
+      }
+    }
+    checkOutputFile(path, option);
+  }
+  if (!o.out.empty() && !o.robot.view.empty() && sameFile(o.out, o.robot.view)) {
+    throw UsageError("--out and --view name the same file '" + printable(o.out) + "'");
+  }
+}
+
+int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+  checkOutputs(app, o);
   o.seed =
       static_cast<std::uint32_t>(parseSeed(o.seedText, std::numeric_limits<std::uint32_t>::max()));
   // Before anything creates an OMPL RNG. OMPL cannot use seed 0: that run is unseeded.
@@ -197,10 +233,10 @@ Command addPlanCommand(CLI::App& parent) {
 
   Command cmd;
   cmd.app = app;
-  cmd.run = [opts, timeOpt, iterOpt]() {
+  cmd.run = [opts, app, timeOpt, iterOpt]() {
     opts->timeGiven = timeOpt->count() > 0;
     opts->iterationsGiven = iterOpt->count() > 0;
-    return runPlan(*opts);
+    return runPlan(*app, *opts);
   };
   return cmd;
 }

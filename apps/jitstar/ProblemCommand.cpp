@@ -7,6 +7,7 @@
 #include <string>
 
 #include "Commands.h"
+#include "jitstar/Files.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar::cli {
@@ -30,7 +31,9 @@ Command addProblemCommand(CLI::App& parent) {
 
   Command cmd;
   cmd.app = app;
-  cmd.run = [opts]() {
+  cmd.run = [opts, app]() {
+    requireNonEmpty(*app, "--out", opts->out);
+    if (!opts->out.empty()) checkOutputFile(opts->out, "--out");
     if (opts->dimension < 2) {
       throw UsageError("--dim must be at least 2 (got " + std::to_string(opts->dimension) + ")");
     }

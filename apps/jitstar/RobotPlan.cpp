@@ -17,6 +17,7 @@
 #include "RunSummary.h"
 #include "jitstar/Bench.h"
 #include "jitstar/DangerField.h"
+#include "jitstar/Files.h"
 #include "jitstar/MotionPerformance.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
@@ -26,6 +27,12 @@
 namespace jitstar::cli {
 
 namespace {
+
+/** Joint-space checking resolution limits: below 1e-4 rad one edge takes tens of
+ *  thousands of checks and the re-validation of a path (which no time limit bounds)
+ *  takes minutes; above 0.5 rad a check certifies nothing about the motion between. */
+constexpr double kMinResolution = 1e-4;
+constexpr double kMaxResolution = 0.5;
 
 RobotModel loadRobot(const RobotPlanOptions& o) {
   const bool preset = o.robot == "panda" || o.robot == "baxter" || o.robot == "two-pandas";
@@ -57,7 +64,7 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       app.add_option("--request", o.request, "MoveIt MotionPlanRequest YAML (with --robot)");
   auto* res = app.add_option("--resolution", o.resolution,
                              "Joint-space collision checking resolution in radians (default "
-                             "0.03)");
+                             "0.03; 1e-4 to 0.5)");
   auto* view = app.add_option("--view", o.view,
                               "Write a self-contained HTML view of the path (three projections)");
   auto* noMp = app.add_flag_callback(
@@ -71,9 +78,11 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
 int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   if (o.scene.empty()) throw UsageError("--robot needs --scene");
   if (o.request.empty()) throw UsageError("--robot needs --request");
-  if (!(std::isfinite(o.resolution) && o.resolution > 0.0)) {
-    throw UsageError("--resolution must be a positive number of radians (got " +
-                     formatNumber(o.resolution) + ")");
+  if (!(std::isfinite(o.resolution) && o.resolution >= kMinResolution &&
+        o.resolution <= kMaxResolution)) {
+    throw UsageError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
+                     formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
+                     ")");
   }
   auto model = std::make_shared<RobotModel>();
   RobotModel& robot = *model;
@@ -126,10 +135,10 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
 
   std::ostream& os = std::cout;
   os << std::setprecision(6);
-  os << "robot:            " << robot.name() << ", " << robot.dof() << " joints, "
+  os << "robot:            " << printable(robot.name()) << ", " << robot.dof() << " joints, "
      << robot.numArms() << (robot.numArms() == 1 ? " arm\n" : " arms\n");
-  os << "scene:            " << o.scene << " (" << primitives << " primitives)\n";
-  os << "request:          " << o.request << "\n";
+  os << "scene:            " << printable(o.scene) << " (" << primitives << " primitives)\n";
+  os << "request:          " << printable(o.request) << "\n";
   os << "planner:          " << run.planner << " (seed " << run.seed << "), time limit "
      << run.timeLimit << " s";
   if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
@@ -209,7 +218,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
       throw UsageError(e.what());
     }
   } else if (!o.view.empty()) {
-    std::cerr << "note: no path, so no view written to '" << o.view << "'\n";
+    std::cerr << "note: no path, so no view written to '" << printable(o.view) << "'\n";
   }
   namespace ob = ompl::base;
   const bool invalid =

@@ -9,6 +9,15 @@
 
 namespace jitstar::cli {
 
+/** Whether the run's path failed the independent re-validation (runPlanner keeps it, for
+ *  the summary to say where it fails). */
+inline bool pathRejected(const bench::RunRecord& r) {
+  return r.status.rfind("invalid path", 0) == 0;
+}
+
+/** A path that counts as a solution: exact, or approximate; never a rejected one. */
+inline bool solved(const bench::RunRecord& r) { return !r.path.empty() && !pathRejected(r); }
+
 /** Status, kind of solution and first solution of a run. */
 inline void printOutcome(std::ostream& os, const bench::RunRecord& r) {
   os << "status:           " << r.status << " after " << r.elapsed << " s";
@@ -16,6 +25,7 @@ inline void printOutcome(std::ostream& os, const bench::RunRecord& r) {
   os << "\n";
   os << "solution:         "
      << (r.exact           ? "exact"
+         : pathRejected(r) ? "none (the planner's path failed re-validation)"
          : !r.path.empty() ? "approximate only (does not reach the goal)"
                            : "none")
      << "\n";
@@ -36,7 +46,7 @@ nlohmann::ordered_json orNull(const std::optional<T>& v) {
  *  (after "problem" and "seed"), in their order. */
 inline void addRunFields(nlohmann::ordered_json& j, const bench::RunRecord& r, double timeLimit) {
   using nlohmann::ordered_json;
-  j["solved"] = !r.path.empty();
+  j["solved"] = solved(r);
   j["exact"] = r.exact;
   j["time_limit"] = timeLimit;
   j["elapsed"] = r.elapsed;

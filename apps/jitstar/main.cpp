@@ -1,15 +1,58 @@
 // jitstar: generate benchmark problems and run planners on them.
+#include <fcntl.h>
 #include <ompl/util/Console.h>
+#include <unistd.h>
 
+#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
 
 #include "Commands.h"
 #include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 #include "jitstar/Problem.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+/** Standard streams that were closed get a stand-in, so that no file the command opens
+ *  later takes their descriptor: a closed standard output becomes /dev/full (writing to
+ *  it fails and the command exits non-zero), a closed standard error /dev/null. Returns
+ *  whether standard output was closed. */
+bool reserveClosedStreams() {
+  bool stdoutClosed = false;
+  for (const int fd : {STDIN_FILENO, STDOUT_FILENO, STDERR_FILENO}) {
+    if (::fcntl(fd, F_GETFD) != -1) continue;
+    const char* standIn = fd == STDOUT_FILENO ? "/dev/full" : "/dev/null";
+    const int opened = ::open(standIn, fd == STDIN_FILENO ? O_RDONLY : O_WRONLY);
+    if (opened >= 0 && opened != fd) {
+      ::dup2(opened, fd);
+      ::close(opened);
+    }
+    if (fd == STDOUT_FILENO) stdoutClosed = true;
+  }
+  return stdoutClosed;
+}
+
+/** Exit status 1 when what the command printed did not reach standard output (a full
+ *  disk, a closed stream): a truncated problem or summary must not look like success. */
+int checkStandardOutput(int status, bool stdoutClosed) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (!failed) return status;
+  std::cerr << "error: cannot write to standard output"
+            << (stdoutClosed ? " (it is closed)" : " (the device is full or closed)") << '\n';
+  return status == 0 ? 1 : status;
+}
+
+int fail(const std::exception& e, int status) {
+  // Messages quote names and values from input files: no control character reaches the
+  // terminal raw.
+  std::cerr << "error: " << jitstar::printable(e.what()) << '\n';
+  return status;
+}
+
+int run(int argc, char** argv) {
   using namespace jitstar::cli;
   try {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -25,7 +68,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForAllHelp& e) {
       return app.exit(e);
     } catch (const CLI::ParseError& e) {
-      std::cerr << "error: " << e.what() << " (see --help)\n";
+      std::cerr << "error: " << jitstar::printable(e.what()) << " (see --help)\n";
       return 2;
     }
     if (problem.app->parsed()) return problem.run();
@@ -34,22 +77,26 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(e, 2);
   } catch (const jitstar::bench::BenchError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(e, 2);
   } catch (const jitstar::ProblemError& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(e, 2);
+  } catch (const jitstar::FileError& e) {
+    return fail(e, 2);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 2;
+    return fail(e, 2);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << '\n';
-    return 1;
+    return fail(e, 1);
   } catch (...) {
     std::cerr << "error: unknown failure\n";
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool stdoutClosed = reserveClosedStreams();
+  return checkStandardOutput(run(argc, argv), stdoutClosed);
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -149,6 +150,139 @@ TEST(CliEdgeCases, NaNSpelledInAProblemFileIsRejected) {
     writeFile(path, withStart(start));
     expectUsageError(runCli("plan --problem " + shellQuote(path)), "expected a number");
   }
+}
+
+/** Runs `jitstar plan ARGS --out FILE` for a run whose path must be rejected: exit 1,
+ *  the summary says why, and the result does not count it as solved. */
+json rejectedResult(const TempDir& dir, const std::string& args, const std::string& reason) {
+  const std::string out = dir.file("rejected.json");
+  const CliResult r = runCli("plan " + args + " --out " + shellQuote(out));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("invalid path"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("VALID ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
+  const json j = json::parse(readFile(out));
+  EXPECT_FALSE(j.value("solved", true)) << j.dump();
+  EXPECT_FALSE(j.value("exact", true)) << j.dump();
+  return j;
+}
+
+TEST(CliEdgeCases, CoarseResolutionStraightLineThroughTheWallIsNotValid) {
+  // At resolution 0.5 OMPL's checks test segment end points only: RRT-Connect joins
+  // start and goal straight through the NP wall, which was printed VALID with a cost
+  // below the optimum, and counted as solved.
+  TempDir dir;
+  Problem p = makeNarrowPassage(4);
+  p.type = "custom";
+  p.resolution = 0.5;
+  rejectedResult(dir,
+                 "--problem " + problemFile(dir, p) + " --planner RRTConnect --max-iterations 200",
+                 "INVALID: segment 0 (waypoint 0 to 1) is in collision");
+}
+
+TEST(CliEdgeCases, CostBelowTheKnownOptimumIsAnError) {
+  // The file claims an optimum that the straight line beats: one of the two is wrong.
+  TempDir dir;
+  Problem p = makeNarrowPassage(4);
+  p.type = "custom";
+  p.boxes.clear();
+  p.optimalCost = 0.5;
+  rejectedResult(dir,
+                 "--problem " + problemFile(dir, p) + " --planner RRTConnect --max-iterations 200",
+                 "below the problem's known optimum 0.5");
+}
+
+TEST(CliEdgeCases, BoundsAndResolutionAreValidatedUpFront) {
+  TempDir dir;
+  const auto write = [&](const std::string& name, const std::function<void(json&)>& change) {
+    json j = toJson(makeNarrowPassage(2));
+    change(j);
+    const std::string path = dir.file(name);
+    writeFile(path, j.dump());
+    return "plan --problem " + shellQuote(path);
+  };
+  // Width overflowing a double ran to the timeout with 0 samples.
+  expectUsageError(runCli(write("wide.json",
+                                [](json& j) {
+                                  j["bounds"][1] = json::array({-1e308, 1.7e308});
+                                })),
+                   "bounds[1]");
+  // A denormal width reached an OMPL error, exit 1.
+  expectUsageError(runCli(write("thin.json",
+                                [](json& j) {
+                                  j["bounds"][1] = json::array({0.0, 1e-310});
+                                  j["start"][1] = 0.0;
+                                  j["goal"][1] = 0.0;
+                                  j["boxes"] = json::array();
+                                })),
+                   "bounds[1]: the width");
+  expectUsageError(runCli(write("res.json", [](json& j) { j["resolution"] = 100; })),
+                   "resolution: must be in [1e-7, 0.5]");
+}
+
+TEST(CliEdgeCases, ProblemFileDimensionIsCappedLikeGeneratedOnes) {
+  // R^10000 with --time 0.2 ran 31 s and took 2.3 GB; `problem` caps at 1000.
+  TempDir dir;
+  const std::string path = dir.file("r1001.json");
+  json bounds = json::array();
+  for (int d = 0; d < 1001; ++d) bounds.push_back(json::array({-1, 1}));
+  writeFile(path, json{{"bounds", bounds}}.dump());
+  expectUsageError(runCli("plan --time 0.2 --problem " + shellQuote(path)),
+                   "the dimension must be between 2 and 1000 (got 1001)");
+  expectUsageError(runCli("plan --time 0.2 --dim 1001"), "between 2 and 1000");
+}
+
+TEST(CliEdgeCases, ProblemFileMustBeARegularFile) {
+  // --problem /dev/zero read without end.
+  expectUsageError(runCli("plan --problem /dev/zero"), "problem file '/dev/zero' is a device");
+  TempDir dir;
+  expectUsageError(runCli("plan --problem " + shellQuote(dir.path().string())), "is a folder");
+}
+
+TEST(CliEdgeCases, UnknownProblemTypeIsAnError) {
+  TempDir dir;
+  Problem p = makeNarrowPassage(2);
+  json j = toJson(p);
+  j["type"] = "maze";
+  const std::string path = dir.file("maze.json");
+  writeFile(path, j.dump());
+  expectUsageError(runCli("plan --problem " + shellQuote(path)),
+                   "type: unknown problem type 'maze' (valid types: np, rr, rr-pdt, custom)");
+}
+
+TEST(CliEdgeCases, LimitMessagesShowTheValueAsTyped) {
+  // Printed with 6 digits, 1000001 read "at most 1e+06 (got 1e+06)".
+  expectUsageError(runCli("plan --planner RRTConnect --time 1000001"),
+                   "at most 1e+06 (got 1000001)");
+  expectUsageError(runCli("plan --planner RRTConnect --time 1000000.5"), "(got 1000000.5)");
+}
+
+TEST(CliEdgeCases, RobotResolutionHasDocumentedLimits) {
+  // 1e-9 rad on the Panda did not finish in 20 s; 100 rad checks nothing between.
+  TempDir dir;
+  const std::string files =
+      " --scene " + shellQuote(dir.file("s.yaml")) + " --request " + shellQuote(dir.file("r.yaml"));
+  for (const char* res : {"100", "1e-9", "0.6", "0"}) {
+    SCOPED_TRACE(res);
+    expectUsageError(runCli(std::string("plan --robot panda") + files + " --resolution " + res),
+                     "--resolution must be between 0.0001 and 0.5 radians (got " +
+                         std::string(res == std::string("1e-9") ? "1e-09" : res) + ")");
+  }
+}
+
+TEST(CliEdgeCases, RobotOutputsMustNotBeInputsOrEachOther) {
+  TempDir dir;
+  const std::string scene = dir.file("s.yaml"), request = dir.file("r.yaml");
+  writeFile(scene, "name: s\n");
+  writeFile(request, "start_state: {}\n");
+  const std::string robot =
+      "plan --robot panda --scene " + shellQuote(scene) + " --request " + shellQuote(request);
+  expectUsageError(runCli(robot + " --view " + shellQuote(scene)), "is the --scene file");
+  expectUsageError(runCli(robot + " --out " + shellQuote(request)), "is the --request file");
+  const std::string x = shellQuote(dir.file("x.json"));
+  expectUsageError(runCli(robot + " --out " + x + " --view " + x),
+                   "--out and --view name the same file");
+  EXPECT_EQ(readFile(scene), "name: s\n");
 }
 
 }  // namespace

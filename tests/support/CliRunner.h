@@ -61,12 +61,15 @@ inline std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-/** Runs `jitstar <args>` (args already shell-quoted where needed). */
-inline CliResult runCli(const std::string& args) {
+/** Runs `jitstar <args>` (args already shell-quoted where needed). stdoutRedirect, if
+ *  given, replaces the capture of standard output (e.g. ">/dev/full" or ">&-"; out is then
+ *  empty). */
+inline CliResult runCli(const std::string& args, const std::string& stdoutRedirect = "") {
   TempDir dir;
   const std::string out = dir.file("stdout"), err = dir.file("stderr");
-  const std::string cmd = shellQuote(JITSTAR_CLI_PATH) + " " + args + " >" + shellQuote(out) +
-                          " 2>" + shellQuote(err) + " </dev/null";
+  const std::string toOut = stdoutRedirect.empty() ? " >" + shellQuote(out) : " " + stdoutRedirect;
+  const std::string cmd =
+      shellQuote(JITSTAR_CLI_PATH) + " " + args + toOut + " 2>" + shellQuote(err) + " </dev/null";
   const int raw = std::system(cmd.c_str());
   CliResult r;
   if (raw != -1 && WIFEXITED(raw)) {
