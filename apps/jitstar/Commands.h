@@ -2,7 +2,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -50,14 +52,22 @@ inline std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {
 /** A number for messages: the shortest text that reads back as the same double, so that
  *  a value just over a limit never prints as the limit itself. */
 inline std::string formatNumber(double v) {
-  std::string text;
+  int digits = 17;
+  char buffer[32];
   for (int precision = 1; precision <= 17; ++precision) {
-    char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
-    text = buffer;
-    if (std::strtod(buffer, nullptr) == v) break;
+    if (std::strtod(buffer, nullptr) == v) {
+      digits = precision;
+      break;
+    }
   }
-  return text;
+  // Whole numbers below 10^15 in full (100, not 1e+02).
+  if (std::abs(v) >= 1.0 && std::abs(v) < 1e15) {
+    const int whole = static_cast<int>(std::floor(std::log10(std::abs(v)))) + 1;
+    digits = std::max(digits, whole);
+  }
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
 }
 
 /** Refuses an empty value of an option that was given (`--out ""`). */

@@ -181,15 +181,15 @@ TEST(CliEdgeCases, CoarseResolutionStraightLineThroughTheWallIsNotValid) {
 }
 
 TEST(CliEdgeCases, CostBelowTheKnownOptimumIsAnError) {
-  // The file claims an optimum that the straight line beats: one of the two is wrong.
+  // The file claims an optimum that any path beats: the claim or the check is wrong.
   TempDir dir;
   Problem p = makeNarrowPassage(4);
   p.type = "custom";
   p.boxes.clear();
-  p.optimalCost = 0.5;
+  p.optimalCost = 10.0;
   rejectedResult(dir,
                  "--problem " + problemFile(dir, p) + " --planner RRTConnect --max-iterations 200",
-                 "below the problem's known optimum 0.5");
+                 "below the problem's known optimum 10");
 }
 
 TEST(CliEdgeCases, BoundsAndResolutionAreValidatedUpFront) {
@@ -253,7 +253,7 @@ TEST(CliEdgeCases, UnknownProblemTypeIsAnError) {
 TEST(CliEdgeCases, LimitMessagesShowTheValueAsTyped) {
   // Printed with 6 digits, 1000001 read "at most 1e+06 (got 1e+06)".
   expectUsageError(runCli("plan --planner RRTConnect --time 1000001"),
-                   "at most 1e+06 (got 1000001)");
+                   "at most 1000000 (got 1000001)");
   expectUsageError(runCli("plan --planner RRTConnect --time 1000000.5"), "(got 1000000.5)");
 }
 
