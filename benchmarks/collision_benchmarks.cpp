@@ -2,6 +2,9 @@
 // bookshelf_tall scene 0001 (15 primitives), random and collision-free states, motion
 // checks of short segments, and Baxter (14 DOF). Run on one core:
 //   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter='Panda|Baxter'
+// Scalar against SIMD lanes, per state and per 0.3 rad motion, for the Panda, two Pandas
+// and Baxter in one run (read the CPU time; items are states or motions):
+//   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter='Lanes|Rake'
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>
 
@@ -100,5 +103,91 @@ void BM_PandaMotionCheck(benchmark::State& state) {
       static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_PandaMotionCheck);
+
+/** The robots of the scalar-vs-lanes comparisons: Panda (bookshelf_tall 0001), two
+ *  Pandas (the PWT task scene), Baxter (bookshelf_tall_both_arms_easy 0001). */
+const Setup& robotSetup(std::int64_t index) {
+  static const Setup panda =
+      load(jitstar::RobotModel::panda(), "/mbm/panda/bookshelf_tall/scene0001.yaml");
+  static const Setup baxter = load(jitstar::RobotModel::baxter(),
+                                   "/mbm/baxter/bookshelf_tall_both_arms_easy/scene0001.yaml");
+  static const Setup twoPandas = [] {
+    Setup s{jitstar::RobotModel::twoPandas(0.8),
+            jitstar::loadScene(JITSTAR_REPO_DATA_DIR "/tasks/pwt/scene.yaml"),
+            {}};
+    s.checker = std::make_unique<jitstar::CollisionChecker>(s.robot, s.scene);
+    return s;
+  }();
+  return index == 0 ? panda : index == 1 ? twoPandas : baxter;
+}
+const char* kRobotNames[] = {"panda", "two-pandas", "baxter"};
+
+/** Per-state cost: inCollision one state at a time (lanes 0) or anyInCollision on groups
+ *  of laneWidth() states (lanes 1); free states only, so that no group stops early. */
+void BM_StateCheckLanes(benchmark::State& state) {
+  const Setup& s = robotSetup(state.range(0));
+  const bool lanes = state.range(1) != 0;
+  const auto qs = states(s, true);
+  const std::size_t n = s.robot.dof(), w = jitstar::CollisionChecker::laneWidth();
+  std::vector<double> packed;
+  for (const auto& q : qs) packed.insert(packed.end(), q.data(), q.data() + n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (lanes) {
+      const bool c = s.checker->anyInCollision(packed.data() + (i & 1023) * n, w);
+      benchmark::DoNotOptimize(c);
+      i += w;
+    } else {
+      for (std::size_t l = 0; l < w; ++l, ++i) {
+        const bool c = s.checker->inCollision(packed.data() + (i & 1023) * n);
+        benchmark::DoNotOptimize(c);
+      }
+    }
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w));
+  state.SetLabel(std::string(kRobotNames[state.range(0)]) + (lanes ? " lanes" : " scalar"));
+}
+BENCHMARK(BM_StateCheckLanes)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1}});
+
+/** 0.3 rad motions (10 steps at 0.03 rad) from free states, the scalar validator (order 0)
+ *  against the rake (order 1) on the same 1024 motions. */
+void BM_MotionCheckRake(benchmark::State& state) {
+  const Setup& s = robotSetup(state.range(0));
+  const auto order =
+      state.range(1) != 0 ? jitstar::MotionCheckOrder::Rake : jitstar::MotionCheckOrder::Scalar;
+  const auto free = states(s, true);
+  jitstar::RobotQuery query{free[0], free[1]};
+  const auto problem = jitstar::makeRobotProblem(s.robot, s.scene, query, 0.03);
+  jitstar::RobotMotionValidator validator(problem.si, problem.checker, 0.03, order);
+  const auto starts = states(s, true, 2);
+  const auto dof = static_cast<Eigen::Index>(s.robot.dof());
+  std::mt19937 rng(3);
+  std::vector<ompl::base::ScopedState<>> a, b;
+  for (const auto& q : starts) {
+    Eigen::VectorXd dir =
+        Eigen::VectorXd::NullaryExpr(dof, [&] { return std::normal_distribution<double>()(rng); });
+    const Eigen::VectorXd end = (q + 0.3 * dir.normalized())
+                                    .cwiseMax(s.robot.lowerLimits())
+                                    .cwiseMin(s.robot.upperLimits());
+    a.emplace_back(problem.si);
+    b.emplace_back(problem.si);
+    for (unsigned d = 0; d < s.robot.dof(); ++d) {
+      a.back()[d] = q[d];
+      b.back()[d] = end[d];
+    }
+  }
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & 1023;
+    const bool ok = validator.checkMotion(a[k].get(), b[k].get());
+    valid += ok;
+    benchmark::DoNotOptimize(ok);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.SetLabel(std::string(kRobotNames[state.range(0)]) + (state.range(1) ? " rake" : " scalar"));
+  state.counters["valid_fraction"] =
+      static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MotionCheckRake)->ArgNames({"robot", "rake"})->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 }  // namespace

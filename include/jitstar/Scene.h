@@ -80,6 +80,12 @@ class CollisionChecker {
   /** Scene or self collision of state q (robot().dof() values). */
   bool inCollision(const double* q) const;
   bool inCollision(const Eigen::VectorXd& q) const;
+  /** True when any of `count` states (count * robot().dof() values, state after state)
+   *  is in collision: inCollision of each, checked laneWidth() states at a time in SIMD
+   *  lanes, in the given order, stopping at the first group with a contact. */
+  bool anyInCollision(const double* states, std::size_t count) const;
+  /** The states anyInCollision checks together. */
+  static std::size_t laneWidth();
   bool sceneCollision(const Eigen::VectorXd& q) const;
   bool selfCollision(const Eigen::VectorXd& q) const;
   /** Within joint limits (and finite) and collision-free. */
@@ -107,21 +113,40 @@ class RobotValidityChecker : public ompl::base::StateValidityChecker {
   std::shared_ptr<const CollisionChecker> checker_;
 };
 
+/** How RobotMotionValidator orders and batches the points of a segment. Both check the
+ *  same points with the same verdicts. */
+enum class MotionCheckOrder {
+  /** One state at a time: q2, then the interior points coarse to fine (midpoints). */
+  Scalar,
+  /** CollisionChecker::laneWidth() states at a time in SIMD lanes, as a rake: the segment
+   *  cut into one block per lane, first the block ends (evenly spaced, q2 among them),
+   *  then each block refined coarse to fine, all blocks together. */
+  Rake,
+};
+
 /** OMPL motion validation of straight joint-space segments: ceil(|q2 - q1| / resolution)
  *  steps (like OMPL's discretisation); q2 and the interior points are checked coarse to
- *  fine, q1 is assumed valid (as in OMPL's DiscreteMotionValidator). */
+ *  fine, q1 is assumed valid (as in OMPL's DiscreteMotionValidator). The motion counters
+ *  are incremented atomically (the validator may be shared by threads). */
 class RobotMotionValidator : public ompl::base::MotionValidator {
  public:
   RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
-                       std::shared_ptr<const CollisionChecker> checker, double resolution);
+                       std::shared_ptr<const CollisionChecker> checker, double resolution,
+                       MotionCheckOrder order = MotionCheckOrder::Rake);
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
   double resolution() const { return resolution_; }
+  MotionCheckOrder order() const { return order_; }
 
  private:
+  bool checkScalar(const double* a, const double* b, std::size_t steps) const;
+  bool checkRake(const double* a, const double* b, std::size_t steps) const;
+  void count(bool valid) const;
+
   std::shared_ptr<const CollisionChecker> checker_;
   double resolution_;
+  MotionCheckOrder order_;
 };
 
 /** Steps of a straight segment at a joint-space resolution: max(1, ceil(dist / res)). */

@@ -3,12 +3,14 @@
 // then the self pairs, again bounding spheres first. Returns at the first contact.
 #include <sstream>
 
+#include "collision/LaneChecker.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
 #include "jitstar/Scene.h"
 
 namespace jitstar {
 
+using collision::Candidate;
 using collision::Frame;
 using collision::PrimitiveSet;
 
@@ -47,14 +49,6 @@ Scratch& scratch() {
 
 enum : unsigned { kScene = 1u, kSelf = 2u };
 
-/** A primitive a slot can reach: its world-axis-aligned bounding box (centre, half
- *  extents), type (0 box, 1 cylinder, 2 sphere) and index into its PrimitiveSet. Packed
- *  per slot so that the bounding-box pre-test reads one contiguous array. */
-struct Candidate {
-  double px, py, pz, ex, ey, ez;
-  std::uint32_t type, k;
-};
-
 /** A contact found: slot and the primitive (scene) or the other slot (self). */
 struct Hit {
   bool found{false};
@@ -65,7 +59,12 @@ struct Hit {
 }  // namespace
 
 struct CollisionChecker::Impl {
-  Impl(const RobotModel& r, const Scene& s) : robot(r), scene(s), spheres(r), prims(s) {
+  Impl(const RobotModel& r, const Scene& s)
+      : robot(r),
+        scene(s),
+        spheres(r),
+        prims(s),
+        lanes(spheres, prims, candidates, candidateBegin) {
     const std::size_t slots = spheres.slotLink.size();
     candidateBegin.push_back(0);
     for (std::size_t k = 0; k < slots; ++k) {
@@ -91,16 +90,15 @@ struct CollisionChecker::Impl {
         anchor = links[li].origin.translation();
       }
       reach = reach * (1.0 + 1e-9) + 1e-9;
-      const PrimitiveSet* sets[3] = {&prims.boxes, &prims.cylinders, &prims.spheres};
-      for (int t = 0; t < 3; ++t) {
-        const PrimitiveSet& set = *sets[t];
+      for (std::uint32_t t = 0; t < collision::kPrimitiveTypes; ++t) {
+        const PrimitiveSet& set = prims.set(t);
         for (std::uint32_t j = 0; j < set.size(); ++j) {
           const double d2 =
               collision::boxDistanceSq(anchor.x() - set.px[j], anchor.y() - set.py[j],
                                        anchor.z() - set.pz[j], set.ex[j], set.ey[j], set.ez[j]);
           if (d2 <= reach * reach) {
-            candidates.push_back({set.px[j], set.py[j], set.pz[j], set.ex[j], set.ey[j], set.ez[j],
-                                  static_cast<std::uint32_t>(t), j});
+            candidates.push_back(
+                {set.px[j], set.py[j], set.pz[j], set.ex[j], set.ey[j], set.ez[j], t, j});
           }
         }
       }
@@ -116,6 +114,7 @@ struct CollisionChecker::Impl {
    *  candidateBegin[slot + 1]). */
   std::vector<Candidate> candidates;
   std::vector<std::uint32_t> candidateBegin;
+  collision::LaneChecker lanes;
 
   void place(std::size_t slot, Scratch& s) const {
     if (s.placed[slot]) return;
@@ -125,7 +124,7 @@ struct CollisionChecker::Impl {
 
   /** The exact test of a slot against one primitive whose bounding box its bounding
    *  sphere reaches: the primitive against the bounding sphere, then the slot's spheres. */
-  template <int Type>
+  template <std::uint32_t Type>
   bool slotHits(const PrimitiveSet& set, std::uint32_t k, std::size_t slot, Scratch& s) const {
     const Eigen::Vector3d& b = s.bound[slot];
     if (!collision::touches<Type>(set, k, b.x(), b.y(), b.z(), spheres.slotRadius[slot])) {
@@ -149,24 +148,21 @@ struct CollisionChecker::Impl {
           std::abs(bz - c->pz) > c->ez + br) {
         continue;
       }
-      const PrimitiveSet* set = nullptr;
+      const PrimitiveSet& set = prims.set(c->type);
       bool hit = false;
       switch (c->type) {
-        case 0:
-          set = &prims.boxes;
-          hit = slotHits<0>(*set, c->k, slot, s);
+        case collision::kBox:
+          hit = slotHits<collision::kBox>(set, c->k, slot, s);
           break;
-        case 1:
-          set = &prims.cylinders;
-          hit = slotHits<1>(*set, c->k, slot, s);
+        case collision::kCylinder:
+          hit = slotHits<collision::kCylinder>(set, c->k, slot, s);
           break;
         default:
-          set = &prims.spheres;
-          hit = slotHits<2>(*set, c->k, slot, s);
+          hit = slotHits<collision::kSphere>(set, c->k, slot, s);
           break;
       }
       if (hit) {
-        *which = set->index[c->k];
+        *which = set.index[c->k];
         return true;
       }
     }
@@ -267,6 +263,25 @@ bool CollisionChecker::sceneCollision(const Eigen::VectorXd& q) const {
 bool CollisionChecker::selfCollision(const Eigen::VectorXd& q) const {
   impl_->checkSize(q);
   return impl_->check(q.data(), kSelf).found;
+}
+
+std::size_t CollisionChecker::laneWidth() { return collision::kLanes; }
+
+bool CollisionChecker::anyInCollision(const double* states, std::size_t count) const {
+  constexpr std::size_t W = collision::kLanes;
+  const std::size_t n = impl_->robot.dof();
+  thread_local std::vector<double> q;
+  q.resize(n * W);
+  // Groups of W states, transposed to coordinate-major; a short last group repeats its
+  // last state.
+  for (std::size_t first = 0; first < count; first += W) {
+    for (std::size_t l = 0; l < W; ++l) {
+      const double* state = states + std::min(first + l, count - 1) * n;
+      for (std::size_t i = 0; i < n; ++i) q[i * W + l] = state[i];
+    }
+    if (impl_->lanes.anyInCollision(q.data())) return true;
+  }
+  return false;
 }
 
 bool CollisionChecker::isValid(const double* q) const {

@@ -1,6 +1,7 @@
 // OMPL's state validity checker and motion validator on top of the CollisionChecker.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -26,6 +27,33 @@ void interpolate(const double* a, const double* b, std::size_t n, double t, doub
   for (std::size_t i = 0; i < n; ++i) out[i] = a[i] + t * (b[i] - a[i]);
 }
 
+/** Within the joint limits (and not NaN), as CollisionChecker::isValid tests them. */
+bool withinLimits(const RobotModel& robot, const double* q) {
+  const auto& lo = robot.lowerLimits();
+  const auto& hi = robot.upperLimits();
+  for (Eigen::Index i = 0; i < lo.size(); ++i) {
+    if (!(q[i] >= lo[i] && q[i] <= hi[i])) return false;
+  }
+  return true;
+}
+
+/** The points 1..length of a block, coarse to fine: its end, then the midpoints of ever
+ *  smaller intervals (breadth first), each point once. */
+void coarseToFine(std::size_t length, std::vector<std::size_t>& out) {
+  out.clear();
+  if (length == 0) return;
+  out.push_back(length);
+  std::vector<std::pair<std::size_t, std::size_t>> intervals;
+  if (length > 1) intervals.emplace_back(0, length);
+  for (std::size_t next = 0; next < intervals.size(); ++next) {
+    const auto [lo, hi] = intervals[next];
+    const std::size_t mid = (lo + hi) / 2;
+    out.push_back(mid);
+    if (mid - lo > 1) intervals.emplace_back(lo, mid);
+    if (hi - mid > 1) intervals.emplace_back(mid, hi);
+  }
+}
+
 }  // namespace
 
 std::size_t segmentSteps(double distance, double resolution) {
@@ -43,22 +71,36 @@ bool RobotValidityChecker::isValid(const ob::State* state) const {
 
 RobotMotionValidator::RobotMotionValidator(const ob::SpaceInformationPtr& si,
                                            std::shared_ptr<const CollisionChecker> checker,
-                                           double resolution)
-    : ob::MotionValidator(si), checker_(std::move(checker)), resolution_(resolution) {
+                                           double resolution, MotionCheckOrder order)
+    : ob::MotionValidator(si),
+      checker_(std::move(checker)),
+      resolution_(resolution),
+      order_(order) {
   if (!(std::isfinite(resolution) && resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
   }
+}
+
+void RobotMotionValidator::count(bool valid) const {
+  // OMPL's counters are plain unsigned ints that its getters read; planners may call one
+  // validator from several threads, so increment them atomically (GCC/Clang builtin).
+  __atomic_fetch_add(valid ? &valid_ : &invalid_, 1u, __ATOMIC_RELAXED);
 }
 
 bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const std::size_t n = checker_->robot().dof();
   const double* a = values(s1);
   const double* b = values(s2);
-  if (!checker_->isValid(b)) {
-    ++invalid_;
-    return false;
-  }
   const std::size_t steps = segmentSteps(distance(a, b, n), resolution_);
+  const bool valid =
+      order_ == MotionCheckOrder::Rake ? checkRake(a, b, steps) : checkScalar(a, b, steps);
+  count(valid);
+  return valid;
+}
+
+bool RobotMotionValidator::checkScalar(const double* a, const double* b, std::size_t steps) const {
+  if (!checker_->isValid(b)) return false;
+  const std::size_t n = checker_->robot().dof();
   thread_local std::vector<double> q;
   q.resize(n);
   // Interior points coarse to fine: midpoints of ever smaller intervals (breadth first).
@@ -70,15 +112,42 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
     intervals.pop();
     const std::size_t mid = (lo + hi) / 2;
     interpolate(a, b, n, static_cast<double>(mid) / static_cast<double>(steps), q.data());
-    if (checker_->inCollision(q.data())) {
-      ++invalid_;
-      return false;
-    }
+    if (checker_->inCollision(q.data())) return false;
     if (mid - lo > 1) intervals.emplace(lo, mid);
     if (hi - mid > 1) intervals.emplace(mid, hi);
   }
-  ++valid_;
   return true;
+}
+
+bool RobotMotionValidator::checkRake(const double* a, const double* b, std::size_t steps) const {
+  const std::size_t n = checker_->robot().dof();
+  if (!withinLimits(checker_->robot(), b)) return false;
+  const std::size_t lanes = CollisionChecker::laneWidth();
+  // Lane j owns the points (j * steps / lanes, (j + 1) * steps / lanes] (blocks of two
+  // lengths at most; empty when steps < lanes). Each round checks one point per lane:
+  // first every block's end, then the blocks coarse to fine.
+  const std::size_t shortBlock = steps / lanes, longBlock = (steps + lanes - 1) / lanes;
+  thread_local std::vector<std::size_t> shortOrder, longOrder;
+  coarseToFine(shortBlock, shortOrder);
+  coarseToFine(longBlock, longOrder);
+  thread_local std::vector<double> states;
+  states.resize(longBlock * lanes * n);
+  double* out = states.data();
+  for (std::size_t round = 0; round < longBlock; ++round) {
+    for (std::size_t j = 0; j < lanes; ++j) {
+      const std::size_t begin = j * steps / lanes, length = (j + 1) * steps / lanes - begin;
+      const auto& order = length == shortBlock ? shortOrder : longOrder;
+      // Rounds beyond a short block repeat its last point; empty blocks check q2.
+      const std::size_t point = length == 0 ? steps : begin + order[std::min(round, length - 1)];
+      if (point == steps) {
+        std::copy(b, b + n, out);
+      } else {
+        interpolate(a, b, n, static_cast<double>(point) / static_cast<double>(steps), out);
+      }
+      out += n;
+    }
+  }
+  return !checker_->anyInCollision(states.data(), longBlock * lanes);
 }
 
 bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
@@ -97,11 +166,11 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
       const double last = static_cast<double>(i - 1) / static_cast<double>(steps);
       if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, last, lastValid.first);
       lastValid.second = last;
-      ++invalid_;
+      count(false);
       return false;
     }
   }
-  ++valid_;
+  count(true);
   return true;
 }
 

@@ -11,6 +11,11 @@
 
 namespace jitstar::collision {
 
+/** Primitive type tags: the template argument of the distance kernels and the `type` of a
+ *  Candidate (index into Primitives::sets()). */
+enum PrimitiveType : std::uint32_t { kBox = 0, kCylinder = 1, kSphere = 2 };
+constexpr std::uint32_t kPrimitiveTypes = 3;
+
 /** Primitives of one type, structure of arrays. Local point: p' = Rinv (p - c). */
 struct PrimitiveSet {
   std::vector<double> r00, r01, r02, r10, r11, r12, r20, r21, r22;  ///< Rinv, row-major
@@ -47,6 +52,11 @@ struct PrimitiveSet {
 
 struct Primitives {
   PrimitiveSet boxes, cylinders, spheres;
+
+  /** The set of a type tag. */
+  const PrimitiveSet& set(std::uint32_t type) const {
+    return type == kBox ? boxes : type == kCylinder ? cylinders : spheres;
+  }
 
   /** Bounding boxes are a pre-test only: pad them so rounding never culls a contact. */
   static Eigen::Vector3d pad(const Eigen::Vector3d& e) {
@@ -97,33 +107,33 @@ inline double cylinderDistanceSq(double x, double y, double z, double halfHeight
   return radial * radial + axial * axial;
 }
 
-/** Distance kernels on structure-of-arrays data. Type: 0 box, 1 cylinder, 2 sphere. */
-template <int Type>
+/** Distance kernels on structure-of-arrays data, by PrimitiveType. */
+template <std::uint32_t Type>
 inline double primitiveDistanceSq(const PrimitiveSet& s, std::size_t k, double x, double y,
                                   double z) {
   const double dx = x - s.px[k], dy = y - s.py[k], dz = z - s.pz[k];
-  if (Type == 2) {
+  if (Type == kSphere) {
     return dx * dx + dy * dy + dz * dz;
   }
   const double lx = s.r00[k] * dx + s.r01[k] * dy + s.r02[k] * dz;
   const double ly = s.r10[k] * dx + s.r11[k] * dy + s.r12[k] * dz;
   const double lz = s.r20[k] * dx + s.r21[k] * dy + s.r22[k] * dz;
-  return Type == 0 ? boxDistanceSq(lx, ly, lz, s.a[k], s.b[k], s.c[k])
-                   : cylinderDistanceSq(lx, ly, lz, s.a[k], s.b[k]);
+  return Type == kBox ? boxDistanceSq(lx, ly, lz, s.a[k], s.b[k], s.c[k])
+                      : cylinderDistanceSq(lx, ly, lz, s.a[k], s.b[k]);
 }
 
 /** Sphere (x, y, z, r) touches primitive k: distance <= r (for spheres, centre distance
  *  <= r + radius). */
-template <int Type>
+template <std::uint32_t Type>
 inline bool touches(const PrimitiveSet& s, std::size_t k, double x, double y, double z, double r) {
   const double d2 = primitiveDistanceSq<Type>(s, k, x, y, z);
-  const double rr = Type == 2 ? r + s.a[k] : r;
+  const double rr = Type == kSphere ? r + s.a[k] : r;
   return d2 <= rr * rr;
 }
 
 /** Spheres begin..end (world centres x, y, z, radii r) against primitive k: true when
  *  any touches (branch-free, so that compilers can vectorise it). */
-template <int Type>
+template <std::uint32_t Type>
 inline bool anyTouches(const PrimitiveSet& s, std::size_t k, const double* __restrict x,
                        const double* __restrict y, const double* __restrict z,
                        const double* __restrict r, std::size_t begin, std::size_t end) {
@@ -132,5 +142,17 @@ inline bool anyTouches(const PrimitiveSet& s, std::size_t k, const double* __res
     any |= touches<Type>(s, k, x[i], y[i], z[i], r[i]) ? 1u : 0u;
   return any != 0;
 }
+
+}  // namespace jitstar::collision
+
+namespace jitstar::collision {
+
+/** A primitive a slot can reach: its world-axis-aligned bounding box (centre, half
+ *  extents), PrimitiveType and index into that PrimitiveSet. Packed per slot so that the
+ *  bounding-box pre-test reads one contiguous array. */
+struct Candidate {
+  double px, py, pz, ex, ey, ez;
+  std::uint32_t type, k;
+};
 
 }  // namespace jitstar::collision

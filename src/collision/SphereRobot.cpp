@@ -148,3 +148,59 @@ void SphereRobot::placeSpheres(std::size_t slot, const Frame* frames, double* x,
 }
 
 }  // namespace jitstar::collision
+
+namespace jitstar::collision {
+
+void SphereRobot::forwardLanes(const double* q, LaneFrame* frames) const {
+  const std::size_t n = steps.size();
+  const auto coordinate = [&](const KinematicStep& s) {
+    LaneDouble v;
+    for (std::size_t l = 0; l < kLanes; ++l) {
+      v[l] = q[static_cast<std::size_t>(s.coordinate) * kLanes + l];
+    }
+    return v;
+  };
+  for (std::size_t k = 0; k < n; ++k) {
+    const KinematicStep& s = steps[k];
+    const LaneFrame& p = frames[s.parent];
+    LaneFrame& f = frames[k + 1];
+    // R = pR * R0 and t = pR * t0 + pt, summed over the inner index in order as Eigen's
+    // fixed-size products do.
+    for (int i = 0; i < 3; ++i) {
+      const LaneDouble p0 = p.R[3 * i], p1 = p.R[3 * i + 1], p2 = p.R[3 * i + 2];
+      for (int j = 0; j < 3; ++j) {
+        f.R[3 * i + j] = p0 * s.R0(0, j) + p1 * s.R0(1, j) + p2 * s.R0(2, j);
+      }
+      f.t[i] = p0 * s.t0.x() + p1 * s.t0.y() + p2 * s.t0.z();
+      f.t[i] += p.t[i];
+    }
+    const LaneDouble v = coordinate(s);
+    if (s.prismatic) {
+      const LaneDouble ax = v * s.axis.x(), ay = v * s.axis.y(), az = v * s.axis.z();
+      for (int i = 0; i < 3; ++i) {
+        f.t[i] += f.R[3 * i] * ax + f.R[3 * i + 1] * ay + f.R[3 * i + 2] * az;
+      }
+    } else {  // rotation about the frame's z: mix the first two columns
+      LaneDouble sn, c;
+      sinCos(v, sn, c);
+      for (int i = 0; i < 3; ++i) {
+        const LaneDouble c0 = f.R[3 * i], c1 = f.R[3 * i + 1];
+        f.R[3 * i] = c * c0 + sn * c1;
+        f.R[3 * i + 1] = c * c1 - sn * c0;
+      }
+    }
+  }
+}
+
+void SphereRobot::placeSphereLanes(std::size_t slot, const LaneFrame* frames, Lane* x, Lane* y,
+                                   Lane* z) const {
+  const LaneFrame& f = frames[slotFrame[slot]];
+  for (std::uint32_t k = slotBegin[slot]; k < slotEnd[slot]; ++k) {
+    const double lx = cx[k], ly = cy[k], lz = cz[k];
+    x[k].v = f.R[0] * lx + f.R[1] * ly + f.R[2] * lz + f.t[0];
+    y[k].v = f.R[3] * lx + f.R[4] * ly + f.R[5] * lz + f.t[1];
+    z[k].v = f.R[6] * lx + f.R[7] * ly + f.R[8] * lz + f.t[2];
+  }
+}
+
+}  // namespace jitstar::collision

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/Lanes.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar::collision {
@@ -16,6 +17,12 @@ namespace jitstar::collision {
 struct Frame {
   Eigen::Matrix3d R;
   Eigen::Vector3d t;
+};
+
+/** kLanes frames at once: rotation (row-major) and translation, one lane per state. */
+struct LaneFrame {
+  LaneDouble R[9];
+  LaneDouble t[3];
 };
 
 /** One moving joint's step of forward kinematics: frame = parent frame * (R0, t0) *
@@ -38,6 +45,12 @@ struct SphereRobot {
   void forward(const double* q, Frame* frames, double* trig) const;
   /** World sphere centres of `slot` into x, y, z (indexed like the model arrays). */
   void placeSpheres(std::size_t slot, const Frame* frames, double* x, double* y, double* z) const;
+  /** forward() of kLanes states at once, with the same operations in the same order (so
+   *  each lane equals the scalar frames bit for bit). q is coordinate-major:
+   *  q[i * kLanes + lane]; frames[0] must hold the identity. */
+  void forwardLanes(const double* q, LaneFrame* frames) const;
+  /** placeSpheres() of kLanes states. */
+  void placeSphereLanes(std::size_t slot, const LaneFrame* frames, Lane* x, Lane* y, Lane* z) const;
 
   std::vector<KinematicStep> steps;  ///< frame k + 1 is computed by steps[k]
   /** Per frame: the link whose joint moves it (-1 for the world frame). */

@@ -7,8 +7,6 @@
 // excused only when the exact closest distance is within 1e-9 m of zero (a band where
 // floating point decides); the test reports how many fell in the band and requires none
 // outside it.
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/distance.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,105 +16,22 @@
 #include <random>
 #include <string>
 
+#include "collision/FclWorld.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 
 namespace jitstar {
 namespace {
 
-constexpr double kBoundaryBand = 1e-9;
+using testing::FclWorld;
+using testing::kBoundaryBand;
 
-struct FclWorld {
-  std::vector<fcl::CollisionObjectd> scene;
-  std::vector<std::size_t> sphereLink;
-  std::vector<fcl::CollisionObjectd> spheres;
-
-  FclWorld(const RobotModel& robot, const Scene& s) {
-    for (const ScenePrimitive& p : s.primitives) {
-      std::shared_ptr<fcl::CollisionGeometryd> g;
-      const auto& d = p.dimensions;
-      switch (p.type) {
-        case ScenePrimitive::Type::Box:
-          g = std::make_shared<fcl::Boxd>(d[0], d[1], d[2]);
-          break;
-        case ScenePrimitive::Type::Cylinder:
-          g = std::make_shared<fcl::Cylinderd>(d[1], d[0]);
-          break;
-        case ScenePrimitive::Type::Sphere:
-          g = std::make_shared<fcl::Sphered>(d[0]);
-          break;
-      }
-      scene.emplace_back(g, fcl::Transform3d(p.pose.matrix()));
-      scene.back().computeAABB();
-    }
-    for (std::size_t l = 0; l < robot.links().size(); ++l) {
-      for (const LinkSphere& sp : robot.links()[l].spheres) {
-        sphereLink.push_back(l);
-        spheres.emplace_back(std::make_shared<fcl::Sphered>(sp.radius));
-      }
-    }
-  }
-
-  void place(const RobotModel& robot, const Eigen::VectorXd& q) {
-    const auto poses = robot.linkPoses(q);
-    std::size_t k = 0;
-    for (std::size_t l = 0; l < robot.links().size(); ++l) {
-      for (const LinkSphere& sp : robot.links()[l].spheres) {
-        spheres[k].setTranslation(poses[l] * sp.center);
-        spheres[k].computeAABB();
-        ++k;
-      }
-    }
-  }
-
-  static bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
-    if (!a.getAABB().overlap(b.getAABB())) return false;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    fcl::collide(&a, &b, request, result);
-    return result.isCollision();
-  }
-
-  bool sceneCollision() const {
-    for (const auto& s : spheres) {
-      for (const auto& o : scene) {
-        if (collide(s, o)) return true;
-      }
-    }
-    return false;
-  }
-
-  bool selfCollision(const RobotModel& robot) const {
-    for (std::size_t i = 0; i < spheres.size(); ++i) {
-      for (std::size_t j = i + 1; j < spheres.size(); ++j) {
-        if (robot.collisionDisabled(sphereLink[i], sphereLink[j])) continue;
-        if (collide(spheres[i], spheres[j])) return true;
-      }
-    }
-    return false;
-  }
-
-  /** Smallest exact distance between a robot sphere and a primitive (or another sphere),
-   *  computed with fcl::distance; negative values are clamped to 0 by FCL. */
-  double closestScene() const {
-    double best = INFINITY;
-    for (const auto& s : spheres) {
-      for (const auto& o : scene) {
-        fcl::DistanceRequestd request;
-        fcl::DistanceResultd result;
-        best = std::min(best, fcl::distance(&s, &o, request, result));
-      }
-    }
-    return best;
-  }
-};
-
-/** n uniform states of `robot` in the scene at `scenePath` (a shared-data path): scene
+/** n uniform states of `robot` in the scene at `scenePath`: scene
  *  and self verdicts must equal FCL's outside the boundary band. */
 void expectFclAgreement(const RobotModel& robot, const std::string& scenePath, int n,
                         std::uint32_t seed) {
-  const Scene scene = loadScene(testing::sharedData(scenePath));
-  ASSERT_GE(scene.primitives.size(), 5u);
+  const Scene scene = loadScene(scenePath);
+  ASSERT_GE(scene.primitives.size(), 4u);
   const CollisionChecker checker(robot, scene);
   FclWorld fcl(robot, scene);
   const auto dof = static_cast<Eigen::Index>(robot.dof());
@@ -149,6 +64,7 @@ void expectFclAgreement(const RobotModel& robot, const std::string& scenePath, i
       ADD_FAILURE() << "self disagreement at " << q.transpose();
     }
     EXPECT_EQ(checker.inCollision(q), oursScene || oursSelf);
+    EXPECT_EQ(checker.anyInCollision(q.data(), 1), oursScene || oursSelf);  // SIMD lanes
   }
   // Both outcomes must be well represented, or the comparison proves little.
   EXPECT_GT(sceneHits, n / 10);
@@ -166,14 +82,24 @@ void expectFclAgreement(const RobotModel& robot, const std::string& scenePath, i
 
 TEST(FclCrossCheck, PandaAgreesOnTenThousandRandomStates) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/cage/scene0001.yaml");
-  expectFclAgreement(RobotModel::panda(), "mbm/panda/cage/scene0001.yaml", 10000, 20261214);
+  expectFclAgreement(RobotModel::panda(), testing::sharedData("mbm/panda/cage/scene0001.yaml"),
+                     10000, 20261214);
 }
 
 TEST(FclCrossCheck, BaxterAgreesOnTenThousandRandomStates) {
   // 14 joints, 75 spheres, head and torso spheres fixed to the world, SRDF pairs.
   JITSTAR_REQUIRE_SHARED("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml");
-  expectFclAgreement(RobotModel::baxter(),
-                     "mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml", 10000, 20261215);
+  expectFclAgreement(
+      RobotModel::baxter(),
+      testing::sharedData("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml"), 10000,
+      20261215);
+}
+
+TEST(FclCrossCheck, TwoPandasAgreeOnTenThousandRandomStates) {
+  // 14 joints, two robots checked against each other, the PWT task scene.
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  expectFclAgreement(RobotModel::twoPandas(0.8), testing::repoData("tasks/pwt/scene.yaml"), 10000,
+                     20261216);
 }
 
 TEST(FclCrossCheck, PandaAgreesNearContactBoundaries) {
