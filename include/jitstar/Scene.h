@@ -120,7 +120,9 @@ enum class MotionCheckOrder {
   Scalar,
   /** CollisionChecker::laneWidth() states at a time in SIMD lanes, as a rake: the segment
    *  cut into one block per lane, first the block ends (evenly spaced, q2 among them),
-   *  then each block refined coarse to fine, all blocks together. */
+   *  then each block refined coarse to fine, all blocks together. Not the default: with
+   *  the library's SSE2 baseline it measures slower than Scalar (see
+   *  docs/results/manipulation.md, "SIMD-lane motion validation"). */
   Rake,
 };
 
@@ -132,7 +134,7 @@ class RobotMotionValidator : public ompl::base::MotionValidator {
  public:
   RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
                        std::shared_ptr<const CollisionChecker> checker, double resolution,
-                       MotionCheckOrder order = MotionCheckOrder::Rake);
+                       MotionCheckOrder order = MotionCheckOrder::Scalar);
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;

@@ -49,7 +49,7 @@ inline LaneDouble abs(LaneDouble x) {
 inline LaneDouble max(LaneDouble a, LaneDouble b) { return a < b ? b : a; }
 
 inline LaneDouble sqrt(LaneDouble x) {
-  LaneDouble out;
+  LaneDouble out{};
   for (std::size_t i = 0; i < kLanes; ++i) out[i] = std::sqrt(x[i]);
   return out;
 }
