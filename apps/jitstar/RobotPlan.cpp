@@ -35,7 +35,9 @@ RobotModel loadRobot(const RobotPlanOptions& o) {
   if (o.robot == "panda") return RobotModel::panda();
   if (o.robot == "baxter") return RobotModel::baxter();
   if (o.robot == "two-pandas") return RobotModel::twoPandas();
-  return RobotModel::fromUrdf(o.robot, o.srdf);
+  UrdfLoadOptions load;
+  load.allowUnspherized = o.allowUnspherized;
+  return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
 }
 
 /** Smallest sigma_min per arm over the waypoints and the points between them at the
@@ -64,7 +66,11 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "--no-motion-performance", [&o] { o.motionPerformance = false; },
       "JIT*: plan without the motion-performance module (manipulability in the keys, "
       "danger-field sampling, null-space refinement of the path)");
-  for (auto* opt : {srdf, scene, request, res, view, noMp}) opt->needs(robot);
+  auto* unspherized = app.add_flag(
+      "--allow-unspherized", o.allowUnspherized,
+      "Plan with a URDF whose links have mesh, box or cylinder collision geometry but no "
+      "spheres: those links are then not checked for collisions (a warning names them)");
+  for (auto* opt : {srdf, scene, request, res, view, noMp, unspherized}) opt->needs(robot);
   return robot;
 }
 
@@ -82,6 +88,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   Scene scene;
   try {
     robot = loadRobot(o);
+    for (const std::string& w : robot.warnings()) std::cerr << "warning: " << w << "\n";
     scene = loadScene(o.scene);
     primitives = scene.primitives.size();
     const RobotQuery query = resolveRequest(robot, loadRequest(o.request));

@@ -16,6 +16,7 @@ struct RobotPlanOptions {
   double resolution{0.03};
   std::string view;              ///< --view FILE.html: the path view (jitstar/View.h)
   bool motionPerformance{true};  ///< off: --no-motion-performance
+  bool allowUnspherized{false};  ///< --allow-unspherized (UrdfLoadOptions)
   bool given() const { return !robot.empty(); }
 };
 
@@ -29,7 +30,7 @@ struct RobotRunSettings {
 };
 
 /** Adds --robot, --srdf, --scene, --request, --resolution, --view,
- *  --no-motion-performance; returns the --robot option. */
+ *  --no-motion-performance, --allow-unspherized; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */
 int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run);

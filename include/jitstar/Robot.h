@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -15,6 +16,20 @@ namespace jitstar {
 class RobotError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/** Largest robot, SRDF, DH, scene or request file the loaders read (64 MiB; the real
+ *  descriptions are below 1 MiB). Only regular files are read: a directory, device or FIFO
+ *  is an error naming the file. */
+constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t{64} << 20;
+
+/** How RobotModel::fromUrdf treats collision geometry it cannot check. */
+struct UrdfLoadOptions {
+  /** A link whose collision geometry is a mesh, box or cylinder and has no <sphere> has no
+   *  collision model here (the checker checks spheres only): an error naming the link,
+   *  unless this is set; then the link is kept without collision geometry and a warning
+   *  names it (RobotModel::warnings). */
+  bool allowUnspherized{false};
 };
 
 /** One arm: the kinematic chain from baseLink to tipLink (the end effector). */
@@ -51,13 +66,17 @@ class RobotModel {
     std::vector<LinkSphere> spheres;
   };
 
-  /** Loads a URDF (urdfdom) and optionally its SRDF (disabled collision pairs).
-   *  arms empty: one arm per distinct chain of movable joints from the root to a leaf,
-   *  ordered by first joint name; the tip is the last joint's child followed along
+  /** Loads a URDF (urdfdom) and optionally its SRDF (disabled collision pairs, virtual
+   *  joint). arms empty: one arm per distinct chain of movable joints from the root to a
+   *  leaf, ordered by first joint name; the tip is the last joint's child followed along
    *  single fixed children (Panda: panda_link0 -> panda_hand; Baxter: left_arm_mount ->
-   *  left_gripper_base, then right). Collision spheres are the URDF's <sphere>s. */
+   *  left_gripper_base, then right). Collision spheres are the URDF's <sphere>s; every
+   *  <collision> element must load (a sphere radius or origin that is not a finite number
+   *  is an error naming the link, where urdfdom would only drop the element), and a link
+   *  with only non-sphere collision geometry is an error (see UrdfLoadOptions). SRDF
+   *  <disable_collisions> pairs naming links the URDF lacks are skipped with a warning. */
   static RobotModel fromUrdf(const std::string& urdfPath, const std::string& srdfPath = "",
-                             std::vector<ArmSpec> arms = {});
+                             std::vector<ArmSpec> arms = {}, const UrdfLoadOptions& options = {});
   /** A serial arm from a DH table in YAML or JSON:
    *  {convention: modified|standard, joints: [{a, d, alpha, theta?, type?, lower, upper,
    *  name?}], flange?: {a, d, alpha, theta}}. Joints revolute unless type: prismatic. */
@@ -122,6 +141,16 @@ class RobotModel {
   /** True when the name is a joint of the model (state coordinate or not). */
   bool hasJoint(const std::string& jointName) const;
 
+  /** Names of the model's world frame, the frame scene objects may be given in: the root
+   *  links placed at the world origin (a URDF's root link, a DH table's `base`) and the
+   *  parent frame of the SRDF's virtual joint (`world` for the Panda and Baxter SRDFs;
+   *  its transform is taken as the identity, as in the MotionBenchMaker scenes). */
+  const std::vector<std::string>& worldFrames() const { return worldFrames_; }
+  bool isWorldFrame(const std::string& frame) const;
+  /** What loading skipped or tolerated (unknown SRDF pairs, links allowed without
+   *  collision spheres), one message each; callers show them to the user. */
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
  private:
   struct ArmChain {
     ArmSpec spec;
@@ -142,6 +171,8 @@ class RobotModel {
   Eigen::VectorXd lower_, upper_;
   std::vector<std::pair<std::size_t, std::size_t>> disabled_;
   std::vector<unsigned char> disabledMatrix_;  ///< links x links
+  std::vector<std::string> worldFrames_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace jitstar

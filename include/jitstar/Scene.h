@@ -35,20 +35,34 @@ struct ScenePrimitive {
   std::vector<double> dimensions;
   Eigen::Isometry3d pose{Eigen::Isometry3d::Identity()};  ///< centre and orientation
   std::string object;                                     ///< id of its collision object
+  /** The object's header.frame_id; empty when not given. The pose is in this frame, which
+   *  makeRobotProblem requires to be the robot's world frame (RobotModel::worldFrames). */
+  std::string frame;
 };
 
 struct Scene {
   std::vector<ScenePrimitive> primitives;
+  std::string source;  ///< the file it came from, for messages ("scene 'x.yaml'")
 };
 
 /** Loads world.collision_objects of a moveit_msgs/PlanningScene YAML file. Each object
  *  has primitives[] and primitive_poses[] (position, orientation x y z w) and may have an
  *  object `pose` that the primitive poses are relative to. Quaternions must have unit
- *  norm within 1e-3 (then normalised). Throws SceneError naming the object at fault. */
+ *  norm within 1e-3 (then normalised). Throws SceneError naming the object at fault.
+ *  Nothing that would change the world is ignored: an empty world must be written as
+ *  `world: {collision_objects: []}` (an empty file, a missing or misspelled `world` or
+ *  `collision_objects` key, or one without a value is an error naming the key); an
+ *  object `operation` other than ADD, `robot_state.attached_collision_objects`, meshes,
+ *  planes and octomaps are refused. The file is read with readInputFile's limits
+ *  (kMaxInputFileBytes, regular files only). */
 Scene loadScene(const std::string& path);
 Scene sceneFromYaml(const std::string& text, const std::string& source = "scene");
 
-/** A moveit_msgs/MotionPlanRequest: start joint state and one joint-space goal. */
+/** A moveit_msgs/MotionPlanRequest: start joint state and one joint-space goal. Parts the
+ *  planner cannot honour are refused, not ignored: pose goals (position_constraints,
+ *  orientation_constraints), visibility constraints, path and trajectory constraints,
+ *  start_state.attached_collision_objects, and a start multi_dof_joint_state transform
+ *  other than the identity (the base is fixed at the world origin). */
 struct MotionRequest {
   std::vector<std::pair<std::string, double>> start;  ///< start_state.joint_state
   std::vector<std::pair<std::string, double>> goal;   ///< goal_constraints[0].joint_constraints
@@ -57,9 +71,11 @@ MotionRequest loadRequest(const std::string& path);
 MotionRequest requestFromYaml(const std::string& text, const std::string& source = "request");
 
 /** Start and goal in the robot's coordinates. Every state coordinate must be given by
- *  both start and goal; names the robot does not know are an error; joints that are no
- *  state coordinates (fingers, head) set the robot's fixed values when movable in the
- *  model and are ignored when fixed. Throws SceneError. */
+ *  both start and goal; names the robot does not know are an error; start values of
+ *  joints that are no state coordinates (fingers, head) set the robot's fixed values when
+ *  movable in the model and are ignored when fixed. Such joints do not move during the
+ *  plan, so a goal value for one must equal its start value (or, when the start does not
+ *  name it, the model's value): anything else is an error. Throws SceneError. */
 struct RobotQuery {
   Eigen::VectorXd start, goal;
 };
@@ -130,7 +146,8 @@ std::size_t segmentSteps(double distance, double resolution);
 /** The OMPL problem of a robot in a scene: RealVectorStateSpace bounded by the joint
  *  limits, validity checker, motion validator and the space's checking resolution set to
  *  `resolution` radians, start and goal, path-length objective. Throws SceneError when
- *  start or goal are outside the limits or in collision (naming the contact). */
+ *  start or goal are outside the limits or in collision (naming the contact), or when a
+ *  scene object is in a frame that is not the robot's world frame (requireWorldFrame). */
 struct RobotProblem {
   ompl::base::SpaceInformationPtr si;
   ompl::base::ProblemDefinitionPtr pdef;
@@ -138,6 +155,10 @@ struct RobotProblem {
   RobotQuery query;
   double resolution{0.0};
 };
+/** Throws SceneError naming the object and frame when a primitive's frame is neither
+ *  empty nor one of robot.worldFrames(): objects in other frames (a link of the robot, a
+ *  camera) would need transforms the scene does not carry. */
+void requireWorldFrame(const RobotModel& robot, const Scene& scene);
 constexpr double kDefaultJointResolution = 0.03;  ///< radians (L2 in joint space)
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               double resolution = kDefaultJointResolution);

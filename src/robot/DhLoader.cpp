@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "jitstar/Robot.h"
+#include "robot/InputFile.h"
 #include "robot/RobotBuilder.h"
 
 namespace jitstar {
@@ -67,11 +68,15 @@ namespace {
 
 RobotModel buildDh(const std::string& path) {
   using JointType = RobotModel::JointType;
+  std::string text;
+  try {
+    text = readInputFile(path, "DH file");
+  } catch (const InputFileError& e) {
+    throw RobotError(e.what());
+  }
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw RobotError("cannot read DH file '" + path + "'");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw RobotError("DH file '" + path + "' does not parse: " + e.what());
   }

@@ -151,6 +151,12 @@ RobotModel RobotBuilder::build(std::string name, std::vector<Link> links,
   }
   for (const auto& [a, b] : disabled)
     add(find(a, "disabled-collision"), find(b, "disabled-collision"));
+  // A root link placed at the world origin is another name of the world frame.
+  for (const Link& l : links) {
+    if (l.parent < 0 && l.origin.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+      m.worldFrames_.push_back(l.name);
+    }
+  }
   m.links_ = std::move(links);
   m.disabled_.assign(pairs.begin(), pairs.end());
   m.disabledMatrix_.assign(n * n, 0);

@@ -94,6 +94,10 @@ bool RobotModel::hasJoint(const std::string& jointName) const {
   });
 }
 
+bool RobotModel::isWorldFrame(const std::string& frame) const {
+  return std::find(worldFrames_.begin(), worldFrames_.end(), frame) != worldFrames_.end();
+}
+
 bool RobotModel::setFixedJointValue(const std::string& jointName, double value) {
   for (Link& l : links_) {
     if (l.jointName != jointName) continue;
@@ -233,6 +237,17 @@ RobotModel RobotModel::combine(const std::vector<RobotModel>& models,
     }
     for (const auto& [a, b] : r.disabled_)
       out.disabled_.emplace_back(a + linkOffset, b + linkOffset);
+    // The base poses are given in the models' common world frame: a frame outside a model
+    // (its virtual joint's parent, `world`) stays one; a root link only when not moved.
+    const bool unmoved = basePoses[m].isApprox(Eigen::Isometry3d::Identity(), 0.0);
+    for (const std::string& f : r.worldFrames_) {
+      const bool isLink =
+          std::any_of(r.links_.begin(), r.links_.end(), [&](const Link& l) { return l.name == f; });
+      const std::string frame = isLink ? prefixes[m] + f : f;
+      if ((!isLink || unmoved) && !out.isWorldFrame(frame)) out.worldFrames_.push_back(frame);
+    }
+    for (const std::string& w : r.warnings_)
+      out.warnings_.push_back(prefixes[m] + r.name_ + ": " + w);
   }
   std::map<std::string, int> seen;
   for (const auto& l : out.links_) {

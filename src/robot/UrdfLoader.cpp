@@ -1,15 +1,17 @@
-// RobotModel::fromUrdf: urdfdom for the URDF, TinyXML for the SRDF's disabled pairs.
-#include <tinyxml.h>
+// RobotModel::fromUrdf: urdfdom for the kinematics, a strict reader for the collision
+// spheres (UrdfCollisions.h) and the SRDF's disabled pairs and virtual joint.
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <set>
-#include <sstream>
 
 #include "jitstar/Robot.h"
+#include "robot/InputFile.h"
 #include "robot/RobotBuilder.h"
+#include "robot/SrdfReader.h"
+#include "robot/UrdfCollisions.h"
 
 namespace jitstar {
 
@@ -28,7 +30,8 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
 
 /** Appends ul and its subtree. seen: the links added so far; urdfdom accepts a joint from a
  *  link to itself, which would otherwise recurse without end. */
-void addLink(const urdf::LinkConstSharedPtr& ul, int parent, std::vector<Link>& links,
+void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
+             const std::map<std::string, LinkCollisions>& collisions, std::vector<Link>& links,
              std::set<const urdf::Link*>& seen) {
   if (!seen.insert(ul.get()).second) {
     throw RobotError("link '" + ul->name + "' is its own ancestor (a joint loop)");
@@ -65,71 +68,135 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent, std::vector<Link>& 
         throw RobotError("joint '" + j->name + "' is floating or planar (not supported)");
     }
   }
-  for (const auto& c : ul->collision_array) {
-    if (!c || !c->geometry || c->geometry->type != urdf::Geometry::SPHERE) continue;
-    const auto* s = static_cast<const urdf::Sphere*>(c->geometry.get());
-    if (!(s->radius >= 0.0) || !std::isfinite(s->radius)) {
-      throw RobotError("link '" + ul->name + "' has a sphere with invalid radius");
-    }
-    l.spheres.push_back({toIsometry(c->origin).translation(), s->radius});
+  if (!l.origin.matrix().allFinite()) {
+    throw RobotError("joint '" + l.jointName + "' has an origin that is not finite");
   }
+  const auto c = collisions.find(ul->name);
+  if (c != collisions.end()) l.spheres = c->second.spheres;
   const int self = static_cast<int>(links.size());
   links.push_back(std::move(l));
-  for (const auto& child : ul->child_links) addLink(child, self, links, seen);
+  for (const auto& child : ul->child_links) addLink(child, self, collisions, links, seen);
 }
 
-std::vector<std::pair<std::string, std::string>> loadDisabledPairs(const std::string& srdfPath) {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  if (srdfPath.empty()) return pairs;
-  TiXmlDocument doc(srdfPath.c_str());
-  if (!doc.LoadFile()) {
-    throw RobotError("cannot read SRDF '" + srdfPath + "': " + doc.ErrorDesc());
+/** "'a', 'b' and 'c'", at most `shown` names and then how many more. */
+std::string listNames(const std::vector<std::string>& names, std::size_t shown) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size() && i < shown; ++i) {
+    out += (i ? ", " : "") + names[i];
   }
-  const TiXmlElement* robot = doc.FirstChildElement("robot");
-  if (!robot) throw RobotError("SRDF '" + srdfPath + "' has no <robot> element");
-  for (const TiXmlElement* e = robot->FirstChildElement("disable_collisions"); e;
-       e = e->NextSiblingElement("disable_collisions")) {
-    const char* a = e->Attribute("link1");
-    const char* b = e->Attribute("link2");
-    if (!a || !b) {
-      throw RobotError("SRDF '" + srdfPath + "': <disable_collisions> without link1/link2");
+  if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
+  return out;
+}
+
+constexpr std::size_t kNamesShown = 8;  ///< links or pairs listed in one message
+
+/** Links whose collision geometry the sphere checker cannot see: an error, or warnings. */
+void checkSpherized(const std::map<std::string, LinkCollisions>& collisions,
+                    const UrdfLoadOptions& options, std::vector<std::string>& warnings) {
+  std::vector<std::string> unspherized;
+  for (const auto& [link, c] : collisions) {
+    if (c.unchecked.empty()) continue;
+    if (c.spheres.empty()) {
+      unspherized.push_back("'" + link + "' (" + c.unchecked.front() + ")");
+    } else {
+      warnings.push_back("link '" + link + "': its " + c.unchecked.front() +
+                         " collision geometry is not checked, only its " +
+                         std::to_string(c.spheres.size()) + " spheres");
     }
-    pairs.emplace_back(a, b);
   }
-  return pairs;
+  if (unspherized.empty()) return;
+  const std::string links =
+      std::to_string(unspherized.size()) + " link" + (unspherized.size() == 1 ? " has" : "s have") +
+      " collision geometry but no <sphere>: " + listNames(unspherized, kNamesShown);
+  if (!options.allowUnspherized) {
+    throw RobotError(links +
+                     "; the collision checker checks spheres only (use a spherized URDF, or "
+                     "allow unspherized links, --allow-unspherized, to plan without their "
+                     "collision geometry)");
+  }
+  warnings.push_back(links + "; they are not checked for collisions");
+}
+
+/** The SRDF pairs between links of the URDF; the others are skipped with one warning. */
+std::vector<std::pair<std::string, std::string>> knownPairs(const SrdfContents& srdf,
+                                                            const std::set<std::string>& links,
+                                                            const std::string& srdfPath,
+                                                            std::vector<std::string>& warnings) {
+  std::vector<std::pair<std::string, std::string>> known;
+  std::vector<std::string> unknownPairs;
+  std::set<std::string> unknownLinks;
+  for (const auto& p : srdf.disabledPairs) {
+    if (links.count(p.first) && links.count(p.second)) {
+      known.push_back(p);
+      continue;
+    }
+    unknownPairs.push_back("'" + p.first + "'-'" + p.second + "'");
+    for (const std::string& l : {p.first, p.second}) {
+      if (!links.count(l)) unknownLinks.insert(l);
+    }
+  }
+  if (!unknownPairs.empty()) {
+    // Like MoveIt, such pairs are skipped (a robot variant, another robot's SRDF or a typo).
+    warnings.push_back("SRDF '" + srdfPath + "': " + std::to_string(unknownPairs.size()) +
+                       " <disable_collisions> pair" + (unknownPairs.size() == 1 ? "" : "s") +
+                       " skipped, naming links the URDF does not have (" +
+                       listNames({unknownLinks.begin(), unknownLinks.end()}, kNamesShown) +
+                       "): " + listNames(unknownPairs, kNamesShown));
+  }
+  return known;
 }
 
 }  // namespace
 
 RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& srdfPath,
-                                std::vector<ArmSpec> arms) {
-  std::ifstream in(urdfPath);
-  if (!in) throw RobotError("cannot read URDF '" + urdfPath + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+                                std::vector<ArmSpec> arms, const UrdfLoadOptions& options) {
+  std::string text;
+  try {
+    text = readInputFile(urdfPath, "URDF");
+  } catch (const InputFileError& e) {
+    throw RobotError(e.what());
+  }
+  std::map<std::string, LinkCollisions> collisions;
+  std::vector<std::string> warnings;
+  try {
+    collisions = readUrdfCollisions(text);
+    checkSpherized(collisions, options, warnings);
+  } catch (const RobotError& e) {
+    throw RobotError("URDF '" + urdfPath + "': " + e.what());
+  }
+  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model || !model->getRoot()) throw RobotError("URDF '" + urdfPath + "' does not parse");
   std::vector<Link> links;
   std::set<const urdf::Link*> seen;
   try {
-    addLink(model->getRoot(), -1, links, seen);
+    addLink(model->getRoot(), -1, collisions, links, seen);
   } catch (const RobotError& e) {
     throw RobotError("URDF '" + urdfPath + "': " + e.what());
   }
-  // Like MoveIt, pairs naming links the URDF lacks (e.g. of another variant) are skipped.
   std::set<std::string> names;
   for (const Link& l : links) names.insert(l.name);
-  std::vector<std::pair<std::string, std::string>> disabled;
-  for (auto& p : loadDisabledPairs(srdfPath)) {
-    if (names.count(p.first) && names.count(p.second)) disabled.push_back(std::move(p));
-  }
+  const SrdfContents srdf = srdfPath.empty() ? SrdfContents{} : readSrdf(srdfPath);
+  const auto disabled = knownPairs(srdf, names, srdfPath, warnings);
   std::string name = model->getName();
   if (name.empty()) {
     const auto slash = urdfPath.find_last_of('/');
     name = urdfPath.substr(slash == std::string::npos ? 0 : slash + 1);
     name = name.substr(0, name.find('.'));
   }
-  return RobotBuilder::build(name, std::move(links), arms, disabled);
+  RobotModel m = RobotBuilder::build(name, std::move(links), arms, disabled);
+  for (const auto& v : srdf.virtualJoints) {
+    // The root link sits at the world origin, so the virtual joint's parent frame is the
+    // world frame too (its transform, for a floating joint a state, is taken as identity).
+    if (m.isWorldFrame(v.childLink)) {
+      if (!m.isWorldFrame(v.parentFrame)) m.worldFrames_.push_back(v.parentFrame);
+    } else {
+      warnings.push_back("SRDF '" + srdfPath + "': virtual joint '" + v.name + "' attaches link '" +
+                         v.childLink + "', which is not the URDF's root link; frame '" +
+                         v.parentFrame + "' is not taken as the world frame");
+    }
+  }
+  m.warnings_ = std::move(warnings);
+  return m;
 }
 
 }  // namespace jitstar

@@ -1,4 +1,6 @@
 // moveit_msgs/MotionPlanRequest YAML -> MotionRequest, and its resolution on a robot.
+#include <cmath>
+#include <iomanip>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,6 +11,62 @@
 namespace jitstar {
 
 namespace {
+
+using scene::refuseNonEmpty;
+
+constexpr double kIdentityTolerance = 1e-9;
+
+/** The base is fixed at the world origin: a virtual-joint transform must be the identity. */
+void requireIdentityTransforms(const YAML::Node& mdof, const std::string& where) {
+  if (!mdof || mdof.IsNull()) return;
+  if (!mdof.IsMap()) throw SceneError(where + " must be a map");
+  const YAML::Node transforms = mdof["transforms"];
+  if (!transforms || transforms.IsNull()) return;
+  if (!transforms.IsSequence()) throw SceneError(where + ".transforms must be a list");
+  const YAML::Node names = mdof["joint_names"];
+  for (std::size_t i = 0; i < transforms.size(); ++i) {
+    const std::string w = where + ".transforms[" + std::to_string(i) + "]";
+    if (!transforms[i].IsMap()) throw SceneError(w + " must be a map");
+    const auto t =
+        scene::toVector(transforms[i]["translation"], {"x", "y", "z"}, w + ".translation");
+    const auto r =
+        scene::toVector(transforms[i]["rotation"], {"x", "y", "z", "w"}, w + ".rotation");
+    const bool identity =
+        std::abs(t[0]) <= kIdentityTolerance && std::abs(t[1]) <= kIdentityTolerance &&
+        std::abs(t[2]) <= kIdentityTolerance && std::abs(r[0]) <= kIdentityTolerance &&
+        std::abs(r[1]) <= kIdentityTolerance && std::abs(r[2]) <= kIdentityTolerance &&
+        std::abs(std::abs(r[3]) - 1.0) <= kIdentityTolerance;
+    if (!identity) {
+      const std::string joint =
+          names && names.IsSequence() && i < names.size() && names[i].IsScalar()
+              ? " (joint '" + names[i].Scalar() + "')"
+              : std::string();
+      throw SceneError(w + joint +
+                       " is not the identity: the robot's base is fixed at the world origin, "
+                       "moving it is not supported");
+    }
+  }
+}
+
+/** Parts of a moveit_msgs/Constraints the planner cannot honour. `what` tells why. */
+void refuseConstraints(const YAML::Node& c, const std::string& where, bool goal) {
+  if (!c || c.IsNull()) return;
+  if (!c.IsMap()) throw SceneError(where + " must be a map");
+  if (goal) {
+    for (const char* key : {"position_constraints", "orientation_constraints"}) {
+      refuseNonEmpty(c[key], where + "." + key,
+                     "pose goals are not supported yet (give the goal as joint_constraints)");
+    }
+    refuseNonEmpty(c["visibility_constraints"], where + ".visibility_constraints",
+                   "visibility constraints are not supported");
+    return;
+  }
+  for (const char* key : {"joint_constraints", "position_constraints", "orientation_constraints",
+                          "visibility_constraints"}) {
+    refuseNonEmpty(c[key], where + "." + key,
+                   "path constraints are not supported (the planner would plan without them)");
+  }
+}
 
 MotionRequest parseMotionRequest(const std::string& text, const std::string& source) {
   const YAML::Node root = scene::parseYaml(text, source);
@@ -28,8 +86,20 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
   }
   for (std::size_t i = 0; i < names.size(); ++i) {
     r.start.emplace_back(scene::toName(names[i], source + ": start_state.joint_state.name[" +
-                                                       std::to_string(i) + "]"),
+                                                     std::to_string(i) + "]"),
                          positions[i]);
+  }
+  requireIdentityTransforms(root["start_state"]["multi_dof_joint_state"],
+                            source + ": start_state.multi_dof_joint_state");
+  refuseNonEmpty(root["start_state"]["attached_collision_objects"],
+                 source + ": start_state.attached_collision_objects",
+                 "objects attached to the robot are not supported (the checker would not move "
+                 "them with the robot)");
+  refuseConstraints(root["path_constraints"], source + ": path_constraints", false);
+  if (const YAML::Node tc = root["trajectory_constraints"]; tc && !tc.IsNull()) {
+    if (!tc.IsMap()) throw SceneError(source + ": trajectory_constraints must be a map");
+    refuseNonEmpty(tc["constraints"], source + ": trajectory_constraints.constraints",
+                   "trajectory constraints are not supported");
   }
   const YAML::Node goals = root["goal_constraints"];
   if (!goals || !goals.IsSequence() || goals.size() == 0) {
@@ -39,6 +109,8 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
     throw SceneError(source + ": " + std::to_string(goals.size()) +
                      " goal constraints; only one joint-space goal is supported");
   }
+  if (!goals[0].IsMap()) throw SceneError(source + ": goal_constraints[0] must be a map");
+  refuseConstraints(goals[0], source + ": goal_constraints[0]", true);
   const YAML::Node jc = goals[0]["joint_constraints"];
   if (!jc || !jc.IsSequence() || jc.size() == 0) {
     throw SceneError(source + ": goal_constraints[0].joint_constraints must be a non-empty list");
@@ -65,8 +137,20 @@ MotionRequest loadRequest(const std::string& path) {
 
 namespace {
 
+/** The value a joint that is no state coordinate keeps during the plan. */
+double heldValue(const RobotModel& robot, const std::string& joint) {
+  for (const auto& l : robot.links()) {
+    if (l.jointName == joint) return l.type == RobotModel::JointType::Fixed ? 0.0 : l.fixedValue;
+  }
+  return 0.0;
+}
+
+constexpr double kHeldJointTolerance = 1e-9;
+
+/** startValues: null for the start state (its values set the robot's fixed joints); for the
+ *  goal, the start state's values, which the joints that are no coordinates keep. */
 Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::string, double>>& in,
-                        const char* what, bool setFixed) {
+                        const char* what, const std::map<std::string, double>* startValues) {
   std::map<std::string, std::size_t> coordinate;
   for (std::size_t i = 0; i < robot.dof(); ++i) coordinate[robot.jointNames()[i]] = i;
   Eigen::VectorXd q = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(robot.dof()), NAN);
@@ -86,7 +170,20 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
       }
       q[i] = value;
     } else if (robot.hasJoint(name)) {
-      if (setFixed) robot.setFixedJointValue(name, value);
+      if (!startValues) {
+        robot.setFixedJointValue(name, value);
+        continue;
+      }
+      // Not planned: the joint keeps its start value, so a goal that moves it is refused.
+      const auto start = startValues->find(name);
+      const double held = start != startValues->end() ? start->second : heldValue(robot, name);
+      if (std::abs(value - held) > kHeldJointTolerance) {
+        std::ostringstream os;
+        os << std::setprecision(12) << what << " sets joint '" << name << "' to " << value
+           << ", but it is not a planning joint of robot '" << robot.name() << "' and stays at "
+           << held << " during the plan";
+        throw SceneError(os.str());
+      }
     } else {
       throw SceneError(std::string(what) + " names joint '" + name + "', which robot '" +
                        robot.name() + "' does not have");
@@ -104,8 +201,9 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
 
 RobotQuery resolveRequest(RobotModel& robot, const MotionRequest& request) {
   RobotQuery q;
-  q.start = resolve(robot, request.start, "start state", true);
-  q.goal = resolve(robot, request.goal, "goal", false);
+  q.start = resolve(robot, request.start, "start state", nullptr);
+  const std::map<std::string, double> startValues(request.start.begin(), request.start.end());
+  q.goal = resolve(robot, request.goal, "goal", &startValues);
   return q;
 }
 

@@ -35,11 +35,24 @@ void requireValid(const CollisionChecker& checker, const Eigen::VectorXd& q, con
 
 }  // namespace
 
+void requireWorldFrame(const RobotModel& robot, const Scene& scene) {
+  for (const ScenePrimitive& p : scene.primitives) {
+    if (p.frame.empty() || robot.isWorldFrame(p.frame)) continue;
+    std::string frames;
+    for (const std::string& f : robot.worldFrames()) frames += ", '" + f + "'";
+    throw SceneError((scene.source.empty() ? std::string("scene") : scene.source) +
+                     ": collision object '" + p.object + "' is in frame '" + p.frame +
+                     "', not in the world frame of robot '" + robot.name() + "' (empty" + frames +
+                     "); objects in other frames are not supported");
+  }
+}
+
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               double resolution) {
   if (!(std::isfinite(resolution) && resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
   }
+  requireWorldFrame(robot, scene);
   RobotProblem p;
   p.checker = std::make_shared<const CollisionChecker>(robot, scene);
   p.query = query;

@@ -8,6 +8,7 @@ namespace jitstar {
 
 namespace {
 
+using scene::refuseNonEmpty;
 using scene::toNumber;
 using scene::toNumbers;
 using scene::toVector;
@@ -49,6 +50,21 @@ void addObject(const YAML::Node& obj, std::size_t index, const std::string& sour
       throw SceneError(where + " has " + unsupported + ", which are not supported");
     }
   }
+  if (const YAML::Node op = obj["operation"]) {
+    // moveit_msgs/CollisionObject: ADD 0, REMOVE 1, APPEND 2, MOVE 3. The file is read as
+    // the whole world, not as changes to a world, so only ADD has a meaning here.
+    const std::string o = scene::toString(op, where + ".operation");
+    if (o != "ADD" && o != "add" && o != "0") {
+      throw SceneError(where + ".operation '" + o +
+                       "' is not supported (only ADD: the scene is read as a whole world, not "
+                       "as changes to one)");
+    }
+  }
+  std::string frame;
+  if (const YAML::Node header = obj["header"]) {
+    if (!header.IsMap()) throw SceneError(where + ".header must be a map");
+    if (header["frame_id"]) frame = scene::toString(header["frame_id"], where + ".header.frame_id");
+  }
   const Eigen::Isometry3d objectPose =
       obj["pose"] ? toPose(obj["pose"], where + ".pose") : Eigen::Isometry3d::Identity();
   const YAML::Node prims = obj["primitives"];
@@ -81,21 +97,56 @@ void addObject(const YAML::Node& obj, std::size_t index, const std::string& sour
     }
     p.pose = objectPose * toPose(poses[i], where + ".primitive_poses[" + std::to_string(i) + "]");
     p.object = id;
+    p.frame = frame;
     out.primitives.push_back(std::move(p));
   }
 }
 
+/** "'a', 'b'": the keys of a map, to show next to a missing key (a misspelling). */
+std::string keysOf(const YAML::Node& map) {
+  std::string out;
+  for (const auto& kv : map) {
+    out += (out.empty() ? "'" : ", '") + (kv.first.IsScalar() ? kv.first.Scalar() : "?") + "'";
+  }
+  return out.empty() ? "none" : out;
+}
+
+constexpr const char* kEmptyWorld = "an empty world is written 'world: {collision_objects: []}'";
+
 Scene parseScene(const std::string& text, const std::string& source) {
   const YAML::Node root = scene::parseYaml(text, source);
   Scene out;
-  if (!root || root.IsNull()) return out;
+  out.source = source;
+  if (!root || root.IsNull()) throw SceneError(source + " is empty; " + kEmptyWorld);
   if (!root.IsMap()) throw SceneError(source + ": top level must be a map (a PlanningScene)");
   const YAML::Node world = root["world"];
-  if (!world || world.IsNull()) return out;
+  if (!world) {
+    throw SceneError(source + " has no 'world' key (top-level keys: " + keysOf(root) + "); " +
+                     kEmptyWorld);
+  }
+  if (world.IsNull()) throw SceneError(source + ": 'world' has no value; " + kEmptyWorld);
   if (!world.IsMap()) throw SceneError(source + ": 'world' must be a map");
   const YAML::Node objects = world["collision_objects"];
-  if (!objects || objects.IsNull()) return out;
+  if (!objects) {
+    throw SceneError(source + ": 'world' has no 'collision_objects' key (keys: " + keysOf(world) +
+                     "); " + kEmptyWorld);
+  }
+  if (objects.IsNull()) {
+    throw SceneError(source + ": world.collision_objects has no value; " + kEmptyWorld);
+  }
   if (!objects.IsSequence()) throw SceneError(source + ": world.collision_objects must be a list");
+  if (const YAML::Node octomap = world["octomap"]) {
+    const YAML::Node data = octomap.IsMap() && octomap["octomap"] && octomap["octomap"].IsMap()
+                                ? octomap["octomap"]["data"]
+                                : YAML::Node();
+    refuseNonEmpty(data, source + ": world.octomap.octomap.data", "octomaps are not supported");
+  }
+  if (const YAML::Node state = root["robot_state"]; state && state.IsMap()) {
+    refuseNonEmpty(state["attached_collision_objects"],
+                   source + ": robot_state.attached_collision_objects",
+                   "objects attached to the robot are not supported (the checker would not "
+                   "move them with the robot)");
+  }
   for (std::size_t i = 0; i < objects.size(); ++i) addObject(objects[i], i, source, out);
   return out;
 }

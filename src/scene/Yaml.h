@@ -4,12 +4,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "jitstar/Scene.h"
+#include "robot/InputFile.h"
 
 namespace jitstar::scene {
 
@@ -32,12 +31,13 @@ auto withYamlErrors(const std::string& source, Read&& read) {
   }
 }
 
+/** readInputFile (regular files up to kMaxInputFileBytes) with SceneErrors. */
 inline std::string readFile(const std::string& path, const char* what) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(std::string("cannot read ") + what + " '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return readInputFile(path, what);
+  } catch (const InputFileError& e) {
+    throw SceneError(e.what());
+  }
 }
 
 inline double toNumber(const YAML::Node& n, const std::string& where) {
@@ -87,6 +87,14 @@ inline std::vector<double> toVector(const YAML::Node& n, const std::vector<std::
                      std::to_string(out.size()) + ")");
   }
   return out;
+}
+
+/** A list that must be absent, null or empty: input the planner cannot honour (attached
+ *  objects, path constraints) is refused with `why` rather than ignored. */
+inline void refuseNonEmpty(const YAML::Node& n, const std::string& where, const std::string& why) {
+  if (!n || n.IsNull()) return;
+  if (!n.IsSequence()) throw SceneError(where + " must be a list");
+  if (n.size() > 0) throw SceneError(where + ": " + why);
 }
 
 }  // namespace jitstar::scene

@@ -113,5 +113,48 @@ TEST(CliRobotPlan, BadInputExitsWithStatusTwo) {
           "excludes");
 }
 
+// Inputs that planned in an empty or partial world with exit status 0, or never ended.
+TEST(CliRobotPlan, IgnoredInputsAreRefused) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  const std::string scene = shellQuote(mbm("box/scene0001.yaml"));
+  const std::string request = shellQuote(mbm("box/request0001.yaml"));
+  const auto expect2 = [](const testing::CliResult& r, const std::string& part) {
+    EXPECT_EQ(r.status, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << r.err;
+  };
+  const std::string folder = shellQuote(dir.path().string());
+  expect2(runCli("plan --robot panda --scene " + folder + " --request " + request),
+          "is a directory");
+  expect2(runCli("plan --robot panda --scene /dev/zero --request " + request),
+          "scene '/dev/zero' is not a regular file");
+  expect2(runCli("plan --robot panda --scene " + scene + " --request /dev/zero"),
+          "request '/dev/zero' is not a regular file");
+  expect2(runCli("plan --robot /dev/zero --scene " + scene + " --request " + request),
+          "URDF '/dev/zero' is not a regular file");
+  const std::string typo = dir.file("typo.yaml");
+  writeFile(typo, "wrold:\n  collision_objects: []\n");
+  expect2(runCli("plan --robot panda --scene " + shellQuote(typo) + " --request " + request),
+          "no 'world' key");
+}
+
+// The mesh Panda has no spheres: refused, or planned without collision geometry on request.
+TEST(CliRobotPlan, UnspherizedRobotNeedsAllowUnspherized) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  const std::string args = "plan --robot " +
+                           shellQuote(testing::sharedData("robots/panda/panda.urdf")) +
+                           " --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
+                           shellQuote(mbm("box/request0001.yaml")) + " --max-iterations 200";
+  const auto refused = runCli(args);
+  EXPECT_EQ(refused.status, 2) << refused.out << refused.err;
+  EXPECT_NE(refused.err.find("panda_link0"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--allow-unspherized"), std::string::npos) << refused.err;
+  const auto allowed = runCli(args + " --allow-unspherized --no-motion-performance");
+  EXPECT_EQ(allowed.status, 0) << allowed.out << allowed.err;
+  EXPECT_NE(allowed.err.find("warning: "), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("panda_link0"), std::string::npos) << allowed.err;
+}
+
 }  // namespace
 }  // namespace jitstar

@@ -47,7 +47,7 @@ TEST(SceneLoading, ReadsPrimitivesWithObjectPoses) {
   EXPECT_EQ(s.primitives[1].type, ScenePrimitive::Type::Cylinder);
   EXPECT_TRUE(s.primitives[1].pose.translation().isApprox(Eigen::Vector3d(1.0, 0.0, 1.0), 1e-12));
   EXPECT_EQ(s.primitives[2].type, ScenePrimitive::Type::Sphere);
-  EXPECT_TRUE(sceneFromYaml("robot_state: {}\n").primitives.empty());
+  EXPECT_TRUE(sceneFromYaml("world: {collision_objects: []}\n").primitives.empty());
 }
 
 TEST(SceneLoading, BadScenesNameTheFault) {

@@ -1,0 +1,23 @@
+// The parts of a MoveIt SRDF the robot model uses.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace jitstar {
+
+struct SrdfContents {
+  /** <disable_collisions link1 link2>, as written (links not checked against a URDF). */
+  std::vector<std::pair<std::string, std::string>> disabledPairs;
+  /** <virtual_joint>: how the robot's root link is attached to a frame outside it. */
+  struct VirtualJoint {
+    std::string name, parentFrame, childLink;
+  };
+  std::vector<VirtualJoint> virtualJoints;
+};
+
+/** Reads an SRDF file (readInputFile limits); throws RobotError naming the file. */
+SrdfContents readSrdf(const std::string& path);
+
+}  // namespace jitstar
