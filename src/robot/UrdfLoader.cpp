@@ -88,7 +88,8 @@ std::string listNames(const std::vector<std::string>& names, std::size_t shown) 
   return out;
 }
 
-constexpr std::size_t kNamesShown = 8;  ///< links or pairs listed in one message
+constexpr std::size_t kNamesShown = 8;       ///< links or pairs listed in one message
+constexpr std::size_t kLinkNamesShown = 16;  ///< unknown SRDF link names listed
 
 /** Links whose collision geometry the sphere checker cannot see: an error, or warnings. */
 void checkSpherized(const std::map<std::string, LinkCollisions>& collisions,
@@ -140,7 +141,7 @@ std::vector<std::pair<std::string, std::string>> knownPairs(const SrdfContents& 
     warnings.push_back("SRDF '" + srdfPath + "': " + std::to_string(unknownPairs.size()) +
                        " <disable_collisions> pair" + (unknownPairs.size() == 1 ? "" : "s") +
                        " skipped, naming links the URDF does not have (" +
-                       listNames({unknownLinks.begin(), unknownLinks.end()}, kNamesShown) +
+                       listNames({unknownLinks.begin(), unknownLinks.end()}, kLinkNamesShown) +
                        "): " + listNames(unknownPairs, kNamesShown));
   }
   return known;

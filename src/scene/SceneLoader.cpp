@@ -102,10 +102,14 @@ void addObject(const YAML::Node& obj, std::size_t index, const std::string& sour
   }
 }
 
+constexpr std::size_t kKeysShown = 8;
+
 /** "'a', 'b'": the keys of a map, to show next to a missing key (a misspelling). */
 std::string keysOf(const YAML::Node& map) {
   std::string out;
+  std::size_t n = 0;
   for (const auto& kv : map) {
+    if (n++ == kKeysShown) return out + ", ...";
     out += (out.empty() ? "'" : ", '") + (kv.first.IsScalar() ? kv.first.Scalar() : "?") + "'";
   }
   return out.empty() ? "none" : out;
