@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include "planner/sampling/InformedSampling.h"
+#include "planner/geometry/UnitBall.h"
 #include "support/Statistics.h"
 
 namespace jitstar::jit {
@@ -17,6 +17,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+using geometry::ballMeasure;
+using geometry::unitBallMeasure;
 using jitstar::testing::binomialTolerance;
 
 double circularSegment(double r, double h) {
@@ -148,7 +150,7 @@ TEST(LensRegion, LensMeasureMatchesMonteCarlo) {
     std::vector<double> x(n);
     std::size_t inside = 0;
     for (std::size_t k = 0; k < kSamples; ++k) {
-      sampling::sampleUniformInUnitBall(rng, n, x.data());
+      geometry::sampleUniformInUnitBall(rng, n, x.data());
       for (std::size_t i = 0; i < n; ++i) {
         x[i] = 0.5 * (xs[i] + xt[i]) + radius * x[i];
       }
@@ -172,7 +174,7 @@ TEST(LensRegion, LensIsInsideItsBoundingBall) {
     std::vector<double> x(n);
     double maxRadius2 = 0.0;
     for (int k = 0; k < 20000; ++k) {
-      sampling::sampleUniformInUnitBall(rng, n, x.data());
+      geometry::sampleUniformInUnitBall(rng, n, x.data());
       for (std::size_t i = 0; i < n; ++i) {
         x[i] = xs[i] + x[i];
       }

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "planner/sampling/InformedSampling.h"
+#include "planner/geometry/UnitBall.h"
 
 namespace jitstar::jit {
 
@@ -31,25 +31,6 @@ double capBeta(std::size_t n, double u) {
 
 }  // namespace
 
-double unitBallMeasure(std::size_t n) {
-  const double half = 0.5 * static_cast<double>(n);
-  if (n <= 300) {
-    return std::pow(kPi, half) / std::tgamma(half + 1.0);
-  }
-  // tgamma overflows beyond n ~ 341; the log form keeps the (tiny) value representable.
-  return std::exp(half * std::log(kPi) - std::lgamma(half + 1.0));
-}
-
-double ballMeasure(std::size_t n, double r) {
-  if (std::isnan(r)) {
-    return kNaN;
-  }
-  if (!(r > 0.0)) {
-    return n == 0 ? 1.0 : 0.0;
-  }
-  return unitBallMeasure(n) * std::pow(r, static_cast<double>(n));
-}
-
 double capMeasure(std::size_t n, double r, double h) {
   if (n == 0 || std::isnan(r) || std::isnan(h)) {
     return kNaN;
@@ -57,7 +38,7 @@ double capMeasure(std::size_t n, double r, double h) {
   if (!(r > 0.0) || !(h > 0.0)) {
     return 0.0;
   }
-  const double ball = ballMeasure(n, r);
+  const double ball = geometry::ballMeasure(n, r);
   if (h >= 2.0 * r) {
     return ball;
   }
@@ -75,7 +56,7 @@ double capMeasureHypergeometric(std::size_t n, double r, double h) {
   if (!(r > 0.0) || !(h > 0.0)) {
     return 0.0;
   }
-  const double ball = ballMeasure(n, r);
+  const double ball = geometry::ballMeasure(n, r);
   if (h >= 2.0 * r) {
     return ball;
   }
@@ -167,7 +148,7 @@ bool drawInLens(ompl::RNG& rng, const double* xs, const double* xt, double c, st
     d2 += e * e;
   }
   const double radius = lensBoundingRadius(c, std::sqrt(d2));
-  sampling::sampleUniformInUnitBall(rng, n, out);
+  geometry::sampleUniformInUnitBall(rng, n, out);
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = 0.5 * (xs[i] + xt[i]) + radius * out[i];
   }

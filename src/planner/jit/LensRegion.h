@@ -7,7 +7,8 @@
 // intersection with the informed set X_f, as the paper does; the sample count only needs a
 // density that is consistent between batches, and samples outside X_f are rejected when drawn.
 //
-// Everything works on plain double arrays of length n (no OMPL state types).
+// Everything works on plain double arrays of length n (no OMPL state types). Ball measures
+// and unit-ball draws are in geometry/UnitBall.h.
 #pragma once
 
 #include <ompl/util/RandomNumbers.h>
@@ -15,12 +16,6 @@
 #include <cstddef>
 
 namespace jitstar::jit {
-
-/** zeta_n = pi^(n/2) / Gamma(n/2 + 1), the measure of the unit n-ball (zeta_0 = 1). */
-double unitBallMeasure(std::size_t n);
-
-/** zeta_n r^n, the measure of an n-ball of radius r (0 for r <= 0). */
-double ballMeasure(std::size_t n, double r);
 
 /** Measure of the n-dimensional hyperspherical cap of radius r and height h, via the regularised
  *  incomplete beta function:

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "planner/jit/LensRegion.h"
+#include "planner/geometry/UnitBall.h"
 
 namespace jitstar::sampling {
 
@@ -20,27 +20,8 @@ double prolateHyperspheroidMeasure(std::size_t n, double cmin, double cbest) {
   }
   // (cbest - cmin) * (cbest + cmin) avoids the cancellation in cbest^2 - cmin^2.
   const double conjugate = 0.5 * std::sqrt((cbest - cmin) * (cbest + cmin));
-  return jit::unitBallMeasure(n) * (0.5 * cbest) *
+  return geometry::unitBallMeasure(n) * (0.5 * cbest) *
          std::pow(conjugate, static_cast<double>(n) - 1.0);
-}
-
-void sampleUniformInUnitBall(ompl::RNG& rng, std::size_t n, double* out) {
-  if (n == 0) {
-    return;
-  }
-  double norm2 = 0.0;
-  do {
-    norm2 = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      out[i] = rng.gaussian01();
-      norm2 += out[i] * out[i];
-    }
-  } while (!(norm2 > 0.0));  // a zero vector has no direction (probability zero)
-  const double radius = std::pow(rng.uniform01(), 1.0 / static_cast<double>(n));
-  const double scale = radius / std::sqrt(norm2);
-  for (std::size_t i = 0; i < n; ++i) {
-    out[i] *= scale;
-  }
 }
 
 PhsSampler::PhsSampler(const std::vector<double>& focusA, const std::vector<double>& focusB)
@@ -97,7 +78,7 @@ void PhsSampler::sample(ompl::RNG& rng, double cbest, double* out) const {
     }
     return;
   }
-  sampleUniformInUnitBall(rng, n, out);
+  geometry::sampleUniformInUnitBall(rng, n, out);
   const double transverse = 0.5 * cbest;
   const double conjugate = 0.5 * std::sqrt((cbest - minCost_) * (cbest + minCost_));
   out[0] *= transverse;

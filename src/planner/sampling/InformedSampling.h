@@ -22,10 +22,6 @@ namespace jitstar::sampling {
  *  and NaN if either argument is NaN. */
 double prolateHyperspheroidMeasure(std::size_t n, double cmin, double cbest);
 
-/** Writes a point drawn uniformly from the closed unit n-ball to out[0..n): an isotropic normal
- *  direction scaled by U^(1/n). Uses rng.gaussian01() and rng.uniform01(); no allocation. */
-void sampleUniformInUnitBall(ompl::RNG& rng, std::size_t n, double* out);
-
 /** Uniform sampler of the prolate hyperspheroid {x : |x - a| + |x - b| <= cbest} in R^n.
  *
  *  A draw from the unit n-ball is scaled by the semi-axes (cbest/2 along e1, the conjugate
