@@ -8,17 +8,20 @@
 //    at the first blocked ancestor a surrogate vertex is placed on the blocked tree edge.
 //  - JIT Sample: when the forward search finds an edge of the reverse tree invalid (a
 //    bottleneck), the lens X_R = B(x_s, c) ∩ B(x_t, c) ∩ X_f around it is densified.
-// With both JIT modules switched off the planner is our EIT*.
+// With both JIT modules and expansion sampling switched off (use_jit_edge = 0,
+// use_jit_sample = 0, expansion_fraction = 0) the planner is our EIT*.
 //
 // The motion-performance module (MotionPerformance.h) attaches through two hooks: a
-// per-state penalty mixed into the keys (D_tanh of a robot model, or any function), and
-// a sample filter (the self-collision danger field). Without a penalty alpha has no
-// effect; without a filter every valid sample enters the graph.
+// per-state penalty mixed into the keys (any function of a state; the robot layer builds
+// D_tanh of a robot model), and a sample filter (the self-collision danger field).
+// Without a penalty alpha has no effect; without a filter every valid sample enters the
+// graph. The planner knows nothing of robots.
 #pragma once
 
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -29,14 +32,14 @@
 namespace jitstar {
 
 /** Optional per-state penalty mixed into the search keys (paper Eq. 2):
- *  s1 = alpha * C_sum + (1 - alpha) * penalty(x_t). A robot model supplies D_tanh. */
+ *  s1 = alpha * C_sum + (1 - alpha) * penalty(x_t). The robot layer supplies D_tanh
+ *  (makeManipulabilityPenalty, MotionPerformance.h). */
 using StatePenaltyFn = std::function<double(const ompl::base::State*)>;
 
 /** Optional filter of new samples (batch and JIT Sample draws): false rejects the
- *  sample before its collision check; it never enters the graph. */
+ *  sample after its collision check (the filter sees valid states only); it never
+ *  enters the graph. */
 using SampleFilterFn = std::function<bool(const ompl::base::State*)>;
-
-class RobotModel;
 
 /** Counters of one solve, also exposed as OMPL progress properties. */
 struct JITstarStatistics {
@@ -60,6 +63,46 @@ struct JITstarStatistics {
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
+/** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
+ *  the planner publishes, resets and reads its progress counters. */
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 14> kStatisticsCounters{
+    &JITstarStatistics::iterations,
+    &JITstarStatistics::stateCollisionChecks,
+    &JITstarStatistics::edgeCollisionChecks,
+    &JITstarStatistics::samples,
+    &JITstarStatistics::vertices,
+    &JITstarStatistics::batches,
+    &JITstarStatistics::reverseRestarts,
+    &JITstarStatistics::jitEdgeShortcuts,
+    &JITstarStatistics::jitEdgeSurrogates,
+    &JITstarStatistics::jitSamples,
+    &JITstarStatistics::filteredSamples,
+    &JITstarStatistics::unfilteredBatches,
+    &JITstarStatistics::stalledBatches,
+    &JITstarStatistics::expansionSamples};
+
+/** The parameters of JIT*, as set on the planner (defaults here). A problem copies them
+ *  when it starts, at the first solve() after setup(), clear() or
+ *  setProblemDefinition(): a parameter changed between two solves of one problem takes
+ *  effect at the next clear(). */
+struct JITstarSettings {
+  unsigned int batchSize{100};
+  double rewireFactor{1.001};
+  bool useKNearest{true};
+  bool useGraphPruning{true};
+  unsigned int initialSparseChecks{1};
+  bool useJitEdge{true};
+  unsigned int ancestorThreshold{4};
+  bool useJitSample{true};
+  double jitSampleDensity{2.0};
+  unsigned int maxJitSamples{50};
+  double expansionFraction{0.5};
+  double alpha{1.0};
+  std::uint32_t seed{0};
+  StatePenaltyFn statePenalty;  ///< empty: none (alpha has no effect)
+  SampleFilterFn sampleFilter;  ///< empty: every valid sample passes
+};
+
 class JITstar : public ompl::base::Planner {
  public:
   explicit JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& name = "JITstar");
@@ -75,116 +118,77 @@ class JITstar : public ompl::base::Planner {
   // ---- Parameters (all declared with declareParam; they survive clear()) ----
   /** Samples per batch (EIT*: 100). */
   void setBatchSize(unsigned int n);
-  unsigned int getBatchSize() const { return batchSize_; }
+  unsigned int getBatchSize() const { return settings_.batchSize; }
   /** Rewire factor eta of the RGG (1.001). */
   void setRewireFactor(double f);
-  double getRewireFactor() const { return rewireFactor_; }
+  double getRewireFactor() const { return settings_.rewireFactor; }
   /** k-nearest (true, default) or r-disc RGG. */
-  void setUseKNearest(bool b) { useKNearest_ = b; }
-  bool getUseKNearest() const { return useKNearest_; }
+  void setUseKNearest(bool b) { settings_.useKNearest = b; }
+  bool getUseKNearest() const { return settings_.useKNearest; }
   /** Prune states that cannot improve the solution before each new batch. */
-  void setUseGraphPruning(bool b) { useGraphPruning_ = b; }
-  bool getUseGraphPruning() const { return useGraphPruning_; }
+  void setUseGraphPruning(bool b) { settings_.useGraphPruning = b; }
+  bool getUseGraphPruning() const { return settings_.useGraphPruning; }
   /** Initial number of sparse checks per reverse-search edge (1 = the midpoint). */
   void setInitialSparseChecks(unsigned int n);
-  unsigned int getInitialSparseChecks() const { return initialSparseChecks_; }
+  unsigned int getInitialSparseChecks() const { return settings_.initialSparseChecks; }
   /** JIT Edge: adaptive ancestor shortcuts. */
-  void setUseJitEdge(bool b) { useJitEdge_ = b; }
-  bool getUseJitEdge() const { return useJitEdge_; }
+  void setUseJitEdge(bool b) { settings_.useJitEdge = b; }
+  bool getUseJitEdge() const { return settings_.useJitEdge; }
   /** tau: at most this many ancestors (edge checks) per JIT Edge walk. */
-  void setAncestorThreshold(unsigned int tau) { ancestorThreshold_ = tau; }
-  unsigned int getAncestorThreshold() const { return ancestorThreshold_; }
+  void setAncestorThreshold(unsigned int tau) { settings_.ancestorThreshold = tau; }
+  unsigned int getAncestorThreshold() const { return settings_.ancestorThreshold; }
   /** JIT Sample: densify the lens around forward-blocked reverse-tree edges. */
-  void setUseJitSample(bool b) { useJitSample_ = b; }
-  bool getUseJitSample() const { return useJitSample_; }
+  void setUseJitSample(bool b) { settings_.useJitSample = b; }
+  bool getUseJitSample() const { return settings_.useJitSample; }
   /** rho >= 1: lens sample density relative to the graph's density. */
   void setJitSampleDensity(double rho);
-  double getJitSampleDensity() const { return jitSampleDensity_; }
+  double getJitSampleDensity() const { return settings_.jitSampleDensity; }
   /** m_max: at most this many samples per lens. */
-  void setMaxJitSamples(unsigned int m) { maxJitSamples_ = m; }
-  unsigned int getMaxJitSamples() const { return maxJitSamples_; }
+  void setMaxJitSamples(unsigned int m) { settings_.maxJitSamples = m; }
+  unsigned int getMaxJitSamples() const { return settings_.maxJitSamples; }
   /** Share of a batch (0..1) drawn as expansion samples while the reverse search cannot
    *  reach the start and no solution is known: a short step from the reverse tree (or
    *  the start) toward a uniform sample, the step halved after every batch in which the
    *  reverse tree did not grow (0.5; 0 = off). The rest of the batch stays uniform. */
   void setExpansionFraction(double f);
-  double getExpansionFraction() const { return expansionFraction_; }
+  double getExpansionFraction() const { return settings_.expansionFraction; }
   /** alpha of the key mixing (1 = plain cost keys). */
   void setAlpha(double a);
-  double getAlpha() const { return alpha_; }
+  double getAlpha() const { return settings_.alpha; }
   /** Seed of the planner's own random numbers; 0 = draw one from OMPL's RNG. A set seed
    *  is re-applied at every clear(), so repeated solves are identical. */
-  void setSeed(std::uint32_t seed);
-  std::uint32_t getSeed() const { return seed_; }
+  void setSeed(std::uint32_t seed) { settings_.seed = seed; }
+  std::uint32_t getSeed() const { return settings_.seed; }
 
-  /** eta of D_tanh = tanh(eta / (sigma_min + eps)) / (sigma_min + eps) (0.1). */
-  void setManipulabilityEta(double eta);
-  double getManipulabilityEta() const { return manipulabilityEta_; }
-  /** eps of D_tanh (0.01): D_tanh <= 1 / eps. */
-  void setManipulabilityEps(double eps);
-  double getManipulabilityEps() const { return manipulabilityEps_; }
-  /** D_tanh of several arms: "sum" (default) or "max". */
-  void setManipulabilityAggregate(const std::string& mode);
-  std::string getManipulabilityAggregate() const;
-
-  /** Motion-performance hook (section 3 of the spec); empty = none. */
-  void setStatePenalty(StatePenaltyFn fn) { statePenalty_ = std::move(fn); }
-  /** D_tanh of this robot model (with the eta, eps and aggregate parameters above, read
-   *  when a problem starts) as the state penalty; it takes precedence over
-   *  setStatePenalty. The state space must have model->dof() real coordinates. nullptr
-   *  detaches it. */
-  void setManipulabilityModel(std::shared_ptr<const RobotModel> model);
-  const std::shared_ptr<const RobotModel>& getManipulabilityModel() const { return robot_; }
+  /** Motion-performance hook: the state penalty of the keys; empty = none. */
+  void setStatePenalty(StatePenaltyFn fn) { settings_.statePenalty = std::move(fn); }
   /** Sample filter hook (bias sampling, e.g. the danger field); empty = none. */
-  void setSampleFilter(SampleFilterFn fn) { sampleFilter_ = std::move(fn); }
+  void setSampleFilter(SampleFilterFn fn) { settings_.sampleFilter = std::move(fn); }
+  /** Every parameter and hook as set (what the next problem will use). */
+  const JITstarSettings& settings() const { return settings_; }
 
   /** Counters of the current (or last) solve. Safe to call from another thread. */
   JITstarStatistics statistics() const;
 
   /** Best cost found so far (infinity if none); safe from another thread. */
-  double bestCost() const { return bestCostAtomic_.load(std::memory_order_relaxed); }
+  double bestCost() const { return bestCost_.load(std::memory_order_relaxed); }
 
   class Impl;
 
  private:
   void declareParameters();
   void declareProgressProperties();
+  /** The one path by which the solving thread hands counters to readers. */
+  void publish(const JITstarStatistics& s);
   void resetCounters();
 
-  // Parameters.
-  unsigned int batchSize_{100};
-  double rewireFactor_{1.001};
-  bool useKNearest_{true};
-  bool useGraphPruning_{true};
-  unsigned int initialSparseChecks_{1};
-  bool useJitEdge_{true};
-  unsigned int ancestorThreshold_{4};
-  bool useJitSample_{true};
-  double jitSampleDensity_{2.0};
-  unsigned int maxJitSamples_{50};
-  double expansionFraction_{0.5};
-  double alpha_{1.0};
-  std::uint32_t seed_{0};
-  double manipulabilityEta_{0.1};
-  double manipulabilityEps_{0.01};
-  bool manipulabilityMax_{false};
-  StatePenaltyFn statePenalty_;
-  std::shared_ptr<const RobotModel> robot_;
-  SampleFilterFn sampleFilter_;
-
+  JITstarSettings settings_;
   std::unique_ptr<Impl> impl_;
 
-  // Progress counters, written by the solving thread, readable from any thread.
-  struct AtomicCounters {
-    std::atomic<std::uint64_t> iterations{0}, stateChecks{0}, edgeChecks{0}, samples{0},
-        vertices{0}, batches{0}, reverseRestarts{0}, jitEdgeShortcuts{0}, jitEdgeSurrogates{0},
-        jitSamples{0}, filteredSamples{0}, unfilteredBatches{0}, stalledBatches{0},
-        expansionSamples{0};
-  };
-  AtomicCounters counters_;
-  std::atomic<double> bestCostAtomic_{std::numeric_limits<double>::infinity()};
-
-  friend class Impl;
+  // Progress counters (kStatisticsCounters order), written by the solving thread,
+  // readable from any thread.
+  std::array<std::atomic<std::uint64_t>, kStatisticsCounters.size()> published_{};
+  std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
 };
 
 using JITstarPtr = std::shared_ptr<JITstar>;

@@ -54,7 +54,7 @@ std::function<double(const ompl::base::State*)> makeManipulabilityPenalty(
 using ConfigurationValidityFn = std::function<bool(const Eigen::VectorXd&)>;
 using MotionValidityFn = std::function<bool(const Eigen::VectorXd&, const Eigen::VectorXd&)>;
 
-/** Null-space goal optimisation (spec 3.3). */
+/** Null-space goal optimisation (the paper's motion-performance module). */
 struct GoalOptimisationOptions {
   bool enabled{true};
   /** Optimise an arm only when its sigma_min <= this (the paper's epsilon); always when
@@ -92,7 +92,7 @@ bool projectToPoses(const RobotModel& model, const std::vector<std::size_t>& arm
                     const std::vector<Eigen::Isometry3d>& targets, Eigen::VectorXd& q,
                     unsigned int iterations, double tolerance);
 
-/** Null-space path refinement (spec 3.3). */
+/** Null-space path refinement (the paper's motion-performance module). */
 struct PathRefinementOptions {
   bool enabled{true};
   double resolution{0.05};  ///< rad: the path is interpolated so that steps are at most this
@@ -151,10 +151,12 @@ struct MotionPerformanceOptions {
   PathRefinementOptions refinement;
 };
 
-/** Configures JIT* for a robot: alpha, the D_tanh penalty (eta, eps, aggregate as
- *  planner parameters) and, if useDangerField, the danger-field sample filter. With
- *  options.enabled false: alpha = 1, no penalty and no filter (plain JIT*). The
- *  planner's state space must have model->dof() real coordinates. */
+/** Configures JIT* for a robot: alpha, the D_tanh state penalty (built here with
+ *  options.manipulability's eta, eps and aggregate) and, if useDangerField, the
+ *  danger-field sample filter. With options.enabled false: alpha = 1, no penalty and no
+ *  filter (plain JIT*). The planner's state space must have model->dof() real
+ *  coordinates (std::invalid_argument otherwise). The planner uses them from its next
+ *  problem on (the next solve after setup() or clear()). */
 void applyMotionPerformance(JITstar& planner, std::shared_ptr<const RobotModel> model,
                             const MotionPerformanceOptions& options);
 

@@ -1,4 +1,5 @@
-// Attaches the motion-performance module to a JIT* planner.
+// Attaches the motion-performance module to a JIT* planner: the robot side builds the
+// planner's hooks (a state penalty and a sample filter); the planner knows no robots.
 #include <stdexcept>
 
 #include "jitstar/JITstar.h"
@@ -12,20 +13,16 @@ void applyMotionPerformance(JITstar& planner, std::shared_ptr<const RobotModel> 
   if (!model) throw std::invalid_argument("motion performance: no robot model");
   if (!options.enabled) {
     planner.setAlpha(1.0);
-    planner.setManipulabilityModel(nullptr);
+    planner.setStatePenalty({});
     planner.setSampleFilter({});
     return;
   }
   options.manipulability.validate();
   planner.setAlpha(options.alpha);
-  planner.setManipulabilityEta(options.manipulability.eta);
-  planner.setManipulabilityEps(options.manipulability.eps);
-  planner.setManipulabilityAggregate(options.manipulability.aggregate == ArmAggregate::Max ? "max"
-                                                                                           : "sum");
-  planner.setManipulabilityModel(model);
+  const auto space = planner.getSpaceInformation()->getStateSpace();
+  planner.setStatePenalty(makeManipulabilityPenalty(model, space, options.manipulability));
   if (options.useDangerField) {
-    planner.setSampleFilter(makeDangerFieldFilter(
-        model, planner.getSpaceInformation()->getStateSpace(), options.dangerField));
+    planner.setSampleFilter(makeDangerFieldFilter(model, space, options.dangerField));
   } else {
     planner.setSampleFilter({});
   }

@@ -20,6 +20,7 @@ JITstar::JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& n
   specs_.directed = false;
   declareParameters();
   declareProgressProperties();
+  resetCounters();
 }
 
 JITstar::~JITstar() = default;
@@ -47,121 +48,77 @@ void JITstar::declareParameters() {
   declareParam<double>("expansion_fraction", this, &JITstar::setExpansionFraction,
                        &JITstar::getExpansionFraction, "0.0:0.05:1.0");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
-  declareParam<double>("manipulability_eta", this, &JITstar::setManipulabilityEta,
-                       &JITstar::getManipulabilityEta, "0.001:0.001:10.0");
-  declareParam<double>("manipulability_eps", this, &JITstar::setManipulabilityEps,
-                       &JITstar::getManipulabilityEps, "0.0001:0.0001:1.0");
-  declareParam<std::string>("manipulability_aggregate", this, &JITstar::setManipulabilityAggregate,
-                            &JITstar::getManipulabilityAggregate, "sum,max");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
 
 void JITstar::declareProgressProperties() {
-  const auto count = [](const std::atomic<std::uint64_t>& c) {
-    return [&c]() { return std::to_string(c.load(std::memory_order_relaxed)); };
+  const auto count = [this](std::uint64_t JITstarStatistics::*field) {
+    std::size_t i = 0;
+    while (kStatisticsCounters[i] != field) ++i;
+    return [this, i]() { return std::to_string(published_[i].load(std::memory_order_relaxed)); };
   };
   addPlannerProgressProperty("best cost DOUBLE", [this]() {
-    const double c = bestCostAtomic_.load(std::memory_order_relaxed);
+    const double c = bestCost();
     return std::isfinite(c) ? ompl::toString(c) : std::string("inf");
   });
-  addPlannerProgressProperty("iterations INTEGER", count(counters_.iterations));
-  addPlannerProgressProperty("state collision checks INTEGER", count(counters_.stateChecks));
-  addPlannerProgressProperty("edge collision checks INTEGER", count(counters_.edgeChecks));
-  addPlannerProgressProperty("samples INTEGER", count(counters_.samples));
-  addPlannerProgressProperty("vertices INTEGER", count(counters_.vertices));
+  addPlannerProgressProperty("iterations INTEGER", count(&JITstarStatistics::iterations));
+  addPlannerProgressProperty("state collision checks INTEGER",
+                             count(&JITstarStatistics::stateCollisionChecks));
+  addPlannerProgressProperty("edge collision checks INTEGER",
+                             count(&JITstarStatistics::edgeCollisionChecks));
+  addPlannerProgressProperty("samples INTEGER", count(&JITstarStatistics::samples));
+  addPlannerProgressProperty("vertices INTEGER", count(&JITstarStatistics::vertices));
 }
 
 void JITstar::setBatchSize(unsigned int n) {
   if (n == 0) throw ompl::Exception(getName(), "batch_size must be at least 1");
-  batchSize_ = n;
+  settings_.batchSize = n;
 }
 
 void JITstar::setRewireFactor(double f) {
   if (!(f > 0.0) || !std::isfinite(f))
     throw ompl::Exception(getName(), "rewire_factor must be positive");
-  rewireFactor_ = f;
+  settings_.rewireFactor = f;
 }
 
 void JITstar::setInitialSparseChecks(unsigned int n) {
   if (n == 0) throw ompl::Exception(getName(), "initial_sparse_checks must be at least 1");
-  initialSparseChecks_ = n;
+  settings_.initialSparseChecks = n;
 }
 
 void JITstar::setJitSampleDensity(double rho) {
   if (!(rho >= 1.0) || !std::isfinite(rho))
     throw ompl::Exception(getName(), "jit_sample_density must be >= 1");
-  jitSampleDensity_ = rho;
+  settings_.jitSampleDensity = rho;
 }
 
 void JITstar::setExpansionFraction(double f) {
   if (!(f >= 0.0 && f <= 1.0))
     throw ompl::Exception(getName(), "expansion_fraction must be in [0, 1]");
-  expansionFraction_ = f;
+  settings_.expansionFraction = f;
 }
 
 void JITstar::setAlpha(double a) {
   if (!(a >= 0.0 && a <= 1.0)) throw ompl::Exception(getName(), "alpha must be in [0, 1]");
-  alpha_ = a;
-}
-
-void JITstar::setSeed(std::uint32_t seed) { seed_ = seed; }
-
-void JITstar::setManipulabilityEta(double eta) {
-  if (!(eta > 0.0) || !std::isfinite(eta))
-    throw ompl::Exception(getName(), "manipulability_eta must be positive");
-  manipulabilityEta_ = eta;
-}
-
-void JITstar::setManipulabilityEps(double eps) {
-  if (!(eps > 0.0) || !std::isfinite(eps))
-    throw ompl::Exception(getName(), "manipulability_eps must be positive");
-  manipulabilityEps_ = eps;
-}
-
-void JITstar::setManipulabilityAggregate(const std::string& mode) {
-  if (mode != "sum" && mode != "max")
-    throw ompl::Exception(getName(),
-                          "manipulability_aggregate must be 'sum' or 'max', got '" + mode + "'");
-  manipulabilityMax_ = mode == "max";
-}
-
-std::string JITstar::getManipulabilityAggregate() const {
-  return manipulabilityMax_ ? "max" : "sum";
-}
-
-void JITstar::setManipulabilityModel(std::shared_ptr<const RobotModel> model) {
-  robot_ = std::move(model);
+  settings_.alpha = a;
 }
 
 JITstarStatistics JITstar::statistics() const {
   JITstarStatistics s;
-  s.iterations = counters_.iterations.load(std::memory_order_relaxed);
-  s.stateCollisionChecks = counters_.stateChecks.load(std::memory_order_relaxed);
-  s.edgeCollisionChecks = counters_.edgeChecks.load(std::memory_order_relaxed);
-  s.samples = counters_.samples.load(std::memory_order_relaxed);
-  s.vertices = counters_.vertices.load(std::memory_order_relaxed);
-  s.batches = counters_.batches.load(std::memory_order_relaxed);
-  s.reverseRestarts = counters_.reverseRestarts.load(std::memory_order_relaxed);
-  s.jitEdgeShortcuts = counters_.jitEdgeShortcuts.load(std::memory_order_relaxed);
-  s.jitEdgeSurrogates = counters_.jitEdgeSurrogates.load(std::memory_order_relaxed);
-  s.jitSamples = counters_.jitSamples.load(std::memory_order_relaxed);
-  s.filteredSamples = counters_.filteredSamples.load(std::memory_order_relaxed);
-  s.unfilteredBatches = counters_.unfilteredBatches.load(std::memory_order_relaxed);
-  s.stalledBatches = counters_.stalledBatches.load(std::memory_order_relaxed);
-  s.expansionSamples = counters_.expansionSamples.load(std::memory_order_relaxed);
+  for (std::size_t i = 0; i < kStatisticsCounters.size(); ++i)
+    s.*kStatisticsCounters[i] = published_[i].load(std::memory_order_relaxed);
   s.bestCost = bestCost();
   return s;
 }
 
+void JITstar::publish(const JITstarStatistics& s) {
+  for (std::size_t i = 0; i < kStatisticsCounters.size(); ++i)
+    published_[i].store(s.*kStatisticsCounters[i], std::memory_order_relaxed);
+}
+
 void JITstar::resetCounters() {
-  for (auto* c :
-       {&counters_.iterations, &counters_.stateChecks, &counters_.edgeChecks, &counters_.samples,
-        &counters_.vertices, &counters_.batches, &counters_.reverseRestarts,
-        &counters_.jitEdgeShortcuts, &counters_.jitEdgeSurrogates, &counters_.jitSamples,
-        &counters_.filteredSamples, &counters_.unfilteredBatches, &counters_.stalledBatches,
-        &counters_.expansionSamples})
-    c->store(0, std::memory_order_relaxed);
-  bestCostAtomic_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
+  for (auto& c : published_) c.store(0, std::memory_order_relaxed);
+  bestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
 }
 
 void JITstar::setup() {
@@ -187,12 +144,24 @@ void JITstar::setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef)
 
 ompl::base::PlannerStatus JITstar::solve(const ompl::base::PlannerTerminationCondition& ptc) {
   checkValidity();
-  if (!impl_) impl_ = std::make_unique<Impl>(*this, si_, pdef_);
-  if (!impl_->initialised_) {
-    ompl::base::PlannerStatus status;
-    if (!impl_->initialise(ptc, status)) return status;
+  if (!impl_) {
+    // The problem starts: it keeps these settings until the next clear().
+    impl_ = std::make_unique<Impl>(
+        settings_, si_, pdef_,
+        [this](const std::vector<const ompl::base::State*>& path, double cost) {
+          bestCost_.store(cost, std::memory_order_relaxed);
+          if (const auto& callback = pdef_->getIntermediateSolutionCallback())
+            callback(this, path, ompl::base::Cost(cost));
+        });
   }
-  auto& iterations = counters_.iterations;
+  if (!impl_->initialised()) {
+    ompl::base::PlannerStatus status;
+    if (!impl_->initialise(pis_, ptc, status)) {
+      if (status == ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE)
+        OMPL_ERROR("%s: the goal must be a sampleable region.", getName().c_str());
+      return status;
+    }
+  }
   // Stop early when the solution cannot improve (a straight line to the goal) or meets
   // the objective's cost threshold, as OMPL's planners do.
   const auto objective = pdef_->getOptimizationObjective();
@@ -202,10 +171,9 @@ ompl::base::PlannerStatus JITstar::solve(const ompl::base::PlannerTerminationCon
   };
   while (!ptc() && !done()) {
     impl_->iterate(ptc);
-    iterations.fetch_add(1, std::memory_order_relaxed);
-    impl_->publish();
+    publish(impl_->statistics());
   }
-  impl_->publish();
+  publish(impl_->statistics());
 
   if (impl_->hasExactSolution()) {
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
@@ -232,7 +200,7 @@ ompl::base::PlannerStatus JITstar::solve(const ompl::base::PlannerTerminationCon
 void JITstar::getPlannerData(ompl::base::PlannerData& data) const {
   ompl::base::Planner::getPlannerData(data);
   if (impl_) impl_->fillPlannerData(data);
-  data.properties["iterations INTEGER"] = std::to_string(counters_.iterations.load());
+  data.properties["iterations INTEGER"] = std::to_string(statistics().iterations);
 }
 
 }  // namespace jitstar

@@ -3,7 +3,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include "jitstar/MotionPerformance.h"
+#include <algorithm>
 
 namespace jitstar {
 
@@ -12,35 +12,29 @@ using planner::kNoVertex;
 
 namespace {
 constexpr std::size_t kMaxGoals = 100;
+/** Relative slack of the optimality proof: a solution within this of the straight-line
+ *  heuristic cannot improve (rounding in the sum of its edge costs). */
+constexpr double kProvenOptimalTolerance = 1e-12;
 
 ompl::RNG makeRng(std::uint32_t seed) { return seed == 0 ? ompl::RNG() : ompl::RNG(seed); }
 }  // namespace
 
-JITstar::Impl::Impl(JITstar& owner, ompl::base::SpaceInformationPtr si,
-                    ompl::base::ProblemDefinitionPtr pdef)
-    : si_(std::move(si)),
+JITstar::Impl::Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si,
+                    ompl::base::ProblemDefinitionPtr pdef, SolutionFn onSolution)
+    : settings_(std::move(settings)),
+      si_(std::move(si)),
       pdef_(std::move(pdef)),
-      owner_(owner),
+      onSolution_(std::move(onSolution)),
+      dimension_(si_->getStateDimension()),
       graph_(si_),
       validator_(si_, graph_),
-      dimension_(si_->getStateDimension()),
-      rng_(makeRng(owner.seed_)) {
+      rng_(makeRng(settings_.seed)) {
   objective_ = pdef_->getOptimizationObjective();
   realVector_ = si_->getStateSpace()->getType() == ompl::base::STATE_SPACE_REAL_VECTOR;
   uniformSampler_ = si_->allocStateSampler();
   scratch_ = si_->allocState();
   point_.assign(dimension_, 0.0);
-  sparseLevel_ = owner.initialSparseChecks_;
-  if (owner.robot_) {
-    ManipulabilityParams params;
-    params.eta = owner.manipulabilityEta_;
-    params.eps = owner.manipulabilityEps_;
-    params.aggregate = owner.manipulabilityMax_ ? ArmAggregate::Max : ArmAggregate::Sum;
-    penalty_ = makeManipulabilityPenalty(owner.robot_, si_->getStateSpace(), params);
-  } else {
-    penalty_ = owner.statePenalty_;
-  }
-  sampleFilter_ = owner.sampleFilter_;
+  sparseLevel_ = settings_.initialSparseChecks;
 }
 
 JITstar::Impl::~Impl() {
@@ -84,13 +78,13 @@ JITstar::Impl::VertexId JITstar::Impl::addVertex(const ompl::base::State* s, boo
   for (VertexId goal : goals_)
     v.costToGoHeuristic = std::min(
         v.costToGoHeuristic, objective_->motionCostHeuristic(v.state, graph_[goal].state).value());
-  ++sampleCount_;
+  ++counters_.samples;
   return id;
 }
 
-bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& ptc,
+bool JITstar::Impl::initialise(ompl::base::PlannerInputStates& pis,
+                               const ompl::base::PlannerTerminationCondition& ptc,
                                ompl::base::PlannerStatus& status) {
-  auto& pis = owner_.pis_;
   // One start: the first valid one.
   if (const ompl::base::State* start = pis.nextStart()) {
     const VertexId id = graph_.add(start);
@@ -102,7 +96,6 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
     return false;
   }
   if (!pdef_->getGoal()->hasType(ompl::base::GOAL_SAMPLEABLE_REGION)) {
-    OMPL_ERROR("%s: the goal must be a sampleable region.", owner_.getName().c_str());
     status = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
@@ -138,7 +131,7 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
     if (si_->distance(graph_[starts_.front()].state, graph_[goals_.front()].state) > 0.0)
       phs_ = std::make_unique<sampling::PhsSampler>(fa, fb);
   }
-  graph_.setNeighbourhood(owner_.useKNearest_, owner_.rewireFactor_, informedMeasure());
+  graph_.setNeighbourhood(settings_.useKNearest, settings_.rewireFactor, informedMeasure());
   // A start that already satisfies the goal is a solution of zero length.
   for (VertexId goal : goals_) {
     if (si_->distance(graph_[starts_.front()].state, graph_[goal].state) == 0.0) {
@@ -152,10 +145,11 @@ bool JITstar::Impl::initialise(const ompl::base::PlannerTerminationCondition& pt
 
 bool JITstar::Impl::provenOptimal() const {
   return hasExactSolution() &&
-         bestCost_ <= graph_[starts_.front()].costToGoHeuristic * (1.0 + 1e-12);
+         bestCost_ <= graph_[starts_.front()].costToGoHeuristic * (1.0 + kProvenOptimalTolerance);
 }
 
 void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) {
+  ++counters_.iterations;
   // A solution as short as the admissible heuristic cannot be improved: no more work
   // (and no batches of samples in a degenerate informed set).
   if (provenOptimal()) return;
@@ -168,22 +162,13 @@ void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) 
   }
 }
 
-void JITstar::Impl::publish() {
-  auto& c = owner_.counters_;
-  const auto& v = validator_.counters();
-  c.stateChecks.store(v.stateChecks, std::memory_order_relaxed);
-  c.edgeChecks.store(v.edgeChecks, std::memory_order_relaxed);
-  c.samples.store(sampleCount_, std::memory_order_relaxed);
-  c.vertices.store(graph_.size(), std::memory_order_relaxed);
-  c.batches.store(batches_, std::memory_order_relaxed);
-  c.reverseRestarts.store(reverseRestarts_, std::memory_order_relaxed);
-  c.jitEdgeShortcuts.store(jitShortcuts_, std::memory_order_relaxed);
-  c.jitEdgeSurrogates.store(jitSurrogates_, std::memory_order_relaxed);
-  c.jitSamples.store(jitSamples_, std::memory_order_relaxed);
-  c.filteredSamples.store(filteredSamples_, std::memory_order_relaxed);
-  c.unfilteredBatches.store(unfilteredBatches_, std::memory_order_relaxed);
-  c.stalledBatches.store(stalledBatches_, std::memory_order_relaxed);
-  c.expansionSamples.store(expansionSamples_, std::memory_order_relaxed);
+JITstarStatistics JITstar::Impl::statistics() const {
+  JITstarStatistics s = counters_;
+  s.stateCollisionChecks = validator_.counters().stateChecks;
+  s.edgeCollisionChecks = validator_.counters().edgeChecks;
+  s.vertices = graph_.size();
+  s.bestCost = bestCost_;
+  return s;
 }
 
 std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& distanceToGoal) const {

@@ -1,16 +1,22 @@
 // The state of one JIT* planning problem: graph, both searches and the JIT module.
 // The public class (JITstar.cpp) owns one Impl per problem and rebuilds it on clear().
+//
+// An Impl knows the planner only through what it is given when the problem starts: the
+// settings (copied, fixed for the problem), the space, the problem definition and a
+// callback for new solutions. It hands its counters back through statistics().
 #pragma once
 
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "graph/EdgeValidator.h"
@@ -21,20 +27,35 @@
 
 namespace jitstar {
 
+namespace planner {
+/** Draws between two looks at the termination condition in the sampling loops: valid
+ *  samples can be scarce, and a batch must never outlive the time budget, but a look
+ *  can cost a clock read. */
+inline constexpr std::uint64_t kTerminationCheckPeriod = 256;
+}  // namespace planner
+
 class JITstar::Impl {
  public:
   using VertexId = planner::VertexId;
+  /** Called with the path and cost of every better solution. */
+  using SolutionFn = std::function<void(const std::vector<const ompl::base::State*>&, double)>;
 
-  Impl(JITstar& owner, ompl::base::SpaceInformationPtr si, ompl::base::ProblemDefinitionPtr pdef);
+  Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si,
+       ompl::base::ProblemDefinitionPtr pdef, SolutionFn onSolution = {});
   ~Impl();
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
 
-  /** Adds the start and goal states; returns false (and sets status) if there are none. */
-  bool initialise(const ompl::base::PlannerTerminationCondition& ptc,
+  /** Adds the start and goal states; returns false (and sets status) if there are none
+   *  or the goal cannot be sampled. */
+  bool initialise(ompl::base::PlannerInputStates& pis,
+                  const ompl::base::PlannerTerminationCondition& ptc,
                   ompl::base::PlannerStatus& status);
+  bool initialised() const { return initialised_; }
   /** One iteration: a reverse step, a forward step, or a new batch. */
   void iterate(const ompl::base::PlannerTerminationCondition& ptc);
-  /** Copies counters into the owner's atomics (called once per iteration). */
-  void publish();
+  /** The counters of this problem so far (bestCost included). */
+  JITstarStatistics statistics() const;
 
   bool hasExactSolution() const { return bestCost_ < planner::kInf; }
   double bestCost() const { return bestCost_; }
@@ -45,27 +66,37 @@ class JITstar::Impl {
   const std::vector<ompl::base::State*>& bestPath() const { return bestPath_; }
   void fillPlannerData(ompl::base::PlannerData& data) const;
 
-  // ---- Internals below are used by the search's translation units and tests. ----
-  // Graph and validity.
+  /** The tests' one way to the internals (tests/planner/PlannerInternals.h). */
+  class TestAccess;
+
+ private:
+  // JIT Edge's view of either search (jit/JitEdge.cpp).
+  struct ForwardTree;
+  struct ReverseTree;
+
+  // ---- Problem, fixed when it starts ----
+  const JITstarSettings settings_;
   ompl::base::SpaceInformationPtr si_;
   ompl::base::ProblemDefinitionPtr pdef_;
   ompl::base::OptimizationObjectivePtr objective_;
-  JITstar& owner_;
+  SolutionFn onSolution_;
+  std::size_t dimension_{0};
+  bool realVector_{false};
+
+  // ---- Graph and validity ----
   planner::Graph graph_;
   planner::EdgeValidator validator_;
   std::vector<VertexId> starts_;
   std::vector<VertexId> goals_;
-  std::size_t dimension_{0};
-  bool realVector_{false};
 
-  // Sampling.
+  // ---- Sampling ----
   ompl::RNG rng_;
   ompl::base::StateSamplerPtr uniformSampler_;  // general state spaces
   std::unique_ptr<sampling::PhsSampler> phs_;   // R^n, one start, one goal
   ompl::base::State* scratch_{nullptr};
   std::vector<double> point_;
 
-  // Searches.
+  // ---- Searches ----
   planner::EdgeQueue reverseQueue_;
   planner::EdgeQueue forwardQueue_;
   std::uint64_t reverseTag_{1};
@@ -75,45 +106,41 @@ class JITstar::Impl {
   bool costOrdered_{false};  // forward suboptimality factor: false = infinity, true = 1
   bool initialised_{false};
 
-  // Solution.
+  // ---- Solution ----
   double bestCost_{planner::kInf};
   std::vector<ompl::base::State*> bestPath_;
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};
 
-  // Counters not kept by the validator.
-  std::uint64_t batches_{0}, reverseRestarts_{0}, jitShortcuts_{0}, jitSurrogates_{0},
-      jitSamples_{0}, sampleCount_{0};
+  /** Every counter but the validator's checks and the graph's size, which statistics()
+   *  reads from them. */
+  JITstarStatistics counters_;
 
-  // Motion-performance hooks, fixed when the problem starts.
-  StatePenaltyFn penalty_;       // empty: no penalty, alpha has no effect
-  SampleFilterFn sampleFilter_;  // empty: every sample passes
-  std::uint64_t filteredSamples_{0}, unfilteredBatches_{0};
-
-  // Expansion sampling (sampling/ExpansionSampling.cpp): the vertices the current reverse
-  // search reached, and the step while it cannot reach the start.
+  // ---- Expansion sampling (sampling/ExpansionSampling.cpp): the vertices the current
+  // reverse search reached, and the step while it cannot reach the start ----
   std::vector<VertexId> reverseTree_;
   double expansionStep_{0.0};       ///< 0: no stalled batch yet
   bool expanding_{false};           ///< this batch began stalled
   std::size_t stalledTreeSize_{0};  ///< reverse-tree size at the last stalled batch
-  std::uint64_t stalledBatches_{0}, expansionSamples_{0};
 
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty of
-   *  the edge's target t. */
+   *  the edge's target t, with the alpha the problem started with. */
   double mixKey(double cost, VertexId t) const {
-    const double alpha = owner_.alpha_;
-    return alpha >= 1.0 || !penalty_ ? cost : alpha * cost + (1.0 - alpha) * penalty(t);
+    const double alpha = settings_.alpha;
+    return alpha >= 1.0 || !settings_.statePenalty ? cost
+                                                   : alpha * cost + (1.0 - alpha) * penalty(t);
   }
   /** The vertex's penalty, computed on first use. */
   double penalty(VertexId v) const {
     const auto& x = graph_[v];
-    if (std::isnan(x.penalty)) x.penalty = penalty_ ? penalty_(x.state) : 0.0;
+    if (std::isnan(x.penalty))
+      x.penalty = settings_.statePenalty ? settings_.statePenalty(x.state) : 0.0;
     return x.penalty;
   }
   /** The sample filter's verdict (counts rejections). */
   bool passesSampleFilter(const ompl::base::State* s) {
-    if (!sampleFilter_ || sampleFilter_(s)) return true;
-    ++filteredSamples_;
+    if (!settings_.sampleFilter || settings_.sampleFilter(s)) return true;
+    ++counters_.filteredSamples;
     return false;
   }
 
@@ -124,7 +151,7 @@ class JITstar::Impl {
   bool inInformedSet(const ompl::base::State* s) const;
   VertexId addVertex(const ompl::base::State* s, bool linkNow);
 
-  // Reverse search (ReverseSearch.cpp).
+  // Reverse search (search/ReverseSearch.cpp).
   bool reverseValid(VertexId v) const { return graph_[v].reverseTag == reverseTag_; }
   double h(VertexId v) const { return reverseValid(v) ? graph_[v].costToGo : planner::kInf; }
   void restartReverseSearch();
@@ -134,19 +161,20 @@ class JITstar::Impl {
   planner::EdgeKey reverseKey(VertexId s, VertexId t) const;
   void setReverseParent(VertexId child, VertexId parent, double costToGo);
 
-  // Forward search (ForwardSearch.cpp).
+  // Forward search (search/ForwardSearch.cpp).
   bool forwardValid(VertexId v) const { return graph_[v].forwardTag == forwardTag_; }
   double g(VertexId v) const { return forwardValid(v) ? graph_[v].costToCome : planner::kInf; }
   void restartForwardSearch();
   /** The vertex's queued-incoming list of the current forward search. */
   std::vector<VertexId>& queuedInto(VertexId t);
+  void queueForward(VertexId s, VertexId t);
+  /** Re-keys the queued forward edges into t (after t's reverse values changed). */
+  void updateForwardKeysInto(VertexId t);
   bool continueForwardSearch() const;
   void iterateForwardSearch();
   void expandForward(VertexId v);
   planner::EdgeKey forwardKey(VertexId s, VertexId t) const;
-  void queueForward(VertexId s, VertexId t);
   void connectForward(VertexId child, VertexId parent, double edgeCost);
-  void updateForwardKeysInto(VertexId t);
   void setCostOrdered(bool on);
   void handleSolution(VertexId goal);
 
@@ -159,7 +187,7 @@ class JITstar::Impl {
   /** Densifies the lens around the blocked edge; returns the number of states added. */
   std::size_t jitSample(VertexId s, VertexId t);
 
-  // Batches (Batch.cpp).
+  // Batches (sampling/Batch.cpp, sampling/ExpansionSampling.cpp).
   void improveApproximation(const ompl::base::PlannerTerminationCondition& ptc);
   /** True when the finished reverse search did not reach the start (no solution yet). */
   bool reverseSearchStalled() const;

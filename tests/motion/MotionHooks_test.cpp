@@ -7,6 +7,7 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "jitstar/JITstar.h"
@@ -53,21 +54,6 @@ TEST(Manipulability, PenaltyByHand) {
   EXPECT_THROW(params.validate(), std::invalid_argument);
 }
 
-TEST(JITstarMotionHook, ManipulabilityParametersSurviveClearAndReject) {
-  auto setup = makeSetup(openSquare());
-  JITstar planner(setup.si);
-  planner.params().setParam("manipulability_eta", "0.3");
-  planner.params().setParam("manipulability_eps", "0.002");
-  planner.params().setParam("manipulability_aggregate", "max");
-  planner.clear();
-  EXPECT_DOUBLE_EQ(planner.getManipulabilityEta(), 0.3);
-  EXPECT_DOUBLE_EQ(planner.getManipulabilityEps(), 0.002);
-  EXPECT_EQ(planner.getManipulabilityAggregate(), "max");
-  EXPECT_THROW(planner.setManipulabilityEta(0.0), ompl::Exception);
-  EXPECT_THROW(planner.setManipulabilityEps(-1.0), ompl::Exception);
-  EXPECT_THROW(planner.setManipulabilityAggregate("mean"), ompl::Exception);
-}
-
 TEST(JITstarMotionHook, AlphaWithoutPenaltyChangesNothing) {
   const auto run = [](double alpha) {
     auto setup = makeSetup(makeNarrowPassage(4));
@@ -83,6 +69,51 @@ TEST(JITstarMotionHook, AlphaWithoutPenaltyChangesNothing) {
   const auto mixed = run(0.3);
   EXPECT_EQ(plain.bestCost, mixed.bestCost);
   EXPECT_EQ(plain.edgeCollisionChecks, mixed.edgeCollisionChecks);
+}
+
+/** Solves the narrow passage with a |y| penalty in two parts of `first` and `second`
+ *  iterations; `between` runs on the planner between the two solves. */
+JITstarStatistics solveInTwoParts(unsigned int first, unsigned int second,
+                                  const std::function<void(JITstar&)>& between) {
+  auto setup = makeSetup(makeNarrowPassage(4));
+  JITstar planner(setup.si);
+  planner.setSeed(7);
+  planner.setStatePenalty([](const ob::State* s) { return 10.0 * std::abs(coords(s)[1]); });
+  planner.setAlpha(0.3);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  planner.solve(ob::IterationTerminationCondition(first));
+  between(planner);
+  planner.solve(ob::IterationTerminationCondition(second));
+  return planner.statistics();
+}
+
+TEST(JITstarMotionHook, AlphaChangedBetweenSolvesWaitsForTheNextProblem) {
+  // The queues hold keys mixed with the alpha the problem started with; a new alpha
+  // applies from the next clear() on, never to half of the queued keys.
+  const auto unchanged = solveInTwoParts(1500, 1500, [](JITstar&) {});
+  const auto changed = solveInTwoParts(1500, 1500, [](JITstar& p) { p.setAlpha(0.9); });
+  EXPECT_EQ(changed.iterations, unchanged.iterations);
+  EXPECT_EQ(changed.bestCost, unchanged.bestCost);
+  EXPECT_EQ(changed.edgeCollisionChecks, unchanged.edgeCollisionChecks);
+  EXPECT_EQ(changed.stateCollisionChecks, unchanged.stateCollisionChecks);
+  EXPECT_EQ(changed.samples, unchanged.samples);
+  // After clear() the new alpha is the problem's alpha: the same as a fresh run with it.
+  const auto restarted = solveInTwoParts(1500, 1500, [](JITstar& p) {
+    p.setAlpha(0.9);
+    p.clear();
+  });
+  auto setup = makeSetup(makeNarrowPassage(4));
+  JITstar fresh(setup.si);
+  fresh.setSeed(7);
+  fresh.setStatePenalty([](const ob::State* s) { return 10.0 * std::abs(coords(s)[1]); });
+  fresh.setAlpha(0.9);
+  fresh.setProblemDefinition(setup.pdef);
+  fresh.setup();
+  fresh.solve(ob::IterationTerminationCondition(1500));
+  EXPECT_EQ(restarted.edgeCollisionChecks, fresh.statistics().edgeCollisionChecks);
+  EXPECT_EQ(restarted.samples, fresh.statistics().samples);
+  EXPECT_EQ(restarted.bestCost, fresh.statistics().bestCost);
 }
 
 TEST(JITstarMotionHook, FilteredSamplesNeverEnterTheGraph) {

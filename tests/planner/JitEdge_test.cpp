@@ -5,7 +5,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
-#include "JITstarImpl.h"
+#include "PlannerInternals.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -28,13 +28,12 @@ class JitEdgeTest : public ::testing::Test {
     planner_->setAncestorThreshold(tau_);
     planner_->setProblemDefinition(setup_.pdef);
     planner_->setup();
-    impl_ = std::make_unique<JITstar::Impl>(*planner_, setup_.si, setup_.pdef);
-    ompl::base::PlannerStatus status;
-    ASSERT_TRUE(impl_->initialise(ompl::base::plannerNonTerminatingCondition(), status));
+    impl_ = std::make_unique<JITstar::Impl::TestAccess>(*planner_);
+    ASSERT_TRUE(impl_->started());
     impl_->restartForwardSearch();
     impl_->restartReverseSearch();
     // Lay the chain into the forward tree: start -> c1 -> ... -> c_{n-2}; the goal last.
-    ids_ = {impl_->starts_.front()};
+    ids_ = {impl_->start()};
     ompl::base::ScopedState<> s(setup_.si);
     for (std::size_t i = 1; i + 1 < chain.size(); ++i) {
       for (std::size_t d = 0; d < 2; ++d) s[d] = chain[i][d];
@@ -42,7 +41,7 @@ class JitEdgeTest : public ::testing::Test {
       impl_->connectForward(ids_.back(), ids_[ids_.size() - 2],
                             impl_->cost(ids_[ids_.size() - 2], ids_.back()));
     }
-    ids_.push_back(impl_->goals_.front());
+    ids_.push_back(impl_->goal());
   }
 
   /** Connects the goal below the chain's last vertex and runs the walk. */
@@ -50,21 +49,22 @@ class JitEdgeTest : public ::testing::Test {
     const VertexId s = ids_[ids_.size() - 2];
     const VertexId t = ids_.back();
     impl_->connectForward(t, s, impl_->cost(s, t));
-    const auto before = impl_->validator_.counters().edgeChecks;
+    const auto before = impl_->validator().counters().edgeChecks;
     impl_->jitEdgeForward(s, t);
-    return impl_->validator_.counters().edgeChecks - before;
+    return impl_->validator().counters().edgeChecks - before;
   }
 
   /** Runs the forward search until its queue is exhausted. */
   void drainForward() {
-    for (int i = 0; i < 100000 && !impl_->forwardQueue_.empty(); ++i) impl_->iterateForwardSearch();
+    for (int i = 0; i < 100000 && !impl_->forwardQueue().empty(); ++i)
+      impl_->iterateForwardSearch();
   }
 
   unsigned int tau_{4};
   Problem problem_;
   ProblemSetup setup_;
   std::unique_ptr<JITstar> planner_;
-  std::unique_ptr<JITstar::Impl> impl_;
+  std::unique_ptr<JITstar::Impl::TestAccess> impl_;
   std::vector<VertexId> ids_;
 };
 
@@ -73,10 +73,10 @@ TEST_F(JitEdgeTest, FreeChainYieldsTheStraightShortcut) {
   const VertexId goal = ids_.back();
   connectGoalAndWalk();
   // Every ancestor sees the goal; the start's edge is the best candidate.
-  EXPECT_TRUE(impl_->forwardQueue_.contains(ids_.front(), goal));
-  EXPECT_TRUE(impl_->validator_.knownValid(ids_.front(), goal));
+  EXPECT_TRUE(impl_->forwardQueue().contains(ids_.front(), goal));
+  EXPECT_TRUE(impl_->validator().knownValid(ids_.front(), goal));
   drainForward();
-  EXPECT_EQ(impl_->graph_[goal].forwardParent, ids_.front());
+  EXPECT_EQ(impl_->graph()[goal].forwardParent, ids_.front());
   EXPECT_NEAR(impl_->g(goal), 1.6, 1e-12);
   EXPECT_DOUBLE_EQ(impl_->bestCost(), impl_->g(goal));
 }
@@ -85,30 +85,30 @@ TEST_F(JitEdgeTest, BlockedAncestorGetsAValidSurrogateOnTheTreeEdge) {
   // The box hides the goal from the start, but not from points along (start, c1).
   build({{{-0.15, -0.45}, {0.3, 0.5}}}, {{-0.8, -0.6}, {-0.4, 0.3}, {0.8, 0.0}});
   const VertexId start = ids_[0], c1 = ids_[1], goal = ids_[2];
-  ASSERT_FALSE(impl_->validator_.fullValid(start, goal));
-  const std::size_t before = impl_->graph_.size();
+  ASSERT_FALSE(impl_->validator().fullValid(start, goal));
+  const std::size_t before = impl_->graph().size();
   connectGoalAndWalk();
-  ASSERT_EQ(impl_->graph_.size(), before + 1);
+  ASSERT_EQ(impl_->graph().size(), before + 1);
   // Find the surrogate: the one new vertex, a child of the start on the edge (start, c1).
   VertexId surrogate = planner::kNoVertex;
-  for (VertexId id : impl_->graph_.ids())
-    if (impl_->graph_[id].isSurrogate) surrogate = id;
+  for (VertexId id : impl_->graph().ids())
+    if (impl_->graph()[id].isSurrogate) surrogate = id;
   ASSERT_NE(surrogate, planner::kNoVertex);
-  const auto& v = impl_->graph_[surrogate];
+  const auto& v = impl_->graph()[surrogate];
   EXPECT_EQ(v.forwardParent, start);
   const double along =
-      impl_->graph_.distance(start, surrogate) + impl_->graph_.distance(surrogate, c1);
-  EXPECT_NEAR(along, impl_->graph_.distance(start, c1), 1e-12);  // on the tree edge
+      impl_->graph().distance(start, surrogate) + impl_->graph().distance(surrogate, c1);
+  EXPECT_NEAR(along, impl_->graph().distance(start, c1), 1e-12);  // on the tree edge
   EXPECT_TRUE(setup_.si->isValid(v.state));
-  EXPECT_TRUE(impl_->forwardQueue_.contains(surrogate, goal));
+  EXPECT_TRUE(impl_->forwardQueue().contains(surrogate, goal));
   // Independently of the planner's records: the surrogate sees the goal.
   const auto* a = v.state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
   const std::vector<std::vector<double>> bent{problem_.start, {a[0], a[1]}, problem_.goal};
   const PathCheck check = validatePath(problem_, bent);
   EXPECT_TRUE(check.valid) << check.reason;
   drainForward();
-  EXPECT_EQ(impl_->graph_[goal].forwardParent, surrogate);
-  EXPECT_LT(impl_->g(goal), impl_->graph_.distance(start, c1) + impl_->graph_.distance(c1, goal));
+  EXPECT_EQ(impl_->graph()[goal].forwardParent, surrogate);
+  EXPECT_LT(impl_->g(goal), impl_->graph().distance(start, c1) + impl_->graph().distance(c1, goal));
 }
 
 TEST_F(JitEdgeTest, NeverMoreThanTauChecksPerWalk) {
@@ -139,7 +139,7 @@ TEST_F(JitEdgeTest, AReverseSurrogateClaimsNoChecksOfItsOwnEdgeItDidNotMake) {
   // never looked there; a record saying (goal, p) was sparse-checked would let the full
   // check skip exactly that point, and a path through p would collide.
   build({{{0.4, 0.3}, {0.1, 0.1}}, {{0.6, 0.0}, {0.0005, 0.02}}}, {{0.0, 0.6}, {0.8, 0.0}});
-  const VertexId goal = impl_->goals_.front();
+  const VertexId goal = impl_->goal();
   ompl::base::ScopedState<> x(setup_.si);
   x[0] = 0.0;
   x[1] = 0.0;
@@ -150,15 +150,15 @@ TEST_F(JitEdgeTest, AReverseSurrogateClaimsNoChecksOfItsOwnEdgeItDidNotMake) {
   impl_->setReverseParent(t, s, impl_->h(s) + impl_->costHeuristic(s, t));
   impl_->jitEdgeReverse(s, t);
   std::size_t surrogates = 0;
-  for (VertexId id : impl_->graph_.ids()) {
-    if (!impl_->graph_[id].isSurrogate) continue;
+  for (VertexId id : impl_->graph().ids()) {
+    if (!impl_->graph()[id].isSurrogate) continue;
     ++surrogates;
-    const auto* v = impl_->graph_[id].state->as<ompl::base::RealVectorStateSpace::StateType>();
+    const auto* v = impl_->graph()[id].state->as<ompl::base::RealVectorStateSpace::StateType>();
     const PathCheck independent =
         validatePath(problem_, {problem_.goal, {v->values[0], v->values[1]}}, 1e-9);
     EXPECT_FALSE(independent.valid);  // the sliver
-    EXPECT_FALSE(impl_->reverseValid(id) && impl_->graph_[id].reverseParent == goal);
-    EXPECT_FALSE(impl_->validator_.fullValid(goal, id));
+    EXPECT_FALSE(impl_->reverseValid(id) && impl_->graph()[id].reverseParent == goal);
+    EXPECT_FALSE(impl_->validator().fullValid(goal, id));
   }
   EXPECT_EQ(surrogates, 1u);
 }

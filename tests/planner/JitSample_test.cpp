@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "JITstarImpl.h"
+#include "PlannerInternals.h"
 #include "jit/LensRegion.h"
 #include "jitstar/Problem.h"
 
@@ -23,11 +23,10 @@ TEST(JitSample, AddsValidStatesInsideTheLensAndTheInformedSet) {
     planner.setMaxJitSamples(200);
     planner.setProblemDefinition(setup.pdef);
     planner.setup();
-    JITstar::Impl impl(planner, setup.si, setup.pdef);
-    ompl::base::PlannerStatus status;
-    ASSERT_TRUE(impl.initialise(ompl::base::plannerNonTerminatingCondition(), status));
+    JITstar::Impl::TestAccess impl(planner);
+    ASSERT_TRUE(impl.started());
     // A pretend solution makes the informed set a proper subset of the space.
-    impl.bestCost_ = 0.6;
+    impl.setBestCost(0.6);
     // An edge that crosses the wall near the passage.
     ompl::base::ScopedState<> a(setup.si), b(setup.si);
     for (std::size_t i = 0; i < dim; ++i) a[i] = b[i] = 0.0;
@@ -36,19 +35,19 @@ TEST(JitSample, AddsValidStatesInsideTheLensAndTheInformedSet) {
     a[1] = b[1] = 0.02;
     const auto s = impl.addVertex(a.get(), false);
     const auto t = impl.addVertex(b.get(), false);
-    impl.graph_.startBatch(impl.informedMeasure());
-    const std::size_t before = impl.graph_.size();
+    impl.graph().startBatch(impl.informedMeasure());
+    const std::size_t before = impl.graph().size();
     const std::size_t added = impl.jitSample(s, t);
     ASSERT_GT(added, 0u);
-    EXPECT_EQ(impl.graph_.size(), before + added);
+    EXPECT_EQ(impl.graph().size(), before + added);
     const auto* xs = a->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     const auto* xt = b->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     const double c = setup.si->distance(a.get(), b.get());
     std::size_t checked = 0;
-    for (auto id : impl.graph_.ids()) {
-      if (id == s || id == t || impl.graph_[id].isStart || impl.graph_[id].isGoal) continue;
+    for (auto id : impl.graph().ids()) {
+      if (id == s || id == t || impl.graph()[id].isStart || impl.graph()[id].isGoal) continue;
       const auto* x =
-          impl.graph_[id].state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+          impl.graph()[id].state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
       EXPECT_TRUE(jit::inLens(x, xs, xt, c, dim));
       const std::vector<double> p(x, x + dim);
       EXPECT_TRUE(problem.isValid(p.data()));

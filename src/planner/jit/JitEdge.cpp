@@ -31,10 +31,8 @@ bool JITstar::Impl::surrogateAllowed(VertexId a, VertexId b) const {
   return si_->getStateSpace()->validSegmentCount(va.state, vb.state) >= kMinSurrogateEdgeSegments;
 }
 
-namespace {
-
 /** One search's view of JIT Edge: its tree, its cost values and its kind of check. */
-struct ForwardTree {
+struct JITstar::Impl::ForwardTree {
   JITstar::Impl& impl;
   VertexId parent(VertexId v) const { return impl.graph_[v].forwardParent; }
   double value(VertexId v) const { return impl.g(v); }
@@ -54,7 +52,7 @@ struct ForwardTree {
   }
 };
 
-struct ReverseTree {
+struct JITstar::Impl::ReverseTree {
   JITstar::Impl& impl;
   VertexId parent(VertexId v) const { return impl.graph_[v].reverseParent; }
   double value(VertexId v) const { return impl.h(v); }
@@ -79,6 +77,8 @@ struct ReverseTree {
   }
 };
 
+namespace {
+
 bool improves(double candidate, double current) {
   return candidate < current - kGainTolerance * (1.0 + current);
 }
@@ -87,7 +87,7 @@ bool improves(double candidate, double current) {
 
 template <typename Tree>
 void JITstar::Impl::jitEdgeWalk(VertexId s, VertexId t, Tree&& tree) {
-  unsigned int budget = owner_.ancestorThreshold_;
+  unsigned int budget = settings_.ancestorThreshold;
   VertexId previous = s;
   VertexId a = tree.parent(s);
   const auto space = si_->getStateSpace();
@@ -100,7 +100,7 @@ void JITstar::Impl::jitEdgeWalk(VertexId s, VertexId t, Tree&& tree) {
     if (!validator_.knownInvalid(a, t)) {
       --budget;
       if (tree.edgeValid(a, t)) {
-        ++jitShortcuts_;
+        ++counters_.jitEdgeShortcuts;
         tree.offer(a, t);
         previous = a;
         a = tree.parent(a);
@@ -120,7 +120,7 @@ void JITstar::Impl::jitEdgeWalk(VertexId s, VertexId t, Tree&& tree) {
       if (!tree.motionValid(scratch_, t)) continue;
       const VertexId p = addVertex(scratch_, true);
       graph_[p].isSurrogate = true;
-      ++jitSurrogates_;
+      ++counters_.jitEdgeSurrogates;
       tree.adopt(p, a, previous, t);
       break;
     }

@@ -24,8 +24,8 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
   const double c = si_->distance(graph_[s].state, graph_[t].state);
   if (!(c > 0.0)) return 0;
   const double lens = jit::lensMeasure(dimension_, c);
-  const std::size_t m = jit::lensSampleCount(owner_.jitSampleDensity_, lens, graph_.size(),
-                                             informedMeasure(), owner_.maxJitSamples_);
+  const std::size_t m = jit::lensSampleCount(settings_.jitSampleDensity, lens, graph_.size(),
+                                             informedMeasure(), settings_.maxJitSamples);
   // Bound the draws: the lens takes a known fraction of its bounding ball; allow for
   // states rejected by the informed set and by collisions as well.
   const double acceptance = jit::lensAcceptanceRatio(dimension_);
@@ -42,7 +42,7 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
     addVertex(scratch_, true);
     ++added;
   }
-  jitSamples_ += added;
+  counters_.jitSamples += added;
   return added;
 }
 

@@ -50,13 +50,13 @@ void JITstar::Impl::prune() {
 }
 
 void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
-  if (owner_.useGraphPruning_) prune();
-  const unsigned int batch = owner_.batchSize_;
+  if (settings_.useGraphPruning) prune();
+  const unsigned int batch = settings_.batchSize;
   unsigned int added = 0;
-  expanding_ = owner_.expansionFraction_ > 0.0 && reverseSearchStalled();
+  expanding_ = settings_.expansionFraction > 0.0 && reverseSearchStalled();
   if (expanding_) {
     const auto share = static_cast<unsigned int>(
-        std::lround(owner_.expansionFraction_ * static_cast<double>(batch)));
+        std::lround(settings_.expansionFraction * static_cast<double>(batch)));
     added = sampleExpansion(std::min(share, batch), ptc);
   }
   // The sample filter biases sampling; it must not stop it. When it has rejected at least
@@ -76,7 +76,7 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
         ++filtered;
         if (filtered >= kFilterProbe && filtered > 19 * kept) {
           filtering = false;
-          ++unfilteredBatches_;
+          ++counters_.unfilteredBatches;
         }
         continue;
       }
@@ -85,9 +85,9 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
     addVertex(scratch_, false);
     ++added;
   }
-  ++batches_;
+  ++counters_.batches;
   graph_.startBatch(informedMeasure());
-  sparseLevel_ = owner_.initialSparseChecks_;
+  sparseLevel_ = settings_.initialSparseChecks;
   restartReverseSearch();
   restartForwardSearch();
 }

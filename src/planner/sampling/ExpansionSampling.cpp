@@ -30,13 +30,13 @@ constexpr double kStartShare = 0.1;
 }  // namespace
 
 bool JITstar::Impl::reverseSearchStalled() const {
-  return !hasExactSolution() && batches_ > 0 && !reverseValid(starts_.front());
+  return !hasExactSolution() && counters_.batches > 0 && !reverseValid(starts_.front());
 }
 
 unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
                                             const ompl::base::PlannerTerminationCondition& ptc) {
   if (count == 0) return 0;
-  ++stalledBatches_;
+  ++counters_.stalledBatches;
   // The tree of the finished reverse search (entries may have been pruned since).
   std::vector<VertexId> tree;
   tree.reserve(reverseTree_.size() + 1);
@@ -97,7 +97,7 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     ++added;
   }
   si_->freeState(target);
-  expansionSamples_ += added;
+  counters_.expansionSamples += added;
   return added;
 }
 

@@ -139,10 +139,9 @@ void JITstar::Impl::handleSolution(VertexId goal) {
   for (VertexId v = goal; v != kNoVertex; v = graph_[v].forwardParent)
     bestPath_.push_back(si_->cloneState(graph_[v].state));
   std::reverse(bestPath_.begin(), bestPath_.end());
-  owner_.bestCostAtomic_.store(bestCost_, std::memory_order_relaxed);
-  if (const auto& callback = pdef_->getIntermediateSolutionCallback()) {
-    std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
-    callback(&owner_, states, ompl::base::Cost(bestCost_));
+  if (onSolution_) {
+    const std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
+    onSolution_(states, bestCost_);
   }
   setCostOrdered(true);
 }
@@ -161,7 +160,7 @@ void JITstar::Impl::iterateForwardSearch() {
   if (!validator_.fullValid(s, t)) {
     // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
     if (reverseValid(s) && graph_[s].reverseParent == t) {
-      if (owner_.useJitSample_) jitSample(s, t);
+      if (settings_.useJitSample) jitSample(s, t);
       // Grow the sparse level (2L + 1); beyond 2^30 points every edge is fully checked
       // anyway, and the cap keeps the level far from overflow.
       sparseLevel_ = std::min<std::uint32_t>(2 * sparseLevel_ + 1, (1u << 30) - 1);
@@ -173,7 +172,7 @@ void JITstar::Impl::iterateForwardSearch() {
   if (gs + c + vt.costToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
   connectForward(t, s, c);
   expandForward(t);
-  if (owner_.useJitEdge_) jitEdgeForward(s, t);
+  if (settings_.useJitEdge) jitEdgeForward(s, t);
 }
 
 }  // namespace jitstar

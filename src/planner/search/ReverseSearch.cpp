@@ -45,7 +45,7 @@ void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double cos
 
 void JITstar::Impl::restartReverseSearch() {
   ++reverseTag_;
-  ++reverseRestarts_;
+  ++counters_.reverseRestarts;
   reverseQueue_.clear();
   reverseTree_.assign(goals_.begin(), goals_.end());
   for (VertexId goal : goals_) {
@@ -97,7 +97,7 @@ void JITstar::Impl::iterateReverseSearch() {
   expandReverse(t);
   // While the search is stalled its batches restart it often and it must reach the start
   // before shortcuts matter: JIT Edge waits for a batch that is not stalled.
-  if (owner_.useJitEdge_ && !expanding_) jitEdgeReverse(s, t);
+  if (settings_.useJitEdge && !expanding_) jitEdgeReverse(s, t);
 }
 
 }  // namespace jitstar
