@@ -2,8 +2,13 @@
 // uniform samples; the reverse search stalls at the goal until expansion samples lead it
 // out along the corridor.
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
+#include <stdexcept>
 
 #include "PlannerHarness.h"
+#include "PlannerInternals.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -88,6 +93,64 @@ TEST(ExpansionSampling, LeadsTheReverseSearchOutOfAGoalPocket) {
     EXPECT_EQ(without.statistics().stalledBatches, 0u);
     EXPECT_EQ(without.statistics().expansionSamples, 0u);
   }
+}
+
+/** R^n that counts the states it has handed out and not yet taken back. */
+class CountingSpace : public ompl::base::RealVectorStateSpace {
+ public:
+  using RealVectorStateSpace::RealVectorStateSpace;
+  ompl::base::State* allocState() const override {
+    ++live;
+    return RealVectorStateSpace::allocState();
+  }
+  void freeState(ompl::base::State* s) const override {
+    --live;
+    RealVectorStateSpace::freeState(s);
+  }
+  mutable long live{0};
+};
+
+TEST(ExpansionSampling, AThrowingValidityCheckerLeaksNoState) {
+  const Problem problem = corridorProblem(3);
+  auto space = std::make_shared<CountingSpace>(3);
+  ompl::base::RealVectorBounds bounds(3);
+  bounds.setLow(-1.0);
+  bounds.setHigh(1.0);
+  space->setBounds(bounds);
+  auto si = std::make_shared<ompl::base::SpaceInformation>(space);
+  bool armed = false;
+  si->setStateValidityChecker([&](const ompl::base::State* s) {
+    if (armed) throw std::runtime_error("validity checker failed");
+    return problem.isValid(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+  });
+  si->setStateValidityCheckingResolution(problem.resolution);
+  si->setup();
+  auto pdef = std::make_shared<ompl::base::ProblemDefinition>(si);
+  {
+    ompl::base::ScopedState<> start(si), goal(si);
+    for (unsigned int d = 0; d < 3; ++d) {
+      start[d] = problem.start[d];
+      goal[d] = problem.goal[d];
+    }
+    pdef->setStartAndGoalStates(start, goal);
+  }
+  pdef->setOptimizationObjective(std::make_shared<ompl::base::PathLengthOptimizationObjective>(si));
+  const long before = space->live;
+  {
+    JITstar planner(si);
+    planner.setSeed(1);
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    JITstar::Impl::TestAccess impl(planner);
+    ASSERT_TRUE(impl.started());
+    impl.graph().startBatch(impl.informedMeasure());
+    impl.restartReverseSearch();
+    // The first expansion sample's collision check throws.
+    armed = true;
+    EXPECT_THROW(impl.sampleExpansion(10), std::runtime_error);
+    armed = false;
+  }
+  EXPECT_EQ(space->live, before);
 }
 
 TEST(ExpansionSampling, AnOpenProblemNeverStalls) {

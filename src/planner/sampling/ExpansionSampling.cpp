@@ -13,6 +13,8 @@
 // Expansion samples skip the sample filter (the danger field): they are placed for
 // connectivity, and a goal between shelf boards is often a risky state itself. JIT Edge
 // rests in the reverse search of a stalled batch (ReverseSearch.cpp).
+#include <ompl/base/ScopedState.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,6 +29,14 @@ constexpr std::size_t kCentreCandidates = 64;
 constexpr double kStartBias = 0.05;
 /** Share of expansion steps taken from the start. */
 constexpr double kStartShare = 0.1;
+/** Draws allowed per expansion sample wanted (rejections by bounds, informed set and
+ *  collisions). */
+constexpr std::size_t kDrawsPerSample = 10;
+/** The smallest step, in collision-checking steps of the space. */
+constexpr double kMinStepResolutions = 2.0;
+/** The step's change after a stalled batch in which the reverse tree grew / did not. */
+constexpr double kStepGrowth = 1.5;
+constexpr double kStepShrink = 0.5;
 }  // namespace
 
 bool JITstar::Impl::reverseSearchStalled() const {
@@ -44,23 +54,26 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     if (graph_[id].alive && reverseValid(id)) tree.push_back(id);
 
   const double maxStep = graph_.radius();
-  const double minStep = 2.0 * si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
+  const double minStep =
+      kMinStepResolutions * si_->getStateValidityCheckingResolution() * si_->getMaximumExtent();
   if (!(expansionStep_ > 0.0)) {
     expansionStep_ = maxStep;
   } else if (tree.size() > stalledTreeSize_) {
-    expansionStep_ = std::min(1.5 * expansionStep_, maxStep);
+    expansionStep_ = std::min(kStepGrowth * expansionStep_, maxStep);
   } else {
-    expansionStep_ = std::max(0.5 * expansionStep_, minStep);
+    expansionStep_ = std::max(kStepShrink * expansionStep_, minStep);
   }
   stalledTreeSize_ = tree.size();
   if (!(expansionStep_ > 0.0) || !std::isfinite(expansionStep_)) return 0;
 
   const int last = static_cast<int>(tree.size()) - 1;
-  ompl::base::State* target = si_->allocState();
+  // Owned by a scope guard: the validity checker may throw.
+  ompl::base::ScopedState<> scopedTarget(si_);
+  ompl::base::State* target = scopedTarget.get();
   unsigned int added = 0;
-  const std::size_t maxDraws = 10 * static_cast<std::size_t>(count);
+  const std::size_t maxDraws = kDrawsPerSample * static_cast<std::size_t>(count);
   for (std::size_t draw = 1; draw <= maxDraws && added < count; ++draw) {
-    if (draw % 256 == 0 && ptc()) break;
+    if (draw % planner::kTerminationCheckPeriod == 0 && ptc()) break;
     // Toward the start now and then (RRT's goal bias), else toward a uniform sample.
     if (rng_.uniform01() < kStartBias) {
       si_->copyState(target, graph_[starts_.front()].state);
@@ -96,7 +109,6 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     addVertex(scratch_, false);
     ++added;
   }
-  si_->freeState(target);
   counters_.expansionSamples += added;
   return added;
 }
