@@ -150,12 +150,15 @@ void JITstar::Impl::iterateForwardSearch() {
   const auto edge = forwardQueue_.pop();
   const VertexId s = edge.source;
   const VertexId t = edge.target;
-  auto& vt = graph_[t];
-  if (!forwardValid(s) || vt.isStart || !reverseValid(t)) return;
-  if (graph_[s].forwardParent == t || (forwardValid(t) && vt.forwardParent == s)) return;
+  // Copies, not a reference into the graph: JIT Sample and JIT Edge below add vertices
+  // (Graph::addNow), which can move every vertex.
+  const bool targetIsStart = graph_[t].isStart;
+  const double targetCostToGoHeuristic = graph_[t].costToGoHeuristic;
+  if (!forwardValid(s) || targetIsStart || !reverseValid(t)) return;
+  if (graph_[s].forwardParent == t || (forwardValid(t) && graph_[t].forwardParent == s)) return;
   const double gs = g(s);
   const double lower = gs + costHeuristic(s, t);
-  if (lower + vt.costToGoHeuristic >= bestCost_ || lower >= g(t)) return;
+  if (lower + targetCostToGoHeuristic >= bestCost_ || lower >= g(t)) return;
 
   if (!validator_.fullValid(s, t)) {
     // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
@@ -169,7 +172,7 @@ void JITstar::Impl::iterateForwardSearch() {
     return;
   }
   const double c = cost(s, t);
-  if (gs + c + vt.costToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
+  if (gs + c + targetCostToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
   connectForward(t, s, c);
   expandForward(t);
   if (settings_.useJitEdge) jitEdgeForward(s, t);
