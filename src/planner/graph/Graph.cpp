@@ -13,7 +13,7 @@ namespace {
 // When a scan of packed coordinates beats GNAT (benchmarks/planner_benchmarks.cpp,
 // BM_NeighbourQuery, k-nearest): from R^8 up at every graph size measured (1,000 to
 // 200,000 vertices; 3.6x faster at 10,000 in R^16, 19x at 50,000), in R^4 only up to
-// about 1,000 vertices (GNAT is 3.7x faster at 50,000).
+// about 1,500 vertices (GNAT is 3.7x faster at 50,000).
 constexpr std::size_t kScanFromDimension = 6;
 constexpr std::size_t kScanUpToVertices = 1500;
 }  // namespace

@@ -14,6 +14,12 @@
 
 namespace jitstar {
 
+namespace {
+/** Draws allowed per lens sample wanted, beyond the lens's own acceptance ratio: slack
+ *  for the draws the bounds, the informed set, collisions and the filter reject. */
+constexpr double kDrawSlack = 10.0;
+}  // namespace
+
 std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
   if (!realVector_) return 0;
   using RV = ompl::base::RealVectorStateSpace::StateType;
@@ -26,11 +32,10 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
   const double lens = jit::lensMeasure(dimension_, c);
   const std::size_t m = jit::lensSampleCount(settings_.jitSampleDensity, lens, graph_.size(),
                                              informedMeasure(), settings_.maxJitSamples);
-  // Bound the draws: the lens takes a known fraction of its bounding ball; allow for
-  // states rejected by the informed set and by collisions as well.
+  // Bound the draws: the lens takes a known fraction of its bounding ball.
   const double acceptance = jit::lensAcceptanceRatio(dimension_);
   const auto maxDraws =
-      static_cast<std::size_t>(std::ceil(10.0 * static_cast<double>(m) / acceptance));
+      static_cast<std::size_t>(std::ceil(kDrawSlack * static_cast<double>(m) / acceptance));
   std::size_t added = 0;
   auto* values = scratch_->as<RV>()->values;
   for (std::size_t draw = 0; draw < maxDraws && added < m; ++draw) {

@@ -9,6 +9,15 @@ namespace jitstar {
 
 using planner::kInf;
 
+namespace {
+/** The sample filter biases sampling; it must not stop it. When it has rejected at least
+ *  kFilterProbe valid draws of a batch and more than 95 % of them (more than
+ *  kFilterRejectedPerKept rejected per kept one), the rest of the batch is drawn without
+ *  it (a filter tuned for another robot can reject nearly all). */
+constexpr std::uint64_t kFilterProbe = 1000;
+constexpr std::uint64_t kFilterRejectedPerKept = 19;  // 95 % : 5 %
+}  // namespace
+
 bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
   if (!realVector_) {
     uniformSampler_->sampleUniform(out);
@@ -59,22 +68,17 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
         std::lround(settings_.expansionFraction * static_cast<double>(batch)));
     added = sampleExpansion(std::min(share, batch), ptc);
   }
-  // The sample filter biases sampling; it must not stop it. When it has rejected at least
-  // kFilterProbe valid draws of this batch and more than 95 % of them, the rest of the
-  // batch is drawn without it (a filter tuned for another robot can reject nearly all).
-  constexpr std::uint64_t kFilterProbe = 1000;
   std::uint64_t filtered = 0, kept = 0;
   bool filtering = true;
   for (std::uint64_t draw = 1; added < batch; ++draw) {
-    // Valid samples can be scarce: never let a batch outlive the time budget.
-    if (draw % 256 == 0 && ptc()) break;
+    if (draw % planner::kTerminationCheckPeriod == 0 && ptc()) break;
     if (!sampleInformed(scratch_)) continue;
     // Collision first: it is the cheaper test, and the filter then sees valid states only.
     if (!validator_.isValid(scratch_)) continue;
     if (filtering) {
       if (!passesSampleFilter(scratch_)) {
         ++filtered;
-        if (filtered >= kFilterProbe && filtered > 19 * kept) {
+        if (filtered >= kFilterProbe && filtered > kFilterRejectedPerKept * kept) {
           filtering = false;
           ++counters_.unfilteredBatches;
         }
