@@ -29,6 +29,8 @@
 #include <memory>
 #include <string>
 
+#include "jitstar/LengthBoundedObjective.h"
+
 namespace jitstar {
 
 /** Optional per-state penalty mixed into the search keys (paper Eq. 2):
@@ -108,6 +110,9 @@ class JITstar : public ompl::base::Planner {
   explicit JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& name = "JITstar");
   ~JITstar() override;
 
+  /** Also reports (OMPL_INFORM) when the objective is neither path length nor a
+   *  LengthBoundedObjective: informed samples are then uniform draws kept by the
+   *  objective's heuristic instead of prolate-hyperspheroid draws. */
   void setup() override;
   void clear() override;
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;

@@ -7,6 +7,8 @@
 
 #include <functional>
 
+#include "jitstar/LengthBoundedObjective.h"
+
 namespace jitstar {
 
 /** cost(path) = length + weight * integral of penalty(x) ds, penalty >= 0.
@@ -16,8 +18,10 @@ namespace jitstar {
  *  (exact for a penalty linear along the motion). Costs add over consecutive motions.
  *  The heuristics use the length part only (motionCostHeuristic = distance, cost-to-go =
  *  distance to the goal region): admissible and consistent for any penalty >= 0, so
- *  informed sampling and pruning stay correct. */
-class ManipulabilityObjective : public ompl::base::OptimizationObjective {
+ *  informed sampling and pruning stay correct; cost >= length, so JIT* samples the
+ *  prolate hyperspheroid (LengthBoundedObjective). */
+class ManipulabilityObjective : public ompl::base::OptimizationObjective,
+                                public LengthBoundedObjective {
  public:
   using PenaltyFn = std::function<double(const ompl::base::State*)>;
 

@@ -123,11 +123,18 @@ void JITstar::resetCounters() {
 
 void JITstar::setup() {
   ompl::base::Planner::setup();
-  if (pdef_ && !pdef_->hasOptimizationObjective()) {
+  if (!pdef_) return;
+  if (!pdef_->hasOptimizationObjective()) {
     OMPL_INFORM("%s: no optimization objective given, using path length.", getName().c_str());
     pdef_->setOptimizationObjective(
         std::make_shared<ompl::base::PathLengthOptimizationObjective>(si_));
   }
+  if (!Impl::lengthBounded(*pdef_->getOptimizationObjective()))
+    OMPL_INFORM(
+        "%s: the objective '%s' is not known to cost at least the path length: informed samples "
+        "are "
+        "uniform draws kept by its heuristic, not draws from the prolate hyperspheroid.",
+        getName().c_str(), pdef_->getOptimizationObjective()->getDescription().c_str());
 }
 
 void JITstar::clear() {

@@ -1,9 +1,11 @@
 #include "JITstarImpl.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
+#include <typeinfo>
 
 namespace jitstar {
 
@@ -40,6 +42,12 @@ JITstar::Impl::Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si
 JITstar::Impl::~Impl() {
   for (auto* s : bestPath_) si_->freeState(s);
   si_->freeState(scratch_);
+}
+
+bool JITstar::Impl::lengthBounded(const ompl::base::OptimizationObjective& objective) {
+  // Exactly OMPL's path length: a subclass may well change the cost.
+  return typeid(objective) == typeid(ompl::base::PathLengthOptimizationObjective) ||
+         dynamic_cast<const LengthBoundedObjective*>(&objective) != nullptr;
 }
 
 double JITstar::Impl::costHeuristic(VertexId a, VertexId b) const {
@@ -123,7 +131,8 @@ bool JITstar::Impl::initialise(ompl::base::PlannerInputStates& pis,
     v.effortToComeHeuristic = validator_.segmentEffort(graph_[starts_.front()].state, v.state);
     v.costToGoHeuristic = 0.0;
   }
-  if (realVector_ && goals_.size() == 1) {
+  // Direct PHS sampling holds only where the informed set lies in the hyperspheroid.
+  if (realVector_ && goals_.size() == 1 && lengthBounded(*objective_)) {
     using RV = ompl::base::RealVectorStateSpace::StateType;
     const auto* a = graph_[starts_.front()].state->as<RV>()->values;
     const auto* b = graph_[goals_.front()].state->as<RV>()->values;

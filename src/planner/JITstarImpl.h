@@ -46,6 +46,10 @@ class JITstar::Impl {
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
+  /** True if every motion of the objective costs at least its length, so that the prolate
+   *  hyperspheroid holds its informed set (see LengthBoundedObjective). */
+  static bool lengthBounded(const ompl::base::OptimizationObjective& objective);
+
   /** Adds the start and goal states; returns false (and sets status) if there are none
    *  or the goal cannot be sampled. */
   bool initialise(ompl::base::PlannerInputStates& pis,
@@ -92,7 +96,7 @@ class JITstar::Impl {
   // ---- Sampling ----
   ompl::RNG rng_;
   ompl::base::StateSamplerPtr uniformSampler_;  // general state spaces
-  std::unique_ptr<sampling::PhsSampler> phs_;   // R^n, one start, one goal
+  std::unique_ptr<sampling::PhsSampler> phs_;   // R^n, one start, one goal, length-bounded
   ompl::base::State* scratch_{nullptr};
   std::vector<double> point_;
 
