@@ -71,7 +71,7 @@ TEST(JITstarInformedSampling, AnObjectiveBelowPathLengthSamplesItsWholeInformedS
   ASSERT_EQ(planner.solve(ob::IterationTerminationCondition(4000)),
             ob::PlannerStatus::EXACT_SOLUTION);
   const auto stats = planner.statistics();
-  EXPECT_GT(stats.batches, 2u);
+  EXPECT_GE(stats.batches, 2u);  // at least one drawn after the first solution
   // The hyperspheroid of diameter c_best (a cost, half a length) is smaller than the
   // focal segment: its draws all land on its centre, and the search stops improving.
   EXPECT_LE(verticesAt(planner, setup.si, 0.0, 0.0), 1u);
