@@ -9,7 +9,7 @@ void JITstar::Impl::shortenSolution(unsigned int attempts) {
   if (!shortcut_ || bestPath_.size() < 3 || attempts == 0) return;
   const unsigned int kept = shortcut_->shorten(bestPath_, attempts, rng_);
   if (kept == 0) return;
-  shortcutsKept_ += kept;
+  counters_.solutionShortcuts += kept;
   const double cost = shortcut_->cost(bestPath_);
   // Kept shortcuts lower the cost; the recomputed sum can differ from the graph's
   // accumulated cost by rounding only.

@@ -141,32 +141,33 @@ void JITstar::Impl::handleSolution(VertexId goal) {
   std::reverse(bestPath_.begin(), bestPath_.end());
   reportSolution();
   setCostOrdered(true);
-  if (shortcut_) shortenSolution(owner_.shortcutAttempts_);
+  shortenSolution(settings_.shortcutAttempts);
 }
 
 void JITstar::Impl::reportSolution() {
-  owner_.bestCostAtomic_.store(bestCost_, std::memory_order_relaxed);
-  if (const auto& callback = pdef_->getIntermediateSolutionCallback()) {
-    std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
-    callback(&owner_, states, ompl::base::Cost(bestCost_));
-  }
+  if (!onSolution_) return;
+  const std::vector<const ompl::base::State*> states(bestPath_.begin(), bestPath_.end());
+  onSolution_(states, bestCost_);
 }
 
 void JITstar::Impl::iterateForwardSearch() {
   const auto edge = forwardQueue_.pop();
   const VertexId s = edge.source;
   const VertexId t = edge.target;
-  auto& vt = graph_[t];
-  if (!forwardValid(s) || vt.isStart || !reverseValid(t)) return;
-  if (graph_[s].forwardParent == t || (forwardValid(t) && vt.forwardParent == s)) return;
+  // Copies, not a reference into the graph: JIT Sample and JIT Edge below add vertices
+  // (Graph::addNow), which can move every vertex.
+  const bool targetIsStart = graph_[t].isStart;
+  const double targetCostToGoHeuristic = graph_[t].costToGoHeuristic;
+  if (!forwardValid(s) || targetIsStart || !reverseValid(t)) return;
+  if (graph_[s].forwardParent == t || (forwardValid(t) && graph_[t].forwardParent == s)) return;
   const double gs = g(s);
   const double lower = gs + costHeuristic(s, t);
-  if (lower + vt.costToGoHeuristic >= bestCost_ || lower >= g(t)) return;
+  if (lower + targetCostToGoHeuristic >= bestCost_ || lower >= g(t)) return;
 
   if (!validator_.fullValid(s, t)) {
     // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
     if (reverseValid(s) && graph_[s].reverseParent == t) {
-      if (owner_.useJitSample_) jitSample(s, t);
+      if (settings_.useJitSample) jitSample(s, t);
       // Grow the sparse level (2L + 1); beyond 2^30 points every edge is fully checked
       // anyway, and the cap keeps the level far from overflow.
       sparseLevel_ = std::min<std::uint32_t>(2 * sparseLevel_ + 1, (1u << 30) - 1);
@@ -175,10 +176,10 @@ void JITstar::Impl::iterateForwardSearch() {
     return;
   }
   const double c = cost(s, t);
-  if (gs + c + vt.costToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
+  if (gs + c + targetCostToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
   connectForward(t, s, c);
   expandForward(t);
-  if (owner_.useJitEdge_) jitEdgeForward(s, t);
+  if (settings_.useJitEdge) jitEdgeForward(s, t);
 }
 
 }  // namespace jitstar
