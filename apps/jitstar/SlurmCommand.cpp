@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "jitstar/Cluster.h"
+#include "jitstar/Files.h"
 
 namespace fs = std::filesystem;
 

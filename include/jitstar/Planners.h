@@ -9,9 +9,9 @@
 
 namespace jitstar {
 
-/** Planner names: JITstar, JITstar-noJIT, JITstar-edge, JITstar-sample, and OMPL's
- *  RRTConnect, RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar
- *  when the OMPL in use has it). */
+/** Planner names: JITstar, JITstar-noShortcut, JITstar-noJIT, JITstar-edge, JITstar-sample, and
+ * OMPL's RRTConnect, RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar when the
+ * OMPL in use has it). */
 std::vector<std::string> plannerNames();
 
 /** Allocates a planner by name, with the benchmark parameters of

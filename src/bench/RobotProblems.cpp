@@ -115,7 +115,8 @@ nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vecto
 }  // namespace
 
 bool usesMotionPerformance(const std::string& planner) {
-  return planner == "JITstar" || planner == "JITstar-edge" || planner == "JITstar-sample";
+  return planner == "JITstar" || planner == "JITstar-noShortcut" || planner == "JITstar-edge" ||
+         planner == "JITstar-sample";
 }
 
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,

@@ -86,8 +86,8 @@ class PathShortcutTest : public ::testing::Test {
 TEST_F(PathShortcutTest, ConvergesToTheShortestPathAroundABox) {
   const Box box{{4.0, -1.0}, {6.0, 1.0}};
   // A zig-zag path over the box, as a random geometric graph would give.
-  auto path = makePath({{0, 0}, {1, 2}, {2, -0.5}, {3, 3}, {5, 1.5}, {5.5, 4}, {7, 1.2},
-                        {8, -1}, {9, 2}, {10, 0}});
+  auto path = makePath(
+      {{0, 0}, {1, 2}, {2, -0.5}, {3, 3}, {5, 1.5}, {5.5, 4}, {7, 1.2}, {8, -1}, {9, 2}, {10, 0}});
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
   auto shortcut = shortcutter(objective, box);
   const double before = shortcut.cost(path);
@@ -130,7 +130,8 @@ TEST_F(PathShortcutTest, NeverRaisesTheCostOfAnotherObjective) {
   // Cost of a state: high near the x axis, so the straight line is not the cheapest path.
   class Penalty : public ob::StateCostIntegralObjective {
    public:
-    explicit Penalty(const ob::SpaceInformationPtr& si) : ob::StateCostIntegralObjective(si, true) {}
+    explicit Penalty(const ob::SpaceInformationPtr& si)
+        : ob::StateCostIntegralObjective(si, true) {}
     ob::Cost stateCost(const ob::State* s) const override {
       const double y = s->as<ob::RealVectorStateSpace::StateType>()->values[1];
       return ob::Cost(1.0 + 10.0 * std::exp(-y * y));

@@ -9,9 +9,13 @@ namespace {
 
 /** A shortcut must save this share of the replaced cost: rounding noise is no shortcut. */
 constexpr double kMinRelativeSaving = 1e-9;
-/** Share of attempts that join two waypoints (removing the ones between) instead of two
- *  points inside segments. */
+/** Share of attempts that join two waypoints (removing the ones between). */
 constexpr double kWaypointShare = 0.3;
+/** Share of attempts that pull one waypoint toward the midpoint of its neighbours (a
+ *  random part of the way): this moves a waypoint that no shortcut can remove, such as
+ *  one in a narrow passage, toward where the shorter path crosses it. The rest join two
+ *  points inside segments. */
+constexpr double kPullShare = 0.3;
 
 /** A point on the path: segment index and parameter along it. */
 struct PathPoint {
@@ -39,6 +43,21 @@ double PathShortcut::cost(const std::vector<ompl::base::State*>& path) const {
   return c;
 }
 
+bool PathShortcut::pull(std::vector<ompl::base::State*>& path, ompl::RNG& rng,
+                        ompl::base::State* midpoint, ompl::base::State* moved) const {
+  const auto i = static_cast<std::size_t>(rng.uniformInt(1, static_cast<int>(path.size()) - 2));
+  const auto& space = *si_->getStateSpace();
+  space.interpolate(path[i - 1], path[i + 1], 0.5, midpoint);
+  space.interpolate(path[i], midpoint, rng.uniformReal(0.0, 1.0), moved);
+  const double before = motionCost(path[i - 1], path[i]) + motionCost(path[i], path[i + 1]);
+  const double after = motionCost(path[i - 1], moved) + motionCost(moved, path[i + 1]);
+  if (!(after < before * (1.0 - kMinRelativeSaving))) return false;
+  if (!stateValid_(moved) || !motionValid_(path[i - 1], moved) || !motionValid_(moved, path[i + 1]))
+    return false;
+  si_->copyState(path[i], moved);
+  return true;
+}
+
 unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsigned int attempts,
                                    ompl::RNG& rng) const {
   unsigned int kept = 0;
@@ -55,8 +74,13 @@ unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsign
     }
     if (!(total > 0.0)) break;
 
+    const double move = rng.uniform01();
+    if (move >= 1.0 - kPullShare) {
+      if (pull(path, rng, a, b)) ++kept;
+      continue;
+    }
     PathPoint p, q;
-    if (rng.uniform01() < kWaypointShare) {
+    if (move < kWaypointShare) {
       // Two waypoints at least two apart: the waypoints between them are dropped.
       std::size_t i = static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(segments) - 2));
       std::size_t j = static_cast<std::size_t>(

@@ -3,10 +3,11 @@
 // A solution found in the random geometric graph zig-zags between samples; in high
 // dimensions the graph needs very many samples before its paths straighten. Planners that
 // simplify each solution (AORRTC uses OMPL's PathSimplifier) converge much faster. This is
-// the same idea inside JIT*: two random points on the path (positions drawn uniformly by
-// cost along it, or waypoints), joined by a straight motion when that is cheaper and
-// valid; the part of the path between them is replaced. A change is kept only when it
-// lowers the objective's cost, so the cost never rises, whatever the objective.
+// the same idea inside JIT*. Each attempt is one of: two random points on the path
+// (positions drawn uniformly by cost along it, or two waypoints) joined by a straight
+// motion that replaces the part between them; or one waypoint pulled part of the way
+// toward the midpoint of its neighbours. A change is kept only when it lowers the
+// objective's cost and is valid, so the cost never rises, whatever the objective.
 //
 // Works on OMPL states through the space information (interpolation) and the objective
 // (motion costs); collision checks go through the caller's checks so that they are
@@ -48,6 +49,10 @@ class PathShortcut {
 
  private:
   double motionCost(const ompl::base::State* a, const ompl::base::State* b) const;
+  /** Moves a random interior waypoint part of the way to its neighbours' midpoint when
+   *  that is cheaper and valid (scratch states: midpoint, moved). */
+  bool pull(std::vector<ompl::base::State*>& path, ompl::RNG& rng, ompl::base::State* midpoint,
+            ompl::base::State* moved) const;
 
   ompl::base::SpaceInformationPtr si_;
   ompl::base::OptimizationObjectivePtr objective_;
