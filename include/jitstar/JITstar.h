@@ -101,7 +101,7 @@ struct JITstarSettings {
   double jitSampleDensity{2.0};
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
-  unsigned int shortcutAttempts{10};
+  unsigned int shortcutAttempts{0};
   double alpha{1.0};
   std::uint32_t seed{0};
   StatePenaltyFn statePenalty;  ///< empty: none (alpha has no effect)
@@ -161,7 +161,8 @@ class JITstar : public ompl::base::Planner {
   void setExpansionFraction(double f);
   double getExpansionFraction() const { return settings_.expansionFraction; }
   /** Random shortcuts tried on each new solution and once per batch on the best one
-   *  (10; 0 = off, the paper's JIT*): two points on the path joined by a straight motion when that is cheaper
+   *  (0 = off, the default: the shortened paths hug obstacles and can cut a corner
+   *  between two check points at the resolution): two points on the path joined by a straight motion when that is cheaper
    *  and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }

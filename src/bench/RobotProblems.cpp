@@ -115,7 +115,7 @@ nlohmann::json pathMetrics(const RobotModel& robot, const std::vector<std::vecto
 }  // namespace
 
 bool usesMotionPerformance(const std::string& planner) {
-  return planner == "JITstar" || planner == "JITstar-noShortcut" || planner == "JITstar-edge" ||
+  return planner == "JITstar" || planner == "JITstar-shortcut" || planner == "JITstar-edge" ||
          planner == "JITstar-sample";
 }
 

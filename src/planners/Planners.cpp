@@ -63,14 +63,17 @@ double maxEdgeLength(const ob::SpaceInformationPtr& si) {
   return std::min(length, si->getMaximumExtent());
 }
 
+/** Shortcut attempts of JITstar-shortcut (the best of 10 and 30 on the paper's problems). */
+constexpr unsigned int kShortcutAttempts = 10;
+
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name, bool edge,
                        bool sample, std::uint32_t seed, bool shortcuts = false) {
   auto p = std::make_shared<JITstar>(si, name);
   p->setUseJitEdge(edge);
   p->setUseJitSample(sample);
-  // Solution shortcutting is beyond the paper: only JITstar (and JITstar-noMP) use it, so
-  // that the ablations stay the paper's modules and JITstar-noJIT stays EIT*.
-  if (!shortcuts) p->setShortcutAttempts(0);
+  // Solution shortcutting is beyond the paper and off by default (docs/planner.md):
+  // only JITstar-shortcut uses it.
+  p->setShortcutAttempts(shortcuts ? kShortcutAttempts : 0);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
   // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
   if (!sample) p->setExpansionFraction(0.0);
@@ -89,14 +92,12 @@ using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std
 
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> kRegistry = {
-      {"JITstar",
+      {"JITstar", [](const ob::SpaceInformationPtr& si,
+                     std::uint32_t seed) { return makeJit(si, "JITstar", true, true, seed); }},
+      // JITstar with solution shortcutting (experimental, beyond the paper).
+      {"JITstar-shortcut",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar", true, true, seed, true);
-       }},
-      // The paper's JIT*: JITstar without solution shortcutting.
-      {"JITstar-noShortcut",
-       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-noShortcut", true, true, seed);
+         return makeJit(si, "JITstar-shortcut", true, true, seed, true);
        }},
       {"JITstar-noJIT",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
@@ -114,7 +115,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // problem leaves unconfigured (on abstract problems identical to JITstar).
       {"JITstar-noMP",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-noMP", true, true, seed, true);
+         return makeJit(si, "JITstar-noMP", true, true, seed);
        }},
       {"RRTConnect",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {

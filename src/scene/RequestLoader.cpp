@@ -164,6 +164,7 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
       const auto i = static_cast<Eigen::Index>(it->second);
       if (!(value >= robot.lowerLimits()[i] && value <= robot.upperLimits()[i])) {
         std::ostringstream os;
+        os.precision(17);  // a value just past a limit must not print as the limit
         os << what << ": joint '" << name << "' = " << value << " is outside its limits ["
            << robot.lowerLimits()[i] << ", " << robot.upperLimits()[i] << "]";
         throw SceneError(os.str());

@@ -23,6 +23,8 @@ void requireValid(const CollisionChecker& checker, const Eigen::VectorXd& q, con
   for (Eigen::Index i = 0; i < q.size(); ++i) {
     if (!(q[i] >= robot.lowerLimits()[i] && q[i] <= robot.upperLimits()[i])) {
       std::ostringstream os;
+      // Full precision: a value just past a limit must not print as the limit itself.
+      os.precision(17);
       os << what << ": joint '" << robot.jointNames()[static_cast<std::size_t>(i)] << "' = " << q[i]
          << " is outside its limits [" << robot.lowerLimits()[i] << ", " << robot.upperLimits()[i]
          << "]";

@@ -69,6 +69,7 @@ void expectReturnedPathSound(const Problem& problem, const ob::ProblemDefinition
   ASSERT_GE(path.size(), 2u);
   Problem toEnd = problem;
   toEnd.goal = path.back();
+  toEnd.optimalCost.reset();  // the optimum is the full problem's, not the partial path's
   EXPECT_TRUE(pathIsValid(toEnd, path));
   const double length = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>()->length();
   EXPECT_NEAR(validatePath(toEnd, path).length, length, 1e-9 * (1.0 + length));
@@ -139,6 +140,7 @@ TEST(JITstarRobustness, EmptySceneGivesTheStraightLine) {
     SCOPED_TRACE("dimension " + std::to_string(dim));
     Problem problem = makeNarrowPassage(dim);
     problem.boxes.clear();
+    problem.optimalCost.reset();  // the passage's optimum no longer holds
     const double line = validatePath(problem, {problem.start, problem.goal}).length;
     const PlanRun run = solve(problem, 50, 1);
     expectSolvedAndValid(problem, run);
@@ -151,6 +153,7 @@ TEST(JITstarRobustness, EmptySceneGivesTheStraightLine) {
 TEST(JITstarRobustness, ProvablyOptimalSolutionEndsTheSolveEarly) {
   Problem problem = makeNarrowPassage(4);
   problem.boxes.clear();
+  problem.optimalCost.reset();  // the passage's optimum no longer holds
   const PlanRun run = solve(problem, 1000000, 1);
   expectSolvedAndValid(problem, run);
   EXPECT_LT(run.stats.iterations, 1000u);
@@ -180,6 +183,7 @@ Problem walledOff() {
   // A wall across the whole space between start and goal: no passage at all.
   Problem problem = makeNarrowPassage(4);
   problem.boxes.clear();
+  problem.optimalCost.reset();  // the passage's optimum no longer holds
   problem.boxes.push_back({{0.0, 0.0, 0.0, 0.0}, {0.2, 1.0, 1.0, 1.0}});
   return problem;
 }

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "jitstar/Scene.h"
@@ -145,6 +146,16 @@ TEST(RequestLoading, ResolvesAgainstThePanda) {
   text.replace(text.find("position: 0.5"), 13, "position: 3.5");
   expectSceneError([&] { resolveRequest(panda, requestFromYaml(text)); },
                    "joint 'panda_joint1' = 3.5 is outside its limits");
+  // Just past the limit: printed in full, not rounded onto the limit.
+  {
+    std::ostringstream past;
+    past.precision(17);
+    past << panda.upperLimits()[0] + 1e-9;
+    text = kRequest;
+    text.replace(text.find("position: 0.5"), 13, "position: " + past.str());
+    expectSceneError([&] { resolveRequest(panda, requestFromYaml(text)); },
+                     "= " + past.str() + " is outside its limits");
+  }
   text = kRequest;
   text.replace(text.find("      - {joint_name: panda_joint7, position: 0.7}\n"), 50, "");
   expectSceneError([&] { resolveRequest(panda, requestFromYaml(text)); },

@@ -40,7 +40,9 @@ TEST(CliView, UnwritableViewIsAUsageError) {
              shellQuote(gpit("request.yaml")) + " --max-iterations 300 --seed 1 --view " +
              shellQuote(dir.file("no/such/dir/v.html")));
   EXPECT_EQ(r.status, 2) << r.out << r.err;
-  EXPECT_NE(r.err.find("error: path view"), std::string::npos) << r.err;
+  // Checked before planning: the folder is named.
+  EXPECT_NE(r.err.find("error: --view"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
 }
 
 TEST(CliView, ViewNeedsRobot) {
