@@ -88,6 +88,18 @@ void setBitParameters(og::BITstar& p) {
   p.setPruning(true);
 }
 
+#ifdef JITSTAR_HAVE_AORRTC
+/** OMPL 2.0.2's AORRTC builds its inner AOX RRT-Connect in setup(), but its destructor and
+ *  clear() use it unconditionally: one destroyed or cleared before setup() crashes. The
+ *  inner planner is made at construction (setup() replaces it as before). */
+class SafeAorrtc : public og::AORRTC {
+ public:
+  explicit SafeAorrtc(const ob::SpaceInformationPtr& si) : og::AORRTC(si) {
+    aox_planner = std::make_shared<og::AOXRRTConnect>(si);
+  }
+};
+#endif
+
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
 
 const std::vector<std::pair<std::string, Factory>>& registry() {
@@ -191,7 +203,7 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
 #ifdef JITSTAR_HAVE_AORRTC
       {"AORRTC",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
-         auto p = std::make_shared<og::AORRTC>(si);
+         auto p = std::make_shared<SafeAorrtc>(si);
          p->setRange(maxEdgeLength(si));
          return p;
        }},

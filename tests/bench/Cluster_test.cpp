@@ -24,7 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-
 /** Runs a /bin/sh command line, capturing its output. */
 CliResult runShell(const std::string& command) {
   TempDir dir;
@@ -316,6 +315,7 @@ TEST(ClusterCli, RunsStoppedBySigtermAreResumedNotReportedAsCrashes) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
+    setpgid(0, 0);  // its own process group, as a job step is
     const std::string cmd =
         "exec " + shellQuote(JITSTAR_CLI_PATH) + " " + args + " >/dev/null 2>/dev/null </dev/null";
     execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
@@ -331,7 +331,9 @@ TEST(ClusterCli, RunsStoppedBySigtermAreResumedNotReportedAsCrashes) {
     waitpid(pid, nullptr, 0);
     GTEST_SKIP() << "no timed run was seen (no /proc/PID/task/PID/children?)";
   }
-  kill(child, SIGTERM);
+  // As scancel does: every process of the job (the campaign and its timed run). Killing
+  // only the run raced with the run writing its result on a loaded machine.
+  kill(-pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
