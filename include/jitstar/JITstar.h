@@ -61,7 +61,7 @@ struct JITstarStatistics {
   /** Batches that drew expansion samples: begun while no solution was known and the
    *  reverse search could not reach the start, with expansion_fraction > 0. */
   std::uint64_t stalledBatches{0};
-  std::uint64_t expansionSamples{0};  ///< samples placed next to the stalled reverse tree
+  std::uint64_t expansionSamples{0};   ///< samples placed next to the stalled reverse tree
   std::uint64_t solutionShortcuts{0};  ///< shortcuts kept on the best solution path
   double bestCost{std::numeric_limits<double>::infinity()};
 };
@@ -162,8 +162,8 @@ class JITstar : public ompl::base::Planner {
   double getExpansionFraction() const { return settings_.expansionFraction; }
   /** Random shortcuts tried on each new solution and once per batch on the best one
    *  (0 = off, the default: the shortened paths hug obstacles and can cut a corner
-   *  between two check points at the resolution): two points on the path joined by a straight motion when that is cheaper
-   *  and valid (beyond the paper; docs/planner.md). */
+   *  between two check points at the resolution): two points on the path joined by a straight
+   * motion when that is cheaper and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }
   /** alpha of the key mixing (1 = plain cost keys). */

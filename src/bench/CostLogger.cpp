@@ -103,9 +103,9 @@ BestCostReader solutionReader(const ompl::base::ProblemDefinitionPtr& pdef) {
 
 CostPoller::CostPoller(CostHistory& history, std::vector<BestCostReader> readers,
                        double frequency) {
-  readers.erase(std::remove_if(readers.begin(), readers.end(),
-                               [](const BestCostReader& r) { return !r; }),
-                readers.end());
+  readers.erase(
+      std::remove_if(readers.begin(), readers.end(), [](const BestCostReader& r) { return !r; }),
+      readers.end());
   if (readers.empty()) return;
   const auto period = std::chrono::duration<double>(1.0 / std::max(frequency, 1e-3));
   thread_ = std::thread([this, &history, readers = std::move(readers), period] {

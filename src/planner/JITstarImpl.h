@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "graph/EdgeValidator.h"
-#include "refine/PathShortcut.h"
 #include "graph/Graph.h"
 #include "jitstar/JITstar.h"
+#include "refine/PathShortcut.h"
 #include "sampling/InformedSampling.h"
 #include "search/EdgeQueue.h"
 
