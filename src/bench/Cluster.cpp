@@ -28,14 +28,6 @@ nlohmann::ordered_json campaignJson(const BenchConfig& config, std::size_t shard
   return j;
 }
 
-std::string readText(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw BenchError("cannot read '" + path.string() + "': " + std::strerror(errno));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 std::string configText(const BenchConfig& config) { return toJson(config).dump(2) + "\n"; }
 
 /** Writes config.json unless it already holds this text (a campaign may be reopened while

@@ -17,6 +17,8 @@ namespace {
 constexpr const char* kIdentityFile = "benchmark.json";
 constexpr const char* kFormat = "jitstar-benchmark-1";
 
+}  // namespace
+
 std::string readText(const fs::path& path) {
   std::ifstream in(path);
   if (!in) throw BenchError("cannot read '" + path.string() + "': " + std::strerror(errno));
@@ -24,8 +26,6 @@ std::string readText(const fs::path& path) {
   ss << in.rdbuf();
   return ss.str();
 }
-
-}  // namespace
 
 void writeFileAtomically(const fs::path& path, const std::string& text) {
   try {

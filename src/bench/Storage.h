@@ -15,6 +15,9 @@ namespace jitstar::bench {
  *  it: readers never see a partial file); throws BenchError. */
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
+/** The whole text of a file the campaign wrote; throws BenchError naming it. */
+std::string readText(const std::filesystem::path& path);
+
 /** The folder of a campaign. */
 class Storage {
  public:
