@@ -103,6 +103,7 @@ struct JITstarSettings {
   double expansionFraction{0.5};
   unsigned int shortcutAttempts{0};
   double alpha{1.0};
+  bool admissibleStop{true};
   std::uint32_t seed{0};
   StatePenaltyFn statePenalty;  ///< empty: none (alpha has no effect)
   SampleFilterFn sampleFilter;  ///< empty: every valid sample passes
@@ -169,6 +170,13 @@ class JITstar : public ompl::base::Planner {
   /** alpha of the key mixing (1 = plain cost keys). */
   void setAlpha(double a);
   double getAlpha() const { return settings_.alpha; }
+  /** With mixed keys (alpha < 1 and a penalty), stop each search only when no queued edge
+   *  can improve the solution, by the smallest cost bound in the queue (true, the
+   *  default), or when the top edge cannot (false: the paper's rule, taken over from
+   *  EIT*'s cost-ordered queues; it ends batches before improving edges into badly
+   *  conditioned states). No effect without mixed keys. */
+  void setAdmissibleStop(bool b) { settings_.admissibleStop = b; }
+  bool getAdmissibleStop() const { return settings_.admissibleStop; }
   /** Seed of the planner's own random numbers; 0 = draw one from OMPL's RNG. A set seed
    *  is re-applied at every clear(), so repeated solves are identical. */
   void setSeed(std::uint32_t seed) { settings_.seed = seed; }

@@ -50,6 +50,8 @@ void JITstar::declareParameters() {
   declareParam<unsigned int>("shortcut_attempts", this, &JITstar::setShortcutAttempts,
                              &JITstar::getShortcutAttempts, "0:1:100000");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
+  declareParam<bool>("admissible_stop", this, &JITstar::setAdmissibleStop,
+                     &JITstar::getAdmissibleStop, "0,1");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
 

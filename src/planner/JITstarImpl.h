@@ -133,10 +133,11 @@ class JITstar::Impl {
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty of
    *  the edge's target t, with the alpha the problem started with. */
   double mixKey(double cost, VertexId t) const {
-    const double alpha = settings_.alpha;
-    return alpha >= 1.0 || !settings_.statePenalty ? cost
-                                                   : alpha * cost + (1.0 - alpha) * penalty(t);
+    return mixedKeys() ? settings_.alpha * cost + (1.0 - settings_.alpha) * penalty(t) : cost;
   }
+  /** Whether the penalty enters the keys (alpha < 1 with a penalty): the queues are then
+   *  not ordered by cost bound, and their stop rules use EdgeQueue::minCostBound(). */
+  bool mixedKeys() const { return settings_.alpha < 1.0 && settings_.statePenalty != nullptr; }
   /** The vertex's penalty, computed on first use. */
   double penalty(VertexId v) const {
     const auto& x = graph_[v];

@@ -59,6 +59,12 @@ class JITstar::Impl::TestAccess {
     impl_->setReverseParent(child, parent, costToGo);
   }
   void iterateForwardSearch() { impl_->iterateForwardSearch(); }
+  void iterateReverseSearch() { impl_->iterateReverseSearch(); }
+  bool continueForwardSearch() const { return impl_->continueForwardSearch(); }
+  bool continueReverseSearch() const { return impl_->continueReverseSearch(); }
+  /** Orders the forward search by cost (as after a first solution). */
+  void setCostOrdered(bool on) { impl_->setCostOrdered(on); }
+  planner::EdgeQueue& reverseQueue() { return impl_->reverseQueue_; }
   void jitEdgeForward(VertexId s, VertexId t) { impl_->jitEdgeForward(s, t); }
   void jitEdgeReverse(VertexId s, VertexId t) { impl_->jitEdgeReverse(s, t); }
   std::size_t jitSample(VertexId s, VertexId t) { return impl_->jitSample(s, t); }

@@ -1,12 +1,12 @@
 // The motion-performance module's effect on the paper-style tasks, as a property of seeded
-// runs with an iteration budget (no timing): over six runs, JIT* with the module finds
+// runs with an iteration budget (no timing): over 20 runs, JIT* with the module finds
 // paths whose median smallest sigma_min (over the arms and along the path) is higher than
 // without it, on GPIT (one arm) and PWT (two arms, five stages) at 2,000 iterations and on
-// DOPOT (two arms, two stages) at 5,000. Measured at commit 5b48ce4: GPIT 0.1815 against
-// 0.1812 (a margin of 3e-4; 0.180 against 0.169 before expansion sampling), PWT 0.205
-// against 0.177, DOPOT 0.163 against 0.119. DOPOT got the longer budget when, before
-// expansion sampling, its median at 2,000 iterations was lower with the module (0.101
-// against 0.130).
+// DOPOT (two arms, two stages) at 5,000. Measured with the admissible stop rules
+// (`admissible_stop`, the default): GPIT 0.176 against 0.169, PWT 0.174 against 0.148,
+// DOPOT 0.140 against 0.134. Six runs were too few: with the admissible rules their
+// median on PWT was lower with the module (0.175 against 0.177) while 20 runs of the same
+// seeds series show the gain above.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -26,7 +26,7 @@ double medianMinSigma(const std::string& spec, const std::string& planner,
   bench::BenchConfig config;
   config.problems = {spec};
   config.planners = {planner};
-  config.runs = 6;
+  config.runs = 20;
   const bench::NamedProblem problem = bench::resolveProblems(config).at(0);
   std::vector<double> sigma;
   for (std::size_t run = 0; run < config.runs; ++run) {
@@ -49,7 +49,7 @@ double medianMinSigma(const std::string& spec, const std::string& planner,
 
 TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnAllThreeTasks) {
   // A property of the planner's choices, not of memory safety (RobotBench and
-  // CliRobotPlan run the same code under the sanitizers): about 6 s in a Release build,
+  // CliRobotPlan run the same code under the sanitizers): about 15 s in a Release build,
   // minutes under ASan.
   if (kUnderSanitizer) GTEST_SKIP() << "statistical planner property; slow under sanitizers";
   JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");

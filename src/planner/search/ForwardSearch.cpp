@@ -87,9 +87,11 @@ void JITstar::Impl::restartForwardSearch() {
 
 bool JITstar::Impl::continueForwardSearch() const {
   if (forwardQueue_.empty()) return false;
-  const auto& key = forwardQueue_.top().key;
-  if (costOrdered_) return key.costBound < bestCost_;
-  return key.primary < kInf;
+  // After the first solution: while some queued edge can still improve it. With mixed
+  // keys that edge need not be the top (alpha C + (1 - alpha) D orders a cheap edge into a
+  // badly conditioned state behind dearer ones), so the bound is the queue's smallest.
+  if (costOrdered_) return forwardQueue_.minCostBound() < bestCost_;
+  return forwardQueue_.top().key.primary < kInf;
 }
 
 void JITstar::Impl::setCostOrdered(bool on) {
@@ -151,6 +153,13 @@ void JITstar::Impl::reportSolution() {
 }
 
 void JITstar::Impl::iterateForwardSearch() {
+  // Tops that cannot improve the solution (only with mixed keys: otherwise the search
+  // stops before them) are dropped unchecked, in the same iteration: one iteration is one
+  // edge that can improve it (continueForwardSearch says one is queued).
+  if (costOrdered_)
+    while (!forwardQueue_.empty() && forwardQueue_.top().key.costBound >= bestCost_)
+      forwardQueue_.pop();
+  if (forwardQueue_.empty()) return;
   const auto edge = forwardQueue_.pop();
   const VertexId s = edge.source;
   const VertexId t = edge.target;

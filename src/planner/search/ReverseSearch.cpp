@@ -74,21 +74,31 @@ void JITstar::Impl::expandReverse(VertexId v) {
 
 bool JITstar::Impl::continueReverseSearch() const {
   if (reverseQueue_.empty()) return false;
-  const auto& top = reverseQueue_.top();
-  if (top.key.costBound >= bestCost_) return false;
+  // No queued edge can lead to a better solution: the smallest cost bound of the queue,
+  // which is the top's only when the queue is ordered by cost (with mixed keys a cheap
+  // edge into a badly conditioned state waits behind dearer ones).
+  if (reverseQueue_.minCostBound() >= bestCost_) return false;
   if (forwardQueue_.empty()) return true;
-  // Continue until the target of the best forward edge has its final reverse values.
+  // Continue until the target of the best forward edge is settled in the order the queue
+  // uses: no queued edge comes before the target's own key (its cost bound, or the mixed
+  // key alpha C + (1 - alpha) D of it).
   const VertexId t = forwardQueue_.top().target;
   if (!reverseValid(t)) return true;
-  return top.key.costBound < graph_[t].costToGo + graph_[t].costToComeHeuristic;
+  const double targetBound = graph_[t].costToGo + graph_[t].costToComeHeuristic;
+  if (!settings_.admissibleStop) return reverseQueue_.top().key.costBound < targetBound;
+  return reverseQueue_.top().key.primary < mixKey(targetBound, t);
 }
 
 void JITstar::Impl::iterateReverseSearch() {
+  // As in the forward search: edges that cannot lead to a better solution go unchecked in
+  // the same iteration.
+  while (!reverseQueue_.empty() && reverseQueue_.top().key.costBound >= bestCost_)
+    reverseQueue_.pop();
+  if (reverseQueue_.empty()) return;
   const auto edge = reverseQueue_.pop();
   const VertexId s = edge.source;
   const VertexId t = edge.target;
   if (!reverseValid(s) || graph_[t].isGoal) return;
-  if (edge.key.costBound >= bestCost_) return;
   const double costToGo = h(s) + costHeuristic(s, t);
   if (costToGo >= h(t)) return;
   if (!validator_.sparseValid(s, t, sparseLevel_)) return;
