@@ -63,12 +63,13 @@ struct JITstarStatistics {
   std::uint64_t stalledBatches{0};
   std::uint64_t expansionSamples{0};   ///< samples placed next to the stalled reverse tree
   std::uint64_t solutionShortcuts{0};  ///< shortcuts kept on the best solution path
+  std::uint64_t goalStates{0};         ///< goal states in the graph (taken at the start and later)
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
 /** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
  *  the planner publishes, resets and reads its progress counters. */
-inline constexpr std::array<std::uint64_t JITstarStatistics::*, 15> kStatisticsCounters{
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 16> kStatisticsCounters{
     &JITstarStatistics::iterations,
     &JITstarStatistics::stateCollisionChecks,
     &JITstarStatistics::edgeCollisionChecks,
@@ -83,7 +84,8 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 15> kStatisticsC
     &JITstarStatistics::unfilteredBatches,
     &JITstarStatistics::stalledBatches,
     &JITstarStatistics::expansionSamples,
-    &JITstarStatistics::solutionShortcuts};
+    &JITstarStatistics::solutionShortcuts,
+    &JITstarStatistics::goalStates};
 
 /** The parameters of JIT*, as set on the planner (defaults here). A problem copies them
  *  when it starts, at the first solve() after setup(), clear() or
@@ -102,6 +104,7 @@ struct JITstarSettings {
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
   unsigned int shortcutAttempts{0};
+  unsigned int goalSamplesPerBatch{1};
   double alpha{1.0};
   bool admissibleStop{true};
   std::uint32_t seed{0};
@@ -167,6 +170,13 @@ class JITstar : public ompl::base::Planner {
    * motion when that is cheaper and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }
+  /** Goal regions that are sampled (an OMPL GoalSampleableRegion that is not a set of
+   *  goal states, e.g. the IK solutions of a pose): the solve starts with one goal state
+   *  and draws this many more at every batch, up to 100 in all (1; 0 = only the first).
+   *  Sets of goal states (GoalState, GoalStates, GoalLazySamples) give every state they
+   *  hold at the start and every state they add later at the next batch. */
+  void setGoalSamplesPerBatch(unsigned int n) { settings_.goalSamplesPerBatch = n; }
+  unsigned int getGoalSamplesPerBatch() const { return settings_.goalSamplesPerBatch; }
   /** alpha of the key mixing (1 = plain cost keys). */
   void setAlpha(double a);
   double getAlpha() const { return settings_.alpha; }

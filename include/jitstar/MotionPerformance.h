@@ -87,10 +87,12 @@ GoalOptimisationResult optimiseGoal(const RobotModel& model, const Eigen::Vector
                                     const GoalOptimisationOptions& options = {});
 
 /** Damped least-squares (Levenberg-Marquardt) IK onto the arms' target poses, changing
- *  only the arms' joints; returns false if it did not converge to the tolerance. */
+ *  only the arms' joints; returns false if it did not converge to the tolerance. With
+ *  clampToLimits every step is clamped to the joint limits (a projected step: arms with
+ *  tight limits such as Baxter's leave them from most starting points otherwise). */
 bool projectToPoses(const RobotModel& model, const std::vector<std::size_t>& arms,
                     const std::vector<Eigen::Isometry3d>& targets, Eigen::VectorXd& q,
-                    unsigned int iterations, double tolerance);
+                    unsigned int iterations, double tolerance, bool clampToLimits = false);
 
 /** Null-space path refinement (the paper's motion-performance module). */
 struct PathRefinementOptions {

@@ -32,7 +32,8 @@ bool withinTolerance(const Vector6d& e, double tolerance) {
 
 /** Levenberg-Marquardt on one arm's joints; q is changed in place. */
 bool projectArm(const RobotModel& model, std::size_t arm, const Eigen::Isometry3d& target,
-                Eigen::VectorXd& q, unsigned int iterations, double tolerance) {
+                Eigen::VectorXd& q, unsigned int iterations, double tolerance,
+                bool clampToLimits = false) {
   const std::vector<std::size_t> joints = model.armJoints(arm);
   const auto n = static_cast<Eigen::Index>(joints.size());
   Vector6d error = poseError(target, model.endEffectorPose(arm, q));
@@ -43,7 +44,12 @@ bool projectArm(const RobotModel& model, std::size_t arm, const Eigen::Isometry3
         J * J.transpose() + damping * Eigen::Matrix<double, 6, 6>::Identity();
     const Eigen::VectorXd dq = J.transpose() * JJt.ldlt().solve(error);
     Eigen::VectorXd trial = q;
-    for (Eigen::Index i = 0; i < n; ++i) trial[static_cast<Eigen::Index>(joints[i])] += dq[i];
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const auto j = static_cast<Eigen::Index>(joints[i]);
+      trial[j] += dq[i];
+      if (clampToLimits)
+        trial[j] = std::clamp(trial[j], model.lowerLimits()[j], model.upperLimits()[j]);
+    }
     const Vector6d trialError = poseError(target, model.endEffectorPose(arm, trial));
     if (trialError.norm() < error.norm()) {
       q = trial;
@@ -92,13 +98,14 @@ Eigen::MatrixXd nullSpaceBasis(const Eigen::Matrix<double, 6, Eigen::Dynamic>& J
 
 bool projectToPoses(const RobotModel& model, const std::vector<std::size_t>& arms,
                     const std::vector<Eigen::Isometry3d>& targets, Eigen::VectorXd& q,
-                    unsigned int iterations, double tolerance) {
+                    unsigned int iterations, double tolerance, bool clampToLimits) {
   if (arms.size() != targets.size())
     throw std::invalid_argument("projectToPoses: one target pose per arm");
   requireConfiguration(model, q, "projectToPoses");
   bool converged = true;
   for (std::size_t i = 0; i < arms.size(); ++i)
-    converged = projectArm(model, arms[i], targets[i], q, iterations, tolerance) && converged;
+    converged = projectArm(model, arms[i], targets[i], q, iterations, tolerance, clampToLimits) &&
+                converged;
   return converged;
 }
 

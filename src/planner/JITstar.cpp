@@ -49,6 +49,8 @@ void JITstar::declareParameters() {
                        &JITstar::getExpansionFraction, "0.0:0.05:1.0");
   declareParam<unsigned int>("shortcut_attempts", this, &JITstar::setShortcutAttempts,
                              &JITstar::getShortcutAttempts, "0:1:100000");
+  declareParam<unsigned int>("goal_samples_per_batch", this, &JITstar::setGoalSamplesPerBatch,
+                             &JITstar::getGoalSamplesPerBatch, "0:1:100");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
   declareParam<bool>("admissible_stop", this, &JITstar::setAdmissibleStop,
                      &JITstar::getAdmissibleStop, "0,1");
@@ -72,6 +74,7 @@ void JITstar::declareProgressProperties() {
                              count(&JITstarStatistics::edgeCollisionChecks));
   addPlannerProgressProperty("samples INTEGER", count(&JITstarStatistics::samples));
   addPlannerProgressProperty("vertices INTEGER", count(&JITstarStatistics::vertices));
+  addPlannerProgressProperty("goal states INTEGER", count(&JITstarStatistics::goalStates));
 }
 
 void JITstar::setBatchSize(unsigned int n) {

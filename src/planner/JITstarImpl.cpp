@@ -119,8 +119,12 @@ bool JITstar::Impl::initialise(ompl::base::PlannerInputStates& pis,
     status = ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     return false;
   }
-  for (const ompl::base::State* goal = pis.nextGoal(ptc);
-       goal != nullptr && goals_.size() < kMaxGoals; goal = pis.nextGoal()) {
+  pis_ = &pis;
+  // Every state of a set of goal states; one sample of any other region (more follow at
+  // each batch: sampling a region, e.g. solving IK, costs time before a first solution).
+  const bool goalStates = pdef_->getGoal()->hasType(ompl::base::GOAL_STATES);
+  for (const ompl::base::State* goal = pis.nextGoal(ptc); goal != nullptr;
+       goal = goalStates && goals_.size() < kMaxGoals ? pis.nextGoal() : nullptr) {
     const VertexId id = graph_.add(goal);
     graph_[id].isGoal = true;
     goals_.push_back(id);
@@ -164,6 +168,40 @@ bool JITstar::Impl::initialise(ompl::base::PlannerInputStates& pis,
   return true;
 }
 
+JITstar::Impl::VertexId JITstar::Impl::addGoal(const ompl::base::State* goal) {
+  const VertexId id = graph_.add(goal);
+  graph_[id].isGoal = true;
+  goals_.push_back(id);
+  auto& g = graph_[id];
+  g.costToComeHeuristic = costHeuristic(starts_.front(), id);
+  g.effortToComeHeuristic = validator_.segmentEffort(graph_[starts_.front()].state, g.state);
+  g.costToGoHeuristic = 0.0;
+  for (VertexId v : graph_.ids()) {
+    if (v == id) continue;
+    auto& x = graph_[v];
+    if (!x.isGoal) x.costToGoHeuristic = std::min(x.costToGoHeuristic, costHeuristic(v, id));
+  }
+  // The hyperspheroid of one start and one goal no longer holds the informed set.
+  phs_.reset();
+  return id;
+}
+
+std::size_t JITstar::Impl::takeNewGoals() {
+  if (pis_ == nullptr || goals_.size() >= kMaxGoals) return 0;
+  const bool goalStates = pdef_->getGoal()->hasType(ompl::base::GOAL_STATES);
+  const std::size_t draws = goalStates ? kMaxGoals : settings_.goalSamplesPerBatch;
+  std::size_t added = 0;
+  for (std::size_t i = 0; i < draws && goals_.size() < kMaxGoals; ++i) {
+    if (!pis_->haveMoreGoalStates()) break;
+    // One draw without waiting: a sample of a region that is invalid yields nothing.
+    const ompl::base::State* goal = pis_->nextGoal();
+    if (goal == nullptr) continue;
+    addGoal(goal);
+    ++added;
+  }
+  return added;
+}
+
 bool JITstar::Impl::provenOptimal() const {
   return hasExactSolution() &&
          bestCost_ <= graph_[starts_.front()].costToGoHeuristic * (1.0 + kProvenOptimalTolerance);
@@ -188,6 +226,7 @@ JITstarStatistics JITstar::Impl::statistics() const {
   s.stateCollisionChecks = validator_.counters().stateChecks;
   s.edgeCollisionChecks = validator_.counters().edgeChecks;
   s.vertices = graph_.size();
+  s.goalStates = goals_.size();
   s.bestCost = bestCost_;
   return s;
 }

@@ -93,6 +93,8 @@ class JITstar::Impl {
   planner::EdgeValidator validator_;
   std::vector<VertexId> starts_;
   std::vector<VertexId> goals_;
+  /** The planner's input states (starts and goals), kept for goals sampled later. */
+  ompl::base::PlannerInputStates* pis_{nullptr};
 
   // ---- Sampling ----
   ompl::RNG rng_;
@@ -156,6 +158,12 @@ class JITstar::Impl {
   double costHeuristic(VertexId a, VertexId b) const;
   double cost(VertexId a, VertexId b) const;
   double informedMeasure() const;
+  /** Adds a goal vertex, sets its heuristics and lowers every vertex's cost-to-go
+   *  heuristic to it (goals taken after the start). */
+  VertexId addGoal(const ompl::base::State* goal);
+  /** Takes the goal states the input states offer at a new batch (see
+   *  JITstar::setGoalSamplesPerBatch); returns how many were added. */
+  std::size_t takeNewGoals();
   bool inInformedSet(const ompl::base::State* s) const;
   VertexId addVertex(const ompl::base::State* s, bool linkNow);
 

@@ -80,7 +80,7 @@ TEST(CliOutputs, OutputEqualToTheProblemFileIsRefused) {
   const std::string problem = dir.file("same.json");
   saveProblem(makeNarrowPassage(2), problem);
   const std::string before = readFile(problem);
-  for (const std::string out : {problem, dir.file("./same.json"), dir.file("x/../same.json")}) {
+  for (const std::string& out : {problem, dir.file("./same.json"), dir.file("x/../same.json")}) {
     SCOPED_TRACE(out);
     expectRefusedBeforePlanning(runCli("plan --planner RRTConnect --max-iterations 300 --problem " +
                                        shellQuote(problem) + " --out " + shellQuote(out)),

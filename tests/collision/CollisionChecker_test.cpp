@@ -98,7 +98,7 @@ TEST(CollisionChecker, PlanarArmAgainstBoxesCylindersSpheres) {
   cyl.pose =
       Eigen::Translation3d(0.0, 0.5, 0.0) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY());
   cyl.object = "can";
-  const CollisionChecker withCan(robot, Scene{{cyl}});
+  const CollisionChecker withCan(robot, Scene{{cyl}, "test"});
   q << M_PI / 2, 0.0;  // elbow sphere at (0, 0.5): inside the can
   EXPECT_TRUE(withCan.inCollision(q));
   q << M_PI / 2 - 0.5, 0.0;
@@ -108,7 +108,7 @@ TEST(CollisionChecker, PlanarArmAgainstBoxesCylindersSpheres) {
   ball.type = ScenePrimitive::Type::Sphere;
   ball.dimensions = {0.1};
   ball.pose = Eigen::Isometry3d(Eigen::Translation3d(0.0, -0.8, 0.0));
-  const CollisionChecker withBall(robot, Scene{{ball}});
+  const CollisionChecker withBall(robot, Scene{{ball}, "test"});
   q << -M_PI / 2, 0.0;
   EXPECT_TRUE(withBall.inCollision(q));
   q << -M_PI / 2 + 0.3, 0.0;

@@ -62,6 +62,7 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   // The best path keeps shortening between the graph's improvements.
   shortenSolution(settings_.shortcutAttempts);
   if (settings_.useGraphPruning) prune();
+  takeNewGoals();
   const unsigned int batch = settings_.batchSize;
   unsigned int added = 0;
   expanding_ = settings_.expansionFraction > 0.0 && reverseSearchStalled();
