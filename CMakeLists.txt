@@ -86,10 +86,6 @@ message(STATUS "Building against OMPL ${OMPL_VERSION}")
 set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
-# Robot and scene loading (src/robot, src/scene): private dependencies of the library.
-target_include_directories(jitstar SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
-target_link_libraries(jitstar PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
-target_compile_definitions(jitstar PRIVATE JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}")
 add_subdirectory(apps/jitstar)
 
 if(JITSTAR_BUILD_TESTS)

@@ -10,7 +10,11 @@
 
 #include <random>
 
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 
 namespace {

@@ -15,7 +15,10 @@
 #include <vector>
 
 #include "jitstar/Bench.h"
+#include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
+#include "jitstar/RobotRun.h"
 #include "jitstar/Scene.h"
 
 namespace {

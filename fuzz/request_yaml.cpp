@@ -6,6 +6,7 @@
 #include <string>
 
 #include "FuzzInput.h"
+#include "jitstar/MotionRequest.h"
 #include "jitstar/Scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,21 +1,127 @@
-file(GLOB_RECURSE JITSTAR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(jitstar ${JITSTAR_SOURCES})
-target_include_directories(jitstar
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/planner)
-target_link_libraries(jitstar PUBLIC ompl_external Eigen3::Eigen nlohmann_json::nlohmann_json
-                              PRIVATE Boost::boost)
-target_compile_options(jitstar PRIVATE ${JITSTAR_WARNINGS})
-# The benchmark reports render figures with this script (python3 + matplotlib).
-target_compile_definitions(jitstar PRIVATE
-  JITSTAR_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py")
-# Presets find the repository's task scenes here.
-target_compile_definitions(jitstar PRIVATE JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-# OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them once.
+# The libraries, each with its public headers in include/jitstar and one-way
+# dependencies (docs/architecture.md, "Libraries"):
+#
+#   jitstar_core      the planner and the abstract problems          OMPL, Eigen, JSON
+#   jitstar_planners  the planner registry (JIT* variants, OMPL's)   core
+#   jitstar_robot     robots, scenes, collision, motion performance  core (+ urdfdom,
+#                                                                    TinyXML, yaml-cpp)
+#   jitstar_bench     timed runs, the robot pipeline, campaigns      core, planners, robot
+#   jitstar_view      the HTML path view                             robot
+#
+# `jitstar` links them all (apps, tests and downstream projects link that one name).
+# tests/include_direction.cmake checks that no source includes a header of a layer above.
+
+add_library(jitstar_core
+  planner/JITstar.cpp
+  planner/JITstarImpl.cpp
+  planner/geometry/UnitBall.cpp
+  planner/graph/EdgeValidator.cpp
+  planner/graph/Graph.cpp
+  planner/jit/JitEdge.cpp
+  planner/jit/JitSample.cpp
+  planner/jit/LensRegion.cpp
+  planner/refine/PathShortcut.cpp
+  planner/refine/SolutionShortcut.cpp
+  planner/sampling/Batch.cpp
+  planner/sampling/ExpansionSampling.cpp
+  planner/sampling/InformedSampling.cpp
+  planner/search/ForwardSearch.cpp
+  planner/search/ReverseSearch.cpp
+  problems/Files.cpp
+  problems/Problem.cpp
+  problems/ProblemJson.cpp
+  problems/ProblemSetup.cpp)
+target_include_directories(jitstar_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
+target_link_libraries(jitstar_core PUBLIC ompl_external Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_library(jitstar_planners planners/Planners.cpp)
+target_link_libraries(jitstar_planners PUBLIC jitstar_core)
+
+add_library(jitstar_robot
+  collision/CollisionChecker.cpp
+  collision/LaneChecker.cpp
+  collision/OmplCheckers.cpp
+  collision/SphereRobot.cpp
+  motion/DangerField.cpp
+  motion/DangerFieldRobot.cpp
+  motion/Manipulability.cpp
+  motion/ManipulabilityObjective.cpp
+  motion/NullSpaceGoal.cpp
+  motion/PathRefinement.cpp
+  motion/PlannerSetup.cpp
+  motion/RobotManipulability.cpp
+  motion/SegmentDistance.cpp
+  robot/DhLoader.cpp
+  robot/InputFile.cpp
+  robot/Presets.cpp
+  robot/RobotBuilder.cpp
+  robot/RobotModel.cpp
+  robot/SrdfReader.cpp
+  robot/UrdfCollisions.cpp
+  robot/UrdfLoader.cpp
+  scene/RequestLoader.cpp
+  scene/RobotProblem.cpp
+  scene/SceneLoader.cpp)
+target_link_libraries(jitstar_robot PUBLIC jitstar_core)
+# URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private.
+target_include_directories(jitstar_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
+                                                        ${TINYXML_INCLUDE_DIR})
+target_link_libraries(jitstar_robot PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
+
+add_library(jitstar_bench
+  bench/Cluster.cpp
+  bench/Config.cpp
+  bench/CostLogger.cpp
+  bench/OmplLog.cpp
+  bench/Report.cpp
+  bench/Reports.cpp
+  bench/RobotProblems.cpp
+  bench/RobotRun.cpp
+  bench/Run.cpp
+  bench/Runner.cpp
+  bench/Slurm.cpp
+  bench/Statistics.cpp
+  bench/Storage.cpp)
+target_link_libraries(jitstar_bench PUBLIC jitstar_core jitstar_planners jitstar_robot)
+
+add_library(jitstar_view
+  view/Geometry.cpp
+  view/PathView.cpp
+  view/Script.cpp)
+target_link_libraries(jitstar_view PUBLIC jitstar_robot)
+
+set(JITSTAR_LIBRARIES jitstar_core jitstar_planners jitstar_robot jitstar_bench jitstar_view)
+foreach(lib IN LISTS JITSTAR_LIBRARIES)
+  target_include_directories(${lib}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${lib} PRIVATE ${JITSTAR_WARNINGS})
+  # Boost's header-only libraries (OMPL's headers use them); the same definitions in every
+  # library keep the core's precompiled header usable in all of them.
+  target_link_libraries(${lib} PRIVATE Boost::boost)
+endforeach()
+
+add_library(jitstar INTERFACE)
+target_link_libraries(jitstar INTERFACE ${JITSTAR_LIBRARIES})
+
+# The preset robots and MotionBenchMaker problems (../shared/data), the repository's task
+# scenes, and the figure script (python3 + matplotlib) of benchmark reports.
+set_source_files_properties(robot/Presets.cpp PROPERTIES COMPILE_DEFINITIONS
+  "JITSTAR_SHARED_DATA_DIR=\"${JITSTAR_SHARED_DATA_DIR}\"")
+set_source_files_properties(bench/Config.cpp PROPERTIES COMPILE_DEFINITIONS
+  "JITSTAR_REPO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
+set_source_files_properties(bench/Reports.cpp PROPERTIES COMPILE_DEFINITIONS
+  "JITSTAR_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py\"")
+
+# OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them
+# once, in the core, and reuse that in the other libraries.
 if(JITSTAR_PRECOMPILED_HEADERS)
-  target_precompile_headers(jitstar PRIVATE
+  target_precompile_headers(jitstar_core PRIVATE
     <algorithm> <cmath> <memory> <string> <vector>
     <Eigen/Dense> <nlohmann/json.hpp>
     <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>
     <ompl/base/spaces/RealVectorStateSpace.h> <ompl/geometric/PathGeometric.h>)
+  foreach(lib jitstar_robot jitstar_bench jitstar_view)
+    target_precompile_headers(${lib} REUSE_FROM jitstar_core)
+  endforeach()
 endif()

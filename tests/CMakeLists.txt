@@ -15,3 +15,7 @@ if(JITSTAR_PRECOMPILED_HEADERS)
     <ompl/base/spaces/RealVectorStateSpace.h> <ompl/geometric/PathGeometric.h>)
 endif()
 gtest_discover_tests(jitstar_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The libraries' include direction (src/CMakeLists.txt, docs/architecture.md).
+add_test(NAME include_direction
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/include_direction.cmake)

@@ -21,13 +21,12 @@
 #include "Commands.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
-#include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
-
-namespace ob = ompl::base;
+#include "jitstar/Robot.h"
+#include "jitstar/Run.h"
 
 namespace jitstar::cli {
 namespace {
@@ -52,21 +51,14 @@ struct PlanOptions {
   bool iterationsGiven{false};
 };
 
-/** Statuses that mean the planner could not work on the problem (or its path was wrong). */
-bool isInvalidStatus(const std::string& status) {
-  return status != ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() &&
-         status != ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() &&
-         status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
-}
-
-nlohmann::ordered_json resultJson(const Problem& problem, const PlanOptions& o, double timeLimit,
+nlohmann::ordered_json resultJson(const Problem& problem, const PlanOptions& o,
                                   const bench::RunRecord& r) {
   using nlohmann::ordered_json;
   ordered_json j;
   j["planner"] = o.planner;
   j["problem"] = toOrderedJson(problem);
   j["seed"] = o.seed;
-  addRunFields(j, r, timeLimit);
+  addRunFields(j, r);
   return j;
 }
 
@@ -111,9 +103,7 @@ void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o
 }
 
 /** The robot's URDF file, unless --robot names a preset. */
-bool robotIsFile(const RobotPlanOptions& o) {
-  return o.given() && o.robot != "panda" && o.robot != "baxter" && o.robot != "two-pandas";
-}
+bool robotIsFile(const RobotPlanOptions& o) { return o.given() && !RobotModel::isPreset(o.robot); }
 
 /** Output files are checked before any planning: each can be written (jitstar/Files.h:
  *  checkOutputFile), none is an input file or another output. */
@@ -199,9 +189,9 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   const bench::RunRecord r = bench::runPlanner(problem, request);
   printSummary(std::cout, problem, o, timeLimit, r);
   if (!o.out.empty()) {
-    writeFileAtomically(o.out, formatJson(resultJson(problem, o, timeLimit, r)));
+    writeFileAtomically(o.out, formatJson(resultJson(problem, o, r)));
   }
-  if (isInvalidStatus(r.status)) {
+  if (bench::plannerFailed(r)) {
     std::cerr << "error: the planner returned status '" << r.status << "'\n";
     return 1;
   }

@@ -4,8 +4,6 @@
 // min_sigma_min.
 #include "RobotPlan.h"
 
-#include <ompl/base/PlannerStatus.h>
-
 #include <algorithm>
 #include <iomanip>
 #include <iostream>
@@ -15,12 +13,13 @@
 
 #include "Commands.h"
 #include "RunSummary.h"
-#include "jitstar/Bench.h"
 #include "jitstar/DangerField.h"
 #include "jitstar/Files.h"
-#include "jitstar/MotionPerformance.h"
-#include "jitstar/Problem.h"
+#include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
+#include "jitstar/RobotRun.h"
+#include "jitstar/Run.h"
 #include "jitstar/Scene.h"
 #include "jitstar/View.h"
 
@@ -35,20 +34,17 @@ constexpr double kMinResolution = 1e-4;
 constexpr double kMaxResolution = 0.5;
 
 RobotModel loadRobot(const RobotPlanOptions& o) {
-  const bool preset = o.robot == "panda" || o.robot == "baxter" || o.robot == "two-pandas";
-  if (preset && !o.srdf.empty()) {
-    throw UsageError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
+  if (RobotModel::isPreset(o.robot)) {
+    if (!o.srdf.empty()) {
+      throw UsageError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
+    }
+    return RobotModel::preset(o.robot);
   }
-  if (o.robot == "panda") return RobotModel::panda();
-  if (o.robot == "baxter") return RobotModel::baxter();
-  if (o.robot == "two-pandas") return RobotModel::twoPandas();
   UrdfLoadOptions load;
   load.allowUnspherized = o.allowUnspherized;
   return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
 }
 
-/** Smallest sigma_min per arm over the waypoints and the points between them at the
- *  motion resolution. */
 template <typename T>
 std::string countString(const std::optional<T>& v) {
   return v ? std::to_string(*v) : std::string("n/a");
@@ -90,55 +86,47 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
                      formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
                      ")");
   }
-  auto model = std::make_shared<RobotModel>();
-  RobotModel& robot = *model;
-  RobotProblem problem;
-  std::size_t primitives = 0;
+  RobotModel robot;
   Scene scene;
+  MotionRequest motion;
   try {
     robot = loadRobot(o);
     for (const std::string& w : robot.warnings()) std::cerr << "warning: " << w << "\n";
     scene = loadScene(o.scene);
-    primitives = scene.primitives.size();
-    const RobotQuery query = resolveRequest(robot, loadRequest(o.request));
-    problem = makeRobotProblem(robot, scene, query, o.resolution);
+    motion = loadRequest(o.request);
   } catch (const RobotError& e) {
     throw UsageError(e.what());
   } catch (const SceneError& e) {
     throw UsageError(e.what());
   }
+  bench::RobotPlanOptions options;
+  options.resolution = o.resolution;
+  options.motionPerformance = o.motionPerformance;
+  // The danger field fitted to the robot (only when the module runs: it costs a few
+  // thousand self checks).
+  options.fitDangerField = o.motionPerformance && bench::usesMotionPerformance(run.planner);
+  bench::RobotInstance instance;
+  try {
+    instance = bench::makeRobotInstance(robot, scene, motion, options);
+  } catch (const RobotError& e) {
+    throw UsageError(e.what());
+  } catch (const SceneError& e) {
+    throw UsageError(e.what());
+  }
+  const std::optional<DangerFieldFit>& field = instance.dangerFieldFit;
+  const std::size_t primitives = scene.primitives.size();
+  const RobotQuery& query = instance.problem.query;
+  const double res = instance.problem.resolution;
 
   bench::RunRequest request;
   request.planner = run.planner;
   request.seed = run.seed;
   request.timeLimit = run.timeLimit;
   request.maxIterations = run.maxIterations;
-  // The danger field fitted to the robot (only when the module runs: it costs a few
-  // thousand self checks).
-  std::optional<DangerFieldFit> field;
-  if (o.motionPerformance && bench::usesMotionPerformance(run.planner)) {
-    field = fitDangerField(robot);
-  }
-  bench::addRobotMotionPerformance(request, model, problem.checker, problem.resolution,
-                                   o.motionPerformance,
-                                   field ? field->params : DangerFieldParams{});
-  const auto checker = problem.checker;
-  const RobotQuery query = problem.query;
-  const double res = problem.resolution;
-  const bench::RunRecord r =
-      bench::runPlanner(problem.si, problem.pdef, request, [checker, query, res](const auto& path) {
-        const RobotPathCheck c = validateRobotPath(*checker, query, path, res);
-        return c.valid ? std::string() : c.reason;
-      });
-
-  std::optional<RobotPathCheck> check;
-  std::vector<double> sigma;
-  if (!r.path.empty()) {
-    check = validateRobotPath(*checker, query, r.path, res);
-    std::vector<Eigen::VectorXd> q;
-    for (const auto& p : r.path) q.push_back(Eigen::Map<const Eigen::VectorXd>(p.data(), p.size()));
-    sigma = minSigmaMinPerArm(robot, q, res);
-  }
+  const bench::RobotRun result = bench::runRobotPlanner(instance, request);
+  const bench::RunRecord& r = result.record;
+  const std::optional<RobotPathCheck>& check = result.check;
+  const std::vector<double>& sigma = result.minSigmaMin;
 
   std::ostream& os = std::cout;
   os << std::setprecision(6);
@@ -192,8 +180,8 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
     j["problem"] = p;
     j["seed"] = run.seed;
-    addRunFields(j, r, run.timeLimit);
-    j["motion_performance"] = static_cast<bool>(request.refine);  // set up with the module
+    addRunFields(j, r);
+    j["motion_performance"] = result.motionPerformance;
     if (field) {
       ordered_json d;
       d["kappa_links"] = field->params.kappaLinks;
@@ -206,7 +194,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     }
     j["refine_time"] = orNull(r.refineTime);
     j["unrefined_cost"] = orNull(r.unrefinedCost);
-    j["joint_names"] = robot.jointNames();
+    j["joint_names"] = instance.robot->jointNames();
     if (sigma.empty()) {
       j["min_sigma_min"] = nullptr;
     } else if (sigma.size() == 1) {
@@ -220,19 +208,14 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     PathViewOptions view;
     view.title = run.planner + " path: " + o.scene + ", " + o.request;
     try {
-      writePathView(robot, scene, r.path, o.view, view);
+      writePathView(*instance.robot, scene, r.path, o.view, view);
     } catch (const ViewError& e) {
       throw UsageError(e.what());
     }
   } else if (!o.view.empty()) {
     std::cerr << "note: no path, so no view written to '" << printable(o.view) << "'\n";
   }
-  namespace ob = ompl::base;
-  const bool invalid =
-      r.status != ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() &&
-      r.status != ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() &&
-      r.status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
-  if (invalid) {
+  if (bench::plannerFailed(r)) {
     std::cerr << "error: the planner returned status '" << r.status << "'\n";
     return 1;
   }

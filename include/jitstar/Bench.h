@@ -1,7 +1,7 @@
-// Benchmarks: one timed planning run, and campaigns of runs over problems and planners
-// with PDT's protocol (shared/design/benchmarks.md): the budget includes setup, the
-// best cost is logged on a separate thread at a fixed frequency, the planner order is
-// shuffled per run, and every planner sees the same problem instances and seeds.
+// Benchmark campaigns: runs (jitstar/Run.h) over problems and planners with PDT's
+// protocol (docs/benchmarking.md): the budget includes setup, the best cost is logged on
+// a separate thread at a fixed frequency, the planner order is shuffled per run, and
+// every planner sees the same problem instances and seeds.
 #pragma once
 
 #include <ompl/base/Planner.h>
@@ -17,109 +17,10 @@
 #include <utility>
 #include <vector>
 
-#include "jitstar/DangerField.h"
 #include "jitstar/Problem.h"
-
-namespace jitstar {
-class RobotModel;
-class CollisionChecker;
-}  // namespace jitstar
+#include "jitstar/Run.h"
 
 namespace jitstar::bench {
-
-/** Bad benchmark input (config, names, output folder); what() says what is wrong. */
-class BenchError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/** What one run does. */
-struct RunRequest {
-  std::string planner;                         ///< a name of plannerNames()
-  std::uint32_t seed{1};                       ///< planner seed (and OMPL's global seed)
-  double timeLimit{1.0};                       ///< seconds, setup included
-  std::optional<std::uint64_t> maxIterations;  ///< also stop after this many iterations
-  double logFrequency{1000.0};                 ///< best-cost polling rate in Hz
-  /** Called on the new planner before the clock starts (e.g. to attach a robot's
-   *  motion-performance model to JIT*); optional. */
-  std::function<void(ompl::base::Planner&)> configure;
-  using Path = std::vector<std::vector<double>>;
-  /** Post-processing of an exact, re-validated solution within the budget (a robot's
-   *  null-space refinement): gets the path and a stop predicate that turns true when the
-   *  budget is spent, returns the path to report, which is re-validated. With it the
-   *  search gets (1 - refineShare) of the budget and refinement the rest. Optional. */
-  std::function<Path(const Path&, const std::function<bool()>& stop)> refine;
-  double refineShare{0.1};
-};
-
-/** What one run did. Costs are path lengths; a run without an exact solution has none. */
-struct RunRecord {
-  std::string problem;  ///< problem name in the campaign
-  std::string planner;
-  std::size_t run{0};  ///< index in the seed series
-  std::uint32_t seed{1};
-  std::string status;  ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
-  bool exact{false};   ///< an exact solution whose path re-validated
-  double timeLimit{0.0};
-  double elapsed{0.0};  ///< wall time of setup + solve
-  /** CPU time of the planning thread over setup + solve: elapsed minus this is time the
-   *  machine did not run the planner (another process, a CPU quota), not planner work. */
-  std::optional<double> cpuTime;
-  std::optional<double> refineTime;     ///< wall time of RunRequest::refine, if it ran
-  std::optional<double> unrefinedCost;  ///< cost of the solution before refine
-  std::optional<double> initialTime, initialCost, finalCost;
-  std::vector<std::pair<double, double>> costHistory;  ///< (time, best cost) improvements
-  std::optional<std::uint64_t> stateChecks, edgeChecks, samples;
-  std::vector<std::vector<double>> path;  ///< solution waypoints (not kept in campaigns)
-  std::size_t instance{0};                ///< which instance of the problem (families have several)
-  nlohmann::json metrics = nlohmann::json::object();  ///< extra path metrics (robots)
-};
-
-nlohmann::json toJson(const RunRecord& record, bool withPath = false);
-RunRecord runRecordFromJson(const nlohmann::json& j);
-
-/** Checks a returned path independently of the planner; empty string when valid. */
-using PathValidator = std::function<std::string(const std::vector<std::vector<double>>&)>;
-
-/** One timed run on an OMPL problem. The state validity checker of si is wrapped to
- *  count checks; a path that validate() rejects makes the run a failure. */
-RunRecord runPlanner(const ompl::base::SpaceInformationPtr& si,
-                     const ompl::base::ProblemDefinitionPtr& pdef, const RunRequest& request,
-                     const PathValidator& validate);
-
-/** One timed run on an abstract problem (fresh OMPL objects, re-validated path). */
-RunRecord runPlanner(const Problem& problem, const RunRequest& request);
-
-/** Extra metrics of a solution path (e.g. min sigma_min per arm), stored per run. */
-using PathMetrics = std::function<nlohmann::json(const std::vector<std::vector<double>>&)>;
-
-/** Fresh OMPL objects for one run, how to re-validate its path, and its path metrics. */
-struct Instance {
-  ompl::base::SpaceInformationPtr si;
-  ompl::base::ProblemDefinitionPtr pdef;
-  PathValidator validate;
-  PathMetrics metrics;  ///< optional
-  /** Adds what the run's planner (request.planner) needs on this instance to the request
-   *  (e.g. JIT*'s motion-performance model and path refinement on a robot); optional. */
-  std::function<void(RunRequest& request)> prepare;
-};
-
-/** One timed run on an instance; its metrics are computed for a valid exact path. */
-RunRecord runPlanner(const Instance& instance, const RunRequest& request);
-
-/** Whether a planner runs with JIT*'s motion-performance module on robots: JIT* and its
- *  JIT ablations do; JITstar-noMP, our EIT* (JITstar-noJIT) and OMPL's planners do not. */
-bool usesMotionPerformance(const std::string& planner);
-
-/** Sets up a run of request.planner on a robot problem: for a planner that
- *  usesMotionPerformance (and with enabled), JIT*'s manipulability keys and danger-field
- *  sampling (applyMotionPerformance) and the null-space refinement of its solution
- *  within the budget (refineRobotPath at the problem's resolution); other JIT* variants
- *  get the module switched off. Keeps a configure hook already in the request.
- *  dangerField: the sample filter's parameters (fitDangerField gives them for a robot). */
-void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
-                               std::shared_ptr<const CollisionChecker> checker, double resolution,
-                               bool enabled = true, const DangerFieldParams& dangerField = {});
 
 /** Limits of a campaign (configs, the CLI): runs per problem and planner, runs in all
  *  (the run list is built before the first run), OMPL's iteration counter (unsigned

@@ -22,6 +22,7 @@ class StateSpace;
 namespace jitstar {
 
 class RobotModel;
+class CollisionChecker;
 class JITstar;
 
 /** How D_tanh of several arms combines into one penalty. */
@@ -126,6 +127,14 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
                                 const ConfigurationValidityFn& valid,
                                 const MotionValidityFn& motionValid,
                                 const PathRefinementOptions& options = {});
+
+/** Null-space refinement (refinePath) of a robot path under a
+ *  problem's checker: a refined state must be collision-free and within the limits, and
+ *  the motions to its neighbours collision-free at every segmentSteps point (OmplCheckers.h) of the
+ *  resolution, as validateRobotPath checks them. Start and goal are kept. */
+PathRefinementResult refineRobotPath(const CollisionChecker& checker,
+                                     const std::vector<std::vector<double>>& path,
+                                     double resolution, const PathRefinementOptions& options = {});
 
 /** The path with extra states so that no step is longer than resolution (L2, rad). */
 std::vector<Eigen::VectorXd> interpolatePath(const std::vector<Eigen::VectorXd>& path,

@@ -14,8 +14,8 @@ namespace jitstar {
  * OMPL in use has it). */
 std::vector<std::string> plannerNames();
 
-/** Allocates a planner by name, with the benchmark parameters of
- *  shared/design/benchmarks.md (maxEdgeLength: the RRTs' range for this dimension).
+/** Allocates a planner by name, with PDT's benchmark parameters (maxEdgeLength: the
+ *  RRTs' range for this dimension; Planners.cpp lists them).
  *  Throws std::invalid_argument listing the valid names for an unknown one. */
 ompl::base::PlannerPtr makePlanner(const std::string& name,
                                    const ompl::base::SpaceInformationPtr& si,

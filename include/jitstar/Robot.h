@@ -90,6 +90,12 @@ class RobotModel {
   static RobotModel baxter();
   /** The shared data directory the presets read. */
   static std::string dataDirectory();
+  /** The preset names the CLI and benchmark specs accept: panda, baxter, two-pandas. */
+  static const std::vector<std::string>& presetNames();
+  static bool isPreset(const std::string& name);
+  /** The preset of that name (two-pandas: twoPandas() at its default separation); throws
+   *  RobotError listing the names for another. */
+  static RobotModel preset(const std::string& name);
 
   /** Several models side by side, each with a base pose and a name prefix for its links
    *  and joints; one state space (coordinates of model 0 first). Disabled pairs and arms

@@ -76,9 +76,9 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
           const double cpu = *r->cpuTime - r->timeLimit;
           row.worstCpuOverrun = std::max(row.worstCpuOverrun.value_or(cpu), cpu);
         }
-        const bool broken =
-            r->status.rfind("crashed", 0) == 0 || r->status.rfind("killed", 0) == 0 ||
-            r->status.rfind("failed", 0) == 0 || r->status.rfind("invalid path", 0) == 0;
+        const bool broken = r->status.rfind("crashed", 0) == 0 ||
+                            r->status.rfind("killed", 0) == 0 ||
+                            r->status.rfind("failed", 0) == 0 || pathRejected(*r);
         row.failures += broken ? 1 : 0;
         const bool ok = r->exact && r->initialTime && r->finalCost;
         row.successes += ok ? 1 : 0;

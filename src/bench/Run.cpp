@@ -1,4 +1,6 @@
-// One timed planning run (see include/jitstar/Bench.h).
+// One timed planning run (see include/jitstar/Run.h).
+#include "jitstar/Run.h"
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -75,11 +77,6 @@ class CheckerRestorer {
   ob::SpaceInformationPtr si_;
   ob::StateValidityCheckerPtr original_;
 };
-
-template <typename T>
-nlohmann::json orNull(const std::optional<T>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
 
 template <typename T>
 std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
@@ -237,6 +234,48 @@ RunRecord runPlanner(const Instance& instance, const RunRequest& request) {
   return r;
 }
 
+namespace {
+
+template <typename Json>
+void putOutcome(Json& j, const RunRecord& r, bool withPath) {
+  const auto orNullJ = [](const auto& v) { return v ? Json(*v) : Json(nullptr); };
+  j["exact"] = r.exact;
+  j["time_limit"] = r.timeLimit;
+  j["elapsed"] = r.elapsed;
+  j["cpu_time"] = orNullJ(r.cpuTime);
+  j["initial_solution_time"] = orNullJ(r.initialTime);
+  j["initial_solution_cost"] = orNullJ(r.initialCost);
+  j["final_cost"] = orNullJ(r.finalCost);
+  Json history = Json::array();
+  for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
+  j["cost_history"] = history;
+  if (withPath) j["path"] = r.path.empty() ? Json(nullptr) : Json(r.path);
+  j["state_collision_checks"] = orNullJ(r.stateChecks);
+  j["edge_collision_checks"] = orNullJ(r.edgeChecks);
+  j["samples"] = orNullJ(r.samples);
+}
+
+}  // namespace
+
+void addOutcomeFields(nlohmann::json& j, const RunRecord& r, bool withPath) {
+  putOutcome(j, r, withPath);
+}
+
+void addOutcomeFields(nlohmann::ordered_json& j, const RunRecord& r, bool withPath) {
+  putOutcome(j, r, withPath);
+}
+
+bool pathRejected(const RunRecord& r) { return r.status.rfind("invalid path", 0) == 0; }
+
+bool solved(const RunRecord& r) { return !r.path.empty() && !pathRejected(r); }
+
+bool plannerFailed(const RunRecord& r) {
+  namespace ob = ompl::base;
+  return r.status != ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() &&
+         r.status != ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() &&
+         r.status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
+}
+
 nlohmann::json toJson(const RunRecord& r, bool withPath) {
   nlohmann::json j;
   j["problem"] = r.problem;
@@ -244,24 +283,11 @@ nlohmann::json toJson(const RunRecord& r, bool withPath) {
   j["run"] = r.run;
   j["seed"] = r.seed;
   j["status"] = r.status;
-  j["exact"] = r.exact;
-  j["time_limit"] = r.timeLimit;
-  j["elapsed"] = r.elapsed;
-  j["cpu_time"] = orNull(r.cpuTime);
   if (r.refineTime) j["refine_time"] = *r.refineTime;
   if (r.unrefinedCost) j["unrefined_cost"] = *r.unrefinedCost;
-  j["initial_solution_time"] = orNull(r.initialTime);
-  j["initial_solution_cost"] = orNull(r.initialCost);
-  j["final_cost"] = orNull(r.finalCost);
-  nlohmann::json history = nlohmann::json::array();
-  for (const auto& [t, c] : r.costHistory) history.push_back({t, c});
-  j["cost_history"] = history;
-  j["state_collision_checks"] = orNull(r.stateChecks);
-  j["edge_collision_checks"] = orNull(r.edgeChecks);
-  j["samples"] = orNull(r.samples);
+  addOutcomeFields(j, r, withPath);
   j["instance"] = r.instance;
   if (!r.metrics.empty()) j["metrics"] = r.metrics;
-  if (withPath) j["path"] = r.path;
   return j;
 }
 

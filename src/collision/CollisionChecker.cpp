@@ -1,8 +1,11 @@
 // The collision check of one state: forward kinematics of the sphere-carrying links, then
 // per link a bounding-sphere test against each primitive before its spheres are tested;
 // then the self pairs, again bounding spheres first. Returns at the first contact.
+#include "jitstar/CollisionChecker.h"
+
 #include <sstream>
 
+#include "collision/Culling.h"
 #include "collision/LaneChecker.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
@@ -89,7 +92,7 @@ struct CollisionChecker::Impl {
         }
         anchor = links[li].origin.translation();
       }
-      reach = reach * (1.0 + 1e-9) + 1e-9;
+      reach = collision::padForCulling(reach);
       for (std::uint32_t t = 0; t < collision::kPrimitiveTypes; ++t) {
         const PrimitiveSet& set = prims.set(t);
         for (std::uint32_t j = 0; j < set.size(); ++j) {

@@ -1,10 +1,13 @@
 // OMPL's state validity checker and motion validator on top of the CollisionChecker.
+#include "jitstar/OmplCheckers.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
 #include <cmath>
 #include <queue>
 
+#include "jitstar/CollisionChecker.h"
 #include "jitstar/Scene.h"
 
 namespace ob = ompl::base;

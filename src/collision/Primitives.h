@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/Culling.h"
 #include "jitstar/Scene.h"
 
 namespace jitstar::collision {
@@ -58,9 +59,9 @@ struct Primitives {
     return type == kBox ? boxes : type == kCylinder ? cylinders : spheres;
   }
 
-  /** Bounding boxes are a pre-test only: pad them so rounding never culls a contact. */
+  /** Bounding boxes are a pre-test only: padded (padForCulling). */
   static Eigen::Vector3d pad(const Eigen::Vector3d& e) {
-    return e * (1.0 + 1e-9) + Eigen::Vector3d::Constant(1e-9);
+    return {padForCulling(e.x()), padForCulling(e.y()), padForCulling(e.z())};
   }
 
   explicit Primitives(const Scene& scene) {

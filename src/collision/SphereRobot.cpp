@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/Culling.h"
 #include "collision/SinCos.h"
 
 namespace jitstar::collision {
@@ -90,7 +91,7 @@ SphereRobot::SphereRobot(const RobotModel& robot) {
       radius = std::max(radius, (centres[k] - c).norm() + spheres[k].radius);
     }
     slotCenter.push_back(c);
-    slotRadius.push_back(radius * (1.0 + 1e-12) + 1e-12);  // never cull a true contact
+    slotRadius.push_back(padForCulling(radius));  // a pre-test bound (Culling.h)
   }
   for (std::uint32_t a = 0; a < slotLink.size(); ++a) {
     for (std::uint32_t b = a + 1; b < slotLink.size(); ++b) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "jitstar/CollisionChecker.h"
 #include "jitstar/DangerField.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"

@@ -1,6 +1,7 @@
-// Null-space optimisation of the goal configuration (spec 3.3): perturb each arm along
-// the null space of its Jacobian, re-project onto the same end-effector pose by damped
-// least squares, keep the valid candidate with the largest sigma_min.
+// Null-space optimisation of the goal configuration (the paper's motion-performance
+// module): perturb each arm along the null space of its Jacobian, re-project onto the
+// same end-effector pose by damped least squares, keep the valid candidate with the
+// largest sigma_min.
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <algorithm>

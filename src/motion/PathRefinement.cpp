@@ -1,6 +1,6 @@
-// Null-space refinement of a path (spec 3.3): each interior state of the interpolated
-// path moves along (I - J^+ J) grad sigma_min of every arm, by a random step; a move is
-// kept only if it stays valid and does not lower the state's sigma_min.
+// Null-space refinement of a path (the paper's motion-performance module): each interior state of
+// the interpolated path moves along (I - J^+ J) grad sigma_min of every arm, by a random step; a
+// move is kept only if it stays valid and does not lower the state's sigma_min.
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionPerformance.h"
+#include "jitstar/OmplCheckers.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar {
@@ -158,6 +160,31 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
     }
   }
   return result;
+}
+
+PathRefinementResult refineRobotPath(const CollisionChecker& checker,
+                                     const std::vector<std::vector<double>>& path,
+                                     double resolution, const PathRefinementOptions& options) {
+  if (!(resolution > 0.0)) throw std::invalid_argument("refineRobotPath: resolution must be > 0");
+  const RobotModel& robot = checker.robot();
+  std::vector<Eigen::VectorXd> q;
+  q.reserve(path.size());
+  for (const auto& p : path) {
+    if (p.size() != robot.dof()) throw std::invalid_argument("refineRobotPath: wrong dimension");
+    q.emplace_back(
+        Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size())));
+  }
+  const auto valid = [&checker](const Eigen::VectorXd& x) { return checker.isValid(x); };
+  const auto motionValid = [&checker, resolution](const Eigen::VectorXd& a,
+                                                  const Eigen::VectorXd& b) {
+    const std::size_t steps = segmentSteps((b - a).norm(), resolution);
+    for (std::size_t s = 0; s <= steps; ++s) {
+      const double t = static_cast<double>(s) / static_cast<double>(steps);
+      if (!checker.isValid(Eigen::VectorXd(a + t * (b - a)))) return false;
+    }
+    return true;
+  };
+  return refinePath(robot, q, valid, motionValid, options);
 }
 
 }  // namespace jitstar

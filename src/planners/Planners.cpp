@@ -1,5 +1,5 @@
 // The planner registry: JIT* variants and OMPL's baselines with PDT's default parameters
-// (shared/design/benchmarks.md).
+// (the values set below; docs/benchmarking.md describes the protocol).
 #include "jitstar/Planners.h"
 
 #include <ompl/config.h>

@@ -1,4 +1,5 @@
 // Preset robots from the shared data directory.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -27,6 +28,25 @@ std::string robotFile(const std::string& relative) {
 std::string RobotModel::dataDirectory() {
   const char* env = std::getenv("JITSTAR_DATA_DIR");
   return env && *env ? std::string(env) : std::string(JITSTAR_SHARED_DATA_DIR);
+}
+
+const std::vector<std::string>& RobotModel::presetNames() {
+  static const std::vector<std::string> kNames = {"panda", "baxter", "two-pandas"};
+  return kNames;
+}
+
+bool RobotModel::isPreset(const std::string& name) {
+  const auto& names = presetNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+RobotModel RobotModel::preset(const std::string& name) {
+  if (name == "panda") return panda();
+  if (name == "baxter") return baxter();
+  if (name == "two-pandas") return twoPandas();
+  std::string valid;
+  for (const auto& n : presetNames()) valid += (valid.empty() ? "" : ", ") + n;
+  throw RobotError("unknown robot '" + name + "' (valid: " + valid + ")");
 }
 
 RobotModel RobotModel::panda() {

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include "jitstar/MotionRequest.h"
 #include "jitstar/Scene.h"
 #include "scene/Yaml.h"
 

@@ -1,4 +1,6 @@
 // The OMPL problem of a robot request in a scene, and independent path re-validation.
+#include "jitstar/RobotProblem.h"
+
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -6,7 +8,6 @@
 #include <cmath>
 #include <sstream>
 
-#include "jitstar/Scene.h"
 
 namespace ob = ompl::base;
 
@@ -143,31 +144,6 @@ RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQue
   }
   out.valid = true;
   return out;
-}
-
-PathRefinementResult refineRobotPath(const CollisionChecker& checker,
-                                     const std::vector<std::vector<double>>& path,
-                                     double resolution, const PathRefinementOptions& options) {
-  if (!(resolution > 0.0)) throw std::invalid_argument("refineRobotPath: resolution must be > 0");
-  const RobotModel& robot = checker.robot();
-  std::vector<Eigen::VectorXd> q;
-  q.reserve(path.size());
-  for (const auto& p : path) {
-    if (p.size() != robot.dof()) throw std::invalid_argument("refineRobotPath: wrong dimension");
-    q.emplace_back(
-        Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size())));
-  }
-  const auto valid = [&checker](const Eigen::VectorXd& x) { return checker.isValid(x); };
-  const auto motionValid = [&checker, resolution](const Eigen::VectorXd& a,
-                                                  const Eigen::VectorXd& b) {
-    const std::size_t steps = segmentSteps((b - a).norm(), resolution);
-    for (std::size_t s = 0; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / static_cast<double>(steps);
-      if (!checker.isValid(Eigen::VectorXd(a + t * (b - a)))) return false;
-    }
-    return true;
-  };
-  return refinePath(robot, q, valid, motionValid, options);
 }
 
 }  // namespace jitstar

@@ -6,8 +6,7 @@
 #include <limits>
 #include <sstream>
 
-#include "bench/Storage.h"
-#include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 #include "jitstar/View.h"
 #include "view/Geometry.h"
 #include "view/Script.h"
@@ -335,8 +334,8 @@ void writePathView(const RobotModel& robot, const Scene& scene,
   if (htmlFile.empty()) throw ViewError("path view: no output file name");
   const std::string html = pathViewHtml(robot, scene, path, options);
   try {
-    bench::writeFileAtomically(htmlFile, html);
-  } catch (const bench::BenchError& e) {
+    writeFileAtomically(htmlFile, html);
+  } catch (const FileError& e) {
     throw ViewError(std::string("path view: ") + e.what());
   }
 }

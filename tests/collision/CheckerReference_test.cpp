@@ -12,6 +12,8 @@
 #include <random>
 
 #include "collision/SinCos.h"
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

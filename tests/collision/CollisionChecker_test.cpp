@@ -1,3 +1,5 @@
+#include "jitstar/CollisionChecker.h"
+
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -7,6 +9,10 @@
 #include <random>
 
 #include "collision/Primitives.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

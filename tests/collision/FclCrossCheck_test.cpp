@@ -17,6 +17,8 @@
 #include <string>
 
 #include "collision/FclWorld.h"
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 
 namespace jitstar::testing {

@@ -17,6 +17,11 @@
 #include "collision/FclWorld.h"
 #include "collision/Lanes.h"
 #include "collision/SphereRobot.h"
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "jitstar/Bench.h"
+#include "jitstar/MotionRequest.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"

@@ -3,6 +3,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 #include "support/CliRunner.h"

@@ -8,6 +8,9 @@
 #include <cstdio>
 
 #include "jitstar/JITstar.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

@@ -9,6 +9,9 @@
 #include <fstream>
 #include <string>
 
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

@@ -3,6 +3,8 @@
 #include <sstream>
 #include <string>
 
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

@@ -11,7 +11,12 @@
 #include <ostream>
 #include <string>
 
+#include "jitstar/CollisionChecker.h"
 #include "jitstar/JITstar.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 

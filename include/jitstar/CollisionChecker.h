@@ -1,0 +1,51 @@
+// Sphere-based collision checking of a robot against a scene and itself.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <memory>
+#include <string>
+
+#include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
+
+namespace jitstar {
+
+/** Sphere-based collision checking of a robot against a scene and itself.
+ *  A robot sphere collides with a primitive when their distance is <= 0 (touching counts
+ *  as collision); two robot spheres when |c1 - c2| <= r1 + r2. Self checks cover link
+ *  pairs that are not disabled (adjacent, rigidly joined or SRDF pairs). Thread-safe. */
+class CollisionChecker {
+ public:
+  CollisionChecker(const RobotModel& robot, const Scene& scene);
+  ~CollisionChecker();
+  CollisionChecker(const CollisionChecker&) = delete;
+  CollisionChecker& operator=(const CollisionChecker&) = delete;
+
+  const RobotModel& robot() const;
+  /** Scene or self collision of state q (robot().dof() values). */
+  bool inCollision(const double* q) const;
+  bool inCollision(const Eigen::VectorXd& q) const;
+  /** True when any of `count` states (count * robot().dof() values, state after state)
+   *  is in collision: inCollision of each, checked laneWidth() states at a time in SIMD
+   *  lanes, in the given order, stopping at the first group with a contact. */
+  bool anyInCollision(const double* states, std::size_t count) const;
+  /** The states anyInCollision checks together. */
+  static std::size_t laneWidth();
+  bool sceneCollision(const Eigen::VectorXd& q) const;
+  bool selfCollision(const Eigen::VectorXd& q) const;
+  /** Within joint limits (and finite) and collision-free. */
+  bool isValid(const double* q) const;
+  bool isValid(const Eigen::VectorXd& q) const;
+  /** A description of the first contact found ("panda_link5 and object 'shelf'"), or an
+   *  empty string when q is collision-free. For messages; slower than inCollision. */
+  std::string describeCollision(const Eigen::VectorXd& q) const;
+  /** Number of link pairs the self check covers. */
+  std::size_t selfPairCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace jitstar

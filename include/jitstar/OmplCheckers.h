@@ -1,0 +1,69 @@
+// OMPL state validity checking and motion validation of a robot at a joint-space
+// resolution, through a CollisionChecker.
+#pragma once
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <cstddef>
+#include <memory>
+#include <utility>
+
+#include "jitstar/CollisionChecker.h"
+
+namespace jitstar {
+
+/** OMPL state validity: joint limits and collision. */
+class RobotValidityChecker : public ompl::base::StateValidityChecker {
+ public:
+  RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
+                       std::shared_ptr<const CollisionChecker> checker);
+  bool isValid(const ompl::base::State* state) const override;
+
+ private:
+  std::shared_ptr<const CollisionChecker> checker_;
+};
+
+/** How RobotMotionValidator orders and batches the points of a segment. Both check the
+ *  same points with the same verdicts. */
+enum class MotionCheckOrder {
+  /** One state at a time: q2, then the interior points coarse to fine (midpoints). */
+  Scalar,
+  /** CollisionChecker::laneWidth() states at a time in SIMD lanes, as a rake: the segment
+   *  cut into one block per lane, first the block ends (evenly spaced, q2 among them),
+   *  then each block refined coarse to fine, all blocks together. Not the default: with
+   *  the library's SSE2 baseline it measures slower than Scalar (see
+   *  docs/results/manipulation.md, "SIMD-lane motion validation"). */
+  Rake,
+};
+
+/** OMPL motion validation of straight joint-space segments: ceil(|q2 - q1| / resolution)
+ *  steps (like OMPL's discretisation); q2 and the interior points are checked coarse to
+ *  fine, q1 is assumed valid (as in OMPL's DiscreteMotionValidator). The motion counters
+ *  are incremented atomically (the validator may be shared by threads). */
+class RobotMotionValidator : public ompl::base::MotionValidator {
+ public:
+  RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                       std::shared_ptr<const CollisionChecker> checker, double resolution,
+                       MotionCheckOrder order = MotionCheckOrder::Scalar);
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& lastValid) const override;
+  double resolution() const { return resolution_; }
+  MotionCheckOrder order() const { return order_; }
+
+ private:
+  bool checkScalar(const double* a, const double* b, std::size_t steps) const;
+  bool checkRake(const double* a, const double* b, std::size_t steps) const;
+  void count(bool valid) const;
+
+  std::shared_ptr<const CollisionChecker> checker_;
+  double resolution_;
+  MotionCheckOrder order_;
+};
+
+/** Steps of a straight segment at a joint-space resolution: max(1, ceil(dist / res)). */
+std::size_t segmentSteps(double distance, double resolution);
+
+}  // namespace jitstar

@@ -1,0 +1,51 @@
+// The OMPL problem of a robot request in a scene, and independent re-validation of its
+// paths.
+#pragma once
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
+
+namespace jitstar {
+
+/** The OMPL problem of a robot in a scene: RealVectorStateSpace bounded by the joint
+ *  limits, validity checker, motion validator and the space's checking resolution set to
+ *  `resolution` radians, start and goal, path-length objective. Throws SceneError when
+ *  start or goal are outside the limits or in collision (naming the contact), or when a
+ *  scene object is in a frame that is not the robot's world frame (requireWorldFrame). */
+struct RobotProblem {
+  ompl::base::SpaceInformationPtr si;
+  ompl::base::ProblemDefinitionPtr pdef;
+  std::shared_ptr<const CollisionChecker> checker;
+  RobotQuery query;
+  double resolution{0.0};
+};
+/** Throws SceneError naming the object and frame when a primitive's frame is neither
+ *  empty nor one of robot.worldFrames(): objects in other frames (a link of the robot, a
+ *  camera) would need transforms the scene does not carry. */
+void requireWorldFrame(const RobotModel& robot, const Scene& scene);
+constexpr double kDefaultJointResolution = 0.03;  ///< radians (L2 in joint space)
+RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
+                              double resolution = kDefaultJointResolution);
+
+/** Independent re-validation of a robot path (no OMPL motion validator involved). */
+struct RobotPathCheck {
+  bool valid{false};
+  std::string reason;  ///< empty when valid
+  double length{0.0};  ///< joint-space L2 length
+};
+/** Checks the path starts at the start and ends at the goal (within tol), every waypoint
+ *  is within the joint limits, and every segment is collision-free at the resolution
+ *  (all segmentSteps points, both ends included). */
+RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
+                                 const std::vector<std::vector<double>>& path, double resolution,
+                                 double tol = 1e-9);
+
+}  // namespace jitstar
