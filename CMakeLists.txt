@@ -4,6 +4,13 @@ project(jitstar VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are static with position-independent code, so that they link into shared
+# objects too (a MoveIt plugin, a Python module).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# An installed CLI keeps the RPATH of libraries outside the system folders (an OMPL
+# under CMAKE_PREFIX_PATH).
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -74,6 +81,8 @@ set(JITSTAR_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Directory of the shared robot and MotionBenchMaker data")
 
 # Debian's OMPL 1.5 exports variables only; newer OMPL (1.7, 2.0) exports ompl::ompl.
+# (Installed, the libraries link jitstar::OMPL instead, which jitstarConfig.cmake makes
+# the same way on the user's machine.)
 add_library(ompl_external INTERFACE)
 if(TARGET ompl::ompl)
   target_link_libraries(ompl_external INTERFACE ompl::ompl Threads::Threads)
@@ -87,6 +96,7 @@ set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
 
 add_subdirectory(src)
 add_subdirectory(apps/jitstar)
+include(cmake/Install.cmake)
 
 if(JITSTAR_BUILD_TESTS)
   enable_testing()

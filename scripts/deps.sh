@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
   python3 python3-matplotlib python3-numpy ompl-demos sqlite3
+  strace
   clang libclang-rt-dev llvm
 )
 

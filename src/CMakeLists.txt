@@ -27,12 +27,14 @@ add_library(jitstar_core
   planner/sampling/InformedSampling.cpp
   planner/search/ForwardSearch.cpp
   planner/search/ReverseSearch.cpp
+  problems/DataFiles.cpp
   problems/Files.cpp
   problems/Problem.cpp
   problems/ProblemJson.cpp
   problems/ProblemSetup.cpp)
 target_include_directories(jitstar_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
-target_link_libraries(jitstar_core PUBLIC ompl_external Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(jitstar_core PUBLIC $<BUILD_INTERFACE:ompl_external> $<INSTALL_INTERFACE:jitstar::OMPL>
+                                          Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_library(jitstar_planners planners/Planners.cpp)
 target_link_libraries(jitstar_planners PUBLIC jitstar_core)
@@ -63,10 +65,15 @@ add_library(jitstar_robot
   scene/RobotProblem.cpp
   scene/SceneLoader.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
-# URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private.
+# URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private (installed:
+# jitstar::RobotFormats, made by jitstarConfig.cmake).
 target_include_directories(jitstar_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
                                                         ${TINYXML_INCLUDE_DIR})
-target_link_libraries(jitstar_robot PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
+foreach(dependency IN LISTS urdfdom_LIBRARIES TINYXML_LIBRARY)
+  target_link_libraries(jitstar_robot PRIVATE "$<BUILD_INTERFACE:${dependency}>")
+endforeach()
+target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
+                                            $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench
   bench/Cluster.cpp
@@ -94,6 +101,7 @@ set(JITSTAR_LIBRARIES jitstar_core jitstar_planners jitstar_robot jitstar_bench 
 foreach(lib IN LISTS JITSTAR_LIBRARIES)
   target_include_directories(${lib}
     PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${lib} PRIVATE ${JITSTAR_WARNINGS})
   # Boost's header-only libraries (OMPL's headers use them); the same definitions in every
@@ -103,15 +111,12 @@ endforeach()
 
 add_library(jitstar INTERFACE)
 target_link_libraries(jitstar INTERFACE ${JITSTAR_LIBRARIES})
+add_library(jitstar::jitstar ALIAS jitstar)
 
-# The preset robots and MotionBenchMaker problems (../shared/data), the repository's task
-# scenes, and the figure script (python3 + matplotlib) of benchmark reports.
-set_source_files_properties(robot/Presets.cpp PROPERTIES COMPILE_DEFINITIONS
-  "JITSTAR_SHARED_DATA_DIR=\"${JITSTAR_SHARED_DATA_DIR}\"")
-set_source_files_properties(bench/Config.cpp PROPERTIES COMPILE_DEFINITIONS
-  "JITSTAR_REPO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
-set_source_files_properties(bench/Reports.cpp PROPERTIES COMPILE_DEFINITIONS
-  "JITSTAR_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py\"")
+# Where the build tree finds its data and the figure script (jitstar/DataFiles.h); an
+# installed jitstar finds them relative to its executable instead.
+set_source_files_properties(problems/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
+  "JITSTAR_SHARED_DATA_DIR=\"${JITSTAR_SHARED_DATA_DIR}\";JITSTAR_REPO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\";JITSTAR_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py\"")
 
 # OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them
 # once, in the core, and reuse that in the other libraries.

@@ -82,8 +82,9 @@ class RobotModel {
    *  name?}], flange?: {a, d, alpha, theta}}. Joints revolute unless type: prismatic. */
   static RobotModel fromDh(const std::string& path);
 
-  /** Presets from the shared data directory (env JITSTAR_DATA_DIR, else the configured
-   *  default ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
+  /** Presets from the shared data directory (sharedDataDirectory, DataFiles.h: env
+   *  JITSTAR_DATA_DIR, else an installed jitstar's share/jitstar/data, else the build's
+   *  ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
    *  apart along x (14 DOF, joint names prefixed left_/right_), Baxter (14 DOF). */
   static RobotModel panda();
   static RobotModel twoPandas(double separation = 0.8);

@@ -9,12 +9,9 @@
 
 #include "bench/RobotProblems.h"
 #include "jitstar/Bench.h"
+#include "jitstar/DataFiles.h"
 #include "jitstar/Files.h"
 #include "jitstar/Planners.h"
-
-#ifndef JITSTAR_REPO_DATA_DIR
-#define JITSTAR_REPO_DATA_DIR "data"
-#endif
 
 namespace jitstar::bench {
 namespace {
@@ -145,7 +142,7 @@ BenchConfig preset(const std::string& name) {
     c.runs = 20;
   } else if (name == "arm-tasks") {
     // The paper's single- and dual-arm tasks (data/tasks), 30 trials as in the paper.
-    const std::string dir = JITSTAR_REPO_DATA_DIR "/tasks/";
+    const std::string dir = projectDataDirectory() + "/tasks/";
     c.problems = {"panda:" + dir + "gpit", "two-pandas:" + dir + "dopot",
                   "two-pandas:" + dir + "pwt"};
     c.planners = robotPlanners();

@@ -11,10 +11,7 @@
 #include "bench/Report.h"
 #include "bench/Storage.h"
 #include "jitstar/Bench.h"
-
-#ifndef JITSTAR_PLOT_SCRIPT
-#define JITSTAR_PLOT_SCRIPT ""
-#endif
+#include "jitstar/DataFiles.h"
 
 namespace fs = std::filesystem;
 
@@ -47,7 +44,7 @@ std::string shellQuote(const std::string& s) {
 }
 
 void renderFigures(const fs::path& figures) {
-  const std::string script = JITSTAR_PLOT_SCRIPT;
+  const std::string script = plotScriptPath();
   std::error_code ec;
   if (script.empty() || !fs::exists(script, ec)) {
     std::cerr << "note: figures not rendered (plot script not found); the data is in "

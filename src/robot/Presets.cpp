@@ -4,11 +4,8 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "jitstar/DataFiles.h"
 #include "jitstar/Robot.h"
-
-#ifndef JITSTAR_SHARED_DATA_DIR
-#define JITSTAR_SHARED_DATA_DIR "../shared/data"
-#endif
 
 namespace jitstar {
 
@@ -25,10 +22,7 @@ std::string robotFile(const std::string& relative) {
 
 }  // namespace
 
-std::string RobotModel::dataDirectory() {
-  const char* env = std::getenv("JITSTAR_DATA_DIR");
-  return env && *env ? std::string(env) : std::string(JITSTAR_SHARED_DATA_DIR);
-}
+std::string RobotModel::dataDirectory() { return sharedDataDirectory(); }
 
 const std::vector<std::string>& RobotModel::presetNames() {
   static const std::vector<std::string> kNames = {"panda", "baxter", "two-pandas"};
