@@ -82,14 +82,21 @@ class RobotModel {
    *  name?}], flange?: {a, d, alpha, theta}}. Joints revolute unless type: prismatic. */
   static RobotModel fromDh(const std::string& path);
 
-  /** Presets from the shared data directory (env JITSTAR_DATA_DIR, else the configured
-   *  default ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
+  /** Presets from the shared data directory (sharedDataDirectory, DataFiles.h: env
+   *  JITSTAR_DATA_DIR, else an installed jitstar's share/jitstar/data, else the build's
+   *  ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
    *  apart along x (14 DOF, joint names prefixed left_/right_), Baxter (14 DOF). */
   static RobotModel panda();
   static RobotModel twoPandas(double separation = 0.8);
   static RobotModel baxter();
   /** The shared data directory the presets read. */
   static std::string dataDirectory();
+  /** The preset names the CLI and benchmark specs accept: panda, baxter, two-pandas. */
+  static const std::vector<std::string>& presetNames();
+  static bool isPreset(const std::string& name);
+  /** The preset of that name (two-pandas: twoPandas() at its default separation); throws
+   *  RobotError listing the names for another. */
+  static RobotModel preset(const std::string& name);
 
   /** Several models side by side, each with a base pose and a name prefix for its links
    *  and joints; one state space (coordinates of model 0 first). Disabled pairs and arms

@@ -1,13 +1,11 @@
 // Preset robots from the shared data directory.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 
+#include "jitstar/DataFiles.h"
 #include "jitstar/Robot.h"
-
-#ifndef JITSTAR_SHARED_DATA_DIR
-#define JITSTAR_SHARED_DATA_DIR "../shared/data"
-#endif
 
 namespace jitstar {
 
@@ -24,9 +22,25 @@ std::string robotFile(const std::string& relative) {
 
 }  // namespace
 
-std::string RobotModel::dataDirectory() {
-  const char* env = std::getenv("JITSTAR_DATA_DIR");
-  return env && *env ? std::string(env) : std::string(JITSTAR_SHARED_DATA_DIR);
+std::string RobotModel::dataDirectory() { return sharedDataDirectory(); }
+
+const std::vector<std::string>& RobotModel::presetNames() {
+  static const std::vector<std::string> kNames = {"panda", "baxter", "two-pandas"};
+  return kNames;
+}
+
+bool RobotModel::isPreset(const std::string& name) {
+  const auto& names = presetNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+RobotModel RobotModel::preset(const std::string& name) {
+  if (name == "panda") return panda();
+  if (name == "baxter") return baxter();
+  if (name == "two-pandas") return twoPandas();
+  std::string valid;
+  for (const auto& n : presetNames()) valid += (valid.empty() ? "" : ", ") + n;
+  throw RobotError("unknown robot '" + name + "' (valid: " + valid + ")");
 }
 
 RobotModel RobotModel::panda() {
