@@ -51,6 +51,7 @@ add_library(jitstar_robot
   motion/NullSpaceGoal.cpp
   motion/PathRefinement.cpp
   motion/PlannerSetup.cpp
+  motion/PoseGoal.cpp
   motion/RobotManipulability.cpp
   motion/SegmentDistance.cpp
   robot/DhLoader.cpp
@@ -61,6 +62,7 @@ add_library(jitstar_robot
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp
+  scene/PoseConstraints.cpp
   scene/RequestLoader.cpp
   scene/RobotProblem.cpp
   scene/SceneLoader.cpp)

@@ -8,7 +8,7 @@ cmake_minimum_required(VERSION 3.16)
 set(core_headers DataFiles Files JITstar LengthBoundedObjective Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
-                  MotionRequest OmplCheckers Robot RobotProblem Scene)
+                  MotionRequest OmplCheckers PoseGoal Robot RobotProblem Scene)
 set(bench_headers Bench Cluster RobotRun Run Statistics)
 set(view_headers View)
 set(core_dirs planner problems)

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "jitstar/Robot.h"
+#include "jitstar/CollisionChecker.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 
