@@ -60,7 +60,7 @@ endif()
 find_package(ompl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
-find_package(Boost REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization)
 find_package(Threads REQUIRED)
 # Robots and scenes: URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp); FCL
 # only for the collision checker's cross-check in the tests.
@@ -90,12 +90,32 @@ add_subdirectory(src)
 target_include_directories(jitstar SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
 target_link_libraries(jitstar PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
 target_compile_definitions(jitstar PRIVATE JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}")
+# JIT*'s tree-tagged PlannerData edges are exported for OMPL's PlannerDataStorage.
+target_link_libraries(jitstar PRIVATE Boost::serialization)
+# `jitstar --version`: the project version and the commit, refreshed at every build
+# (cmake/GitCommit.cmake rewrites the header only when the commit changes).
+find_package(Git QUIET)
+set(JITSTAR_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(jitstar_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
+          -DOUT=${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h
+  COMMENT "Recording the git commit" VERBATIM)
+add_dependencies(jitstar jitstar_git_commit)
+target_include_directories(jitstar PRIVATE ${JITSTAR_GENERATED_DIR})
+# The 3-D views inline three.js from web/node_modules (npm ci in web/; JITSTAR_WEB_DIR
+# overrides at run time).
+target_compile_definitions(jitstar PRIVATE JITSTAR_VERSION="${PROJECT_VERSION}"
+                                           JITSTAR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 add_subdirectory(apps/jitstar)
 
 if(JITSTAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   target_link_libraries(jitstar_tests PRIVATE fcl)
+  # The browser test reads chromium's PNG screenshots.
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(jitstar_tests PRIVATE ZLIB::ZLIB)
   target_compile_definitions(jitstar_tests PRIVATE
     JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}"
     JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -13,7 +13,13 @@ packages=(
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
   python3 python3-matplotlib python3-numpy ompl-demos sqlite3
   clang libclang-rt-dev llvm
+  zlib1g-dev nodejs
 )
+# Headless Chromium for the 3-D view test (about 120 MB to download, 410 MB installed, 42 s
+# here): only with JITSTAR_DEPS_BROWSER=1 (.ci/run sets it); the test skips without it.
+if [[ "${JITSTAR_DEPS_BROWSER:-0}" == 1 ]]; then
+  packages+=(chromium)
+fi
 
 missing=()
 for pkg in "${packages[@]}"; do
@@ -23,7 +29,27 @@ for pkg in "${packages[@]}"; do
   fi
 done
 
+# three.js for the 3-D views (web/package.json pins it; web/package-lock.json locks it):
+# installed into web/node_modules by npm, again whenever the lock file changes.
+web_deps() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+  local stamp="$web/node_modules/.jitstar-lock"
+  if [[ -f "$web/node_modules/three/build/three.module.min.js" && -f "$stamp" ]] &&
+    cmp -s "$web/package-lock.json" "$stamp"; then
+    return 0
+  fi
+  if ! command -v npm >/dev/null 2>&1; then
+    echo "error: npm is missing (needed for three.js in web/): install it with apt-get install npm" >&2
+    exit 1
+  fi
+  echo "Installing web/ dependencies (npm ci)"
+  (cd "$web" && npm ci --no-audit --no-fund)
+  cp "$web/package-lock.json" "$stamp"
+}
+
 if [[ ${#missing[@]} -eq 0 ]]; then
+  web_deps
   exit 0
 fi
 
@@ -40,3 +66,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo[@]}" apt-get update
 "${sudo[@]}" apt-get install -y --no-install-recommends "${missing[@]}"
+web_deps

@@ -1,6 +1,7 @@
 // jitstar plan: solve one problem with one planner, print a summary, optionally write
 // the result as JSON.
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -26,6 +27,7 @@
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
+#include "jitstar/View.h"
 
 namespace ob = ompl::base;
 
@@ -46,7 +48,8 @@ struct PlanOptions {
   std::int64_t maxIterations{0};
   std::string out;
   bool verbose{false};
-  RobotPlanOptions robot;  ///< --robot ...: a robot in a MoveIt scene instead
+  std::vector<std::string> paramTexts;  ///< --param name=value, repeated
+  RobotPlanOptions robot;               ///< --robot ...: a robot in a MoveIt scene instead
   // Set after parsing.
   bool timeGiven{false};
   bool iterationsGiven{false};
@@ -143,6 +146,19 @@ void checkOutputs(const CLI::App& app, const PlanOptions& o) {
   }
 }
 
+/** --param name=value texts as (name, value) pairs. */
+bench::PlannerParams parseParams(const std::vector<std::string>& texts) {
+  bench::PlannerParams params;
+  for (const auto& t : texts) {
+    const auto eq = t.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw UsageError("--param expects NAME=VALUE (got '" + printable(t) + "')");
+    }
+    params.emplace_back(t.substr(0, eq), t.substr(eq + 1));
+  }
+  return params;
+}
+
 int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
   checkOutputs(app, o);
@@ -185,10 +201,26 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
       throw UsageError("unknown planner '" + o.planner + "' (valid planners: " + valid + ")");
     }
   }
+  // Parameters are checked on a fresh planner before planning (an unknown name or a value
+  // the planner refuses is a usage error naming both).
+  const bench::PlannerParams params = parseParams(o.paramTexts);
+  bench::checkPlannerParams(o.planner, params);
+  const std::string& view = o.robot.view;
+  if (!view.empty()) {
+    if (!o.robot.given() && !problemViewSupports(problem.dimension())) {
+      throw UsageError("--view shows robots and problems in R^2 and R^3; this problem is in R^" +
+                       std::to_string(problem.dimension()));
+    }
+    try {
+      checkThreeModule();
+    } catch (const ViewError& e) {
+      throw UsageError(std::string("--view: ") + e.what());
+    }
+  }
   if (o.robot.given()) {
     std::optional<std::uint64_t> iterations;
     if (o.iterationsGiven) iterations = static_cast<std::uint64_t>(o.maxIterations);
-    return runRobotPlan(o.robot, {o.planner, o.seed, timeLimit, iterations, o.out});
+    return runRobotPlan(o.robot, {o.planner, o.seed, timeLimit, iterations, o.out, params});
   }
 
   bench::RunRequest request;
@@ -196,10 +228,27 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   request.seed = o.seed;
   request.timeLimit = timeLimit;
   if (o.iterationsGiven) request.maxIterations = static_cast<std::uint64_t>(o.maxIterations);
+  request.params = params;
+  PlannerTrees trees;
+  if (!view.empty()) {
+    request.inspect = [&trees](const ob::Planner& planner) {
+      ob::PlannerData data(planner.getSpaceInformation());
+      planner.getPlannerData(data);
+      trees = plannerTrees(data);
+    };
+  }
   const bench::RunRecord r = bench::runPlanner(problem, request);
   printSummary(std::cout, problem, o, timeLimit, r);
   if (!o.out.empty()) {
     writeFileAtomically(o.out, formatJson(resultJson(problem, o, timeLimit, r)));
+  }
+  if (!view.empty()) {
+    ProblemViewOptions options;
+    options.title = o.planner + " on " + problem.type + " in R^" +
+                    std::to_string(problem.dimension()) + " (seed " + std::to_string(o.seed) + ")";
+    // A rejected path is not shown as the plan.
+    const std::vector<std::vector<double>> none;
+    writeProblemView(problem, solved(r) ? r.path : none, trees, view, options);
   }
   if (isInvalidStatus(r.status)) {
     std::cerr << "error: the planner returned status '" << r.status << "'\n";
@@ -229,6 +278,14 @@ Command addPlanCommand(CLI::App& parent) {
       "Seed of the run (OMPL RNG and planner) and of generated problems (default 1; 0 = "
       "unseeded)");
   app->add_option("--out", opts->out, "Write the result as JSON to this file");
+  app->add_option("--view", opts->robot.view,
+                  "Write a self-contained HTML page with a 3-D view of the plan (robots; "
+                  "problems in R^2 and R^3 with the planner's final trees)");
+  app->add_option("--param", opts->paramTexts,
+                  "Set a planner parameter, NAME=VALUE (repeatable; the planner's "
+                  "parameters, e.g. batch_size=200 for JITstar)")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app->add_flag("--verbose", opts->verbose, "Show OMPL's informational messages");
 
   Command cmd;

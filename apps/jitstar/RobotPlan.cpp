@@ -67,8 +67,6 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   auto* res = app.add_option("--resolution", o.resolution,
                              "Joint-space collision checking resolution in radians (default "
                              "0.03; 1e-4 to 0.5)");
-  auto* view = app.add_option("--view", o.view,
-                              "Write a self-contained HTML view of the path (three projections)");
   auto* noMp = app.add_flag_callback(
       "--no-motion-performance", [&o] { o.motionPerformance = false; },
       "JIT*: plan without the motion-performance module (manipulability in the keys, "
@@ -77,7 +75,7 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "--allow-unspherized", o.allowUnspherized,
       "Plan with a URDF whose links have mesh, box or cylinder collision geometry but no "
       "spheres: those links are then not checked for collisions (a warning names them)");
-  for (auto* opt : {srdf, scene, request, res, view, noMp, unspherized}) opt->needs(robot);
+  for (auto* opt : {srdf, scene, request, res, noMp, unspherized}) opt->needs(robot);
   return robot;
 }
 
@@ -113,6 +111,7 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   request.seed = run.seed;
   request.timeLimit = run.timeLimit;
   request.maxIterations = run.maxIterations;
+  request.params = run.params;
   // The danger field fitted to the robot (only when the module runs: it costs a few
   // thousand self checks).
   std::optional<DangerFieldFit> field;

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace jitstar::cli {
 
@@ -14,7 +16,7 @@ struct RobotPlanOptions {
   std::string scene;
   std::string request;
   double resolution{0.03};
-  std::string view;              ///< --view FILE.html: the path view (jitstar/View.h)
+  std::string view;              ///< --view FILE.html (registered by the plan command)
   bool motionPerformance{true};  ///< off: --no-motion-performance
   bool allowUnspherized{false};  ///< --allow-unspherized (UrdfLoadOptions)
   bool given() const { return !robot.empty(); }
@@ -27,9 +29,10 @@ struct RobotRunSettings {
   double timeLimit{0.3};
   std::optional<std::uint64_t> maxIterations;
   std::string out;
+  std::vector<std::pair<std::string, std::string>> params;  ///< --param name=value
 };
 
-/** Adds --robot, --srdf, --scene, --request, --resolution, --view,
+/** Adds --robot, --srdf, --scene, --request, --resolution,
  *  --no-motion-performance, --allow-unspherized; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */

@@ -12,6 +12,8 @@
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/Problem.h"
+#include "jitstar/Version.h"
+#include "jitstar/View.h"
 
 namespace {
 
@@ -58,6 +60,10 @@ int run(int argc, char** argv) {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     CLI::App app{"JIT* motion planner: benchmark problems and planning runs"};
     app.require_subcommand(0, 1);
+    app.set_version_flag("--version",
+                         "jitstar " + jitstar::projectVersion() + " (commit " +
+                             jitstar::gitCommit() + ", OMPL " + jitstar::omplVersion() + ")",
+                         "Print the version, the commit and the OMPL version, and exit");
     const Command problem = addProblemCommand(app);
     const Command plan = addPlanCommand(app);
     const Command bench = addBenchCommand(app);
@@ -66,6 +72,8 @@ int run(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
       return app.exit(e);
     } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
       return app.exit(e);
     } catch (const CLI::ParseError& e) {
       std::cerr << "error: " << jitstar::printable(e.what()) << " (see --help)\n";
@@ -85,6 +93,8 @@ int run(int argc, char** argv) {
   } catch (const jitstar::FileError& e) {
     return fail(e, 2);
   } catch (const std::invalid_argument& e) {
+    return fail(e, 2);
+  } catch (const jitstar::ViewError& e) {
     return fail(e, 2);
   } catch (const std::exception& e) {
     return fail(e, 1);

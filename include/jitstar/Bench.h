@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -50,7 +51,29 @@ struct RunRequest {
    *  search gets (1 - refineShare) of the budget and refinement the rest. Optional. */
   std::function<Path(const Path&, const std::function<bool()>& stop)> refine;
   double refineShare{0.1};
+  /** Planner parameters set through planner->params() before configure (name, value),
+   *  in order; checked as setPlannerParams does. */
+  std::vector<std::pair<std::string, std::string>> params;
+  /** Called on the planner after the run, before it is destroyed (e.g. to read its
+   *  getPlannerData); optional. */
+  std::function<void(const ompl::base::Planner&)> inspect;
 };
+
+/** Planner parameters by name (the planner's ParamSet: name -> value as text). */
+using PlannerParams = std::vector<std::pair<std::string, std::string>>;
+
+/** Sets each parameter through planner.params(); an unknown name or a value the
+ *  parameter refuses throws BenchError naming the parameter and the planner (plannerName)
+ *  and listing the planner's parameters. */
+void setPlannerParams(ompl::base::Planner& planner, const std::string& plannerName,
+                      const PlannerParams& params);
+
+/** Checks params against a fresh planner of that name (on a small R^2 space) before any
+ *  run; throws BenchError as setPlannerParams. */
+void checkPlannerParams(const std::string& planner, const PlannerParams& params);
+
+/** The parameters of a planner as ParamSet reports them (name -> value), for logs. */
+std::map<std::string, std::string> plannerParamValues(const ompl::base::Planner& planner);
 
 /** What one run did. Costs are path lengths; a run without an exact solution has none. */
 struct RunRecord {
@@ -73,6 +96,8 @@ struct RunRecord {
   std::vector<std::vector<double>> path;  ///< solution waypoints (not kept in campaigns)
   std::size_t instance{0};                ///< which instance of the problem (families have several)
   nlohmann::json metrics = nlohmann::json::object();  ///< extra path metrics (robots)
+  /** The planner's parameters (ParamSet names and values) when its solve started. */
+  std::map<std::string, std::string> params;
 };
 
 nlohmann::json toJson(const RunRecord& record, bool withPath = false);
@@ -141,6 +166,9 @@ struct BenchConfig {
   double logFrequency{1000.0};
   std::uint32_t seed{1};    ///< run r uses seed + r (runSeed), for every planner
   double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
+  /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
+   *  (and warm-up) of that planner. */
+  std::map<std::string, PlannerParams> params;
 };
 
 /** The seed of run `run` of a campaign: seed + run, computed without wrapping; throws

@@ -19,10 +19,12 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <array>
 #include <atomic>
+#include <boost/serialization/base_object.hpp>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -110,6 +112,28 @@ struct JITstarSettings {
 
 class JITstar : public ompl::base::Planner {
  public:
+  /** An edge of getPlannerData's graph and the search trees it is in: the forward tree
+   *  (from the start, parent -> child) and the lazy reverse tree (from the goal, reverse
+   *  parent -> child). The solution's edges are in both trees, in opposite directions; an
+   *  edge with the same direction in both has both bits. */
+  class TreeEdge : public ompl::base::PlannerDataEdge {
+   public:
+    enum Tree : unsigned { kForward = 1, kReverse = 2 };
+    explicit TreeEdge(unsigned trees = kForward) : trees(trees) {}
+    ompl::base::PlannerDataEdge* clone() const override { return new TreeEdge(*this); }
+    bool inForwardTree() const { return (trees & kForward) != 0; }
+    bool inReverseTree() const { return (trees & kReverse) != 0; }
+    unsigned trees;
+
+   private:
+    friend class boost::serialization::access;
+    template <class Archive>
+    void serialize(Archive& ar, const unsigned int /*version*/) {
+      ar& boost::serialization::base_object<ompl::base::PlannerDataEdge>(*this);
+      ar& trees;
+    }
+  };
+
   explicit JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& name = "JITstar");
   ~JITstar() override;
 

@@ -120,6 +120,40 @@ std::uint64_t integerField(const nlohmann::json& j, const char* key, std::uint64
   return v.get<std::uint64_t>();
 }
 
+/** "params": {"PLANNER": {"name": value}}: values are numbers, booleans (1 or 0 to the
+ *  planner) or strings, as the planner's ParamSet reads them. */
+std::map<std::string, PlannerParams> paramsField(const nlohmann::json& j) {
+  if (!j.is_object()) {
+    throw BenchError(
+        "benchmark config: 'params' must be an object of planner names, each an "
+        "object of parameter names and values (got " +
+        std::string(j.type_name()) + ")");
+  }
+  std::map<std::string, PlannerParams> out;
+  for (const auto& [planner, params] : j.items()) {
+    if (!params.is_object()) {
+      throw BenchError("benchmark config: 'params' of planner '" + planner +
+                       "' must be an object of parameter names and values (got " +
+                       params.type_name() + ")");
+    }
+    PlannerParams& list = out[planner];
+    for (const auto& [name, value] : params.items()) {
+      if (value.is_boolean()) {
+        list.emplace_back(name, value.get<bool>() ? "1" : "0");
+      } else if (value.is_string()) {
+        list.emplace_back(name, value.get<std::string>());
+      } else if (value.is_number()) {
+        list.emplace_back(name, value.dump());
+      } else {
+        throw BenchError("benchmark config: parameter '" + name + "' of planner '" + planner +
+                         "' must be a number, a boolean or a string (got " + value.type_name() +
+                         ")");
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<std::string> presetNames() {
@@ -159,15 +193,15 @@ BenchConfig preset(const std::string& name) {
 
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
-  static const std::set<std::string> kKeys = {"preset",        "problems", "planners",
-                                              "runs",          "time",     "max_iterations",
-                                              "log_frequency", "seed",     "warmup_time"};
+  static const std::set<std::string> kKeys = {
+      "preset", "problems",       "planners",      "runs", "time",
+      "params", "max_iterations", "log_frequency", "seed", "warmup_time"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
       throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
-                       "planners, runs, time, max_iterations, log_frequency, seed, warmup_time, " +
-                       "preset)");
+                       "planners, params, runs, time, max_iterations, log_frequency, seed, " +
+                       "warmup_time, preset)");
     }
   }
   BenchConfig c;
@@ -178,6 +212,7 @@ BenchConfig configFromJson(const nlohmann::json& j) {
   if (j.contains("planners")) {
     c.planners = fieldAs<std::vector<std::string>>(j, "planners", "an array of planner names");
   }
+  if (j.contains("params")) c.params = paramsField(j.at("params"));
   if (j.contains("runs")) {
     c.runs = static_cast<std::size_t>(integerField(j, "runs", 1, kMaxRuns));
   }
@@ -238,6 +273,15 @@ nlohmann::ordered_json toJson(const BenchConfig& c) {
   j["log_frequency"] = c.logFrequency;
   j["seed"] = c.seed;
   j["warmup_time"] = c.warmupTime;
+  if (!c.params.empty()) {
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& [planner, list] : c.params) {
+      nlohmann::ordered_json p = nlohmann::ordered_json::object();
+      for (const auto& [name, value] : list) p[name] = value;
+      params[planner] = std::move(p);
+    }
+    j["params"] = std::move(params);
+  }
   return j;
 }
 
@@ -299,6 +343,14 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
       throw BenchError("unknown planner '" + p + "' (valid planners: " + joinNames(valid) + ")");
     }
     if (!seenPlanners.insert(p).second) throw BenchError("planner '" + p + "' is listed twice");
+  }
+  for (const auto& [planner, params] : c.params) {
+    if (!seenPlanners.count(planner)) {
+      throw BenchError("'params' names planner '" + planner +
+                       "', which the campaign does not run (planners: " + joinNames(c.planners) +
+                       ")");
+    }
+    checkPlannerParams(planner, params);
   }
   std::vector<NamedProblem> out;
   std::set<std::string> seen;

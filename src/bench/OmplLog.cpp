@@ -1,12 +1,14 @@
 #include "bench/OmplLog.h"
 
 #include <ompl/base/PlannerStatus.h>
-#include <ompl/config.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
+#include <map>
 #include <sstream>
+
+#include "jitstar/Version.h"
 
 namespace jitstar::bench {
 namespace {
@@ -88,7 +90,7 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
     groups.emplace_back(planner, std::move(runs));
   }
   std::ostringstream os;
-  os << "OMPL version " << OMPL_VERSION << "\n"
+  os << "OMPL version " << omplVersion() << "\n"
      << "Experiment " << problem << "\n"
      << "Running on " << (host.empty() ? "UNKNOWN" : host) << "\n"
      << "Starting at " << isoNow() << "\n"
@@ -119,8 +121,13 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
       "time to first solution REAL",
   };
   for (const auto& [planner, runs] : groups) {
-    os << "geometric_" << planner << "\n0 common properties\n"
-       << properties.size() << " properties for each run\n";
+    // The planner's parameters, as OMPL's Benchmark lists them (sorted "name = value"),
+    // from its first run; the seed is a property of each run instead.
+    std::map<std::string, std::string> common = runs.front()->params;
+    common.erase("seed");
+    os << "geometric_" << planner << "\n" << common.size() << " common properties\n";
+    for (const auto& [name, value] : common) os << name << " = " << value << "\n";
+    os << properties.size() << " properties for each run\n";
     for (const auto& p : properties) os << p << "\n";
     os << runs.size() << " runs\n";
     for (const RunRecord* r : runs) {
@@ -151,7 +158,10 @@ OmplLogData parseOmplLog(const std::string& text) {
   std::istringstream in(text);
   OmplLogData d;
   std::string l = line(in, "header");
-  if (l.rfind("OMPL version", 0) == 0) l = line(in, "experiment name");
+  if (l.rfind("OMPL version", 0) == 0) {
+    d.omplVersion = l.size() > 13 ? l.substr(13) : std::string();
+    l = line(in, "experiment name");
+  }
   if (l.rfind("Experiment ", 0) != 0) throw BenchError("OMPL log: expected 'Experiment NAME'");
   d.experiment = l.substr(11);
   l = line(in, "host");
@@ -185,7 +195,14 @@ OmplLogData parseOmplLog(const std::string& text) {
     OmplLogData::Planner planner;
     planner.name = line(in, "planner name");
     const std::size_t common = leadingCount(line(in, "common"), "common properties", "common");
-    for (std::size_t i = 0; i < common; ++i) line(in, "common property");
+    for (std::size_t i = 0; i < common; ++i) {
+      const std::string property = line(in, "common property");
+      const auto eq = property.find(" = ");
+      if (eq == std::string::npos) {
+        throw BenchError("OMPL log: expected 'name = value', got '" + property + "'");
+      }
+      planner.common[property.substr(0, eq)] = property.substr(eq + 3);
+    }
     const std::size_t props =
         leadingCount(line(in, "properties"), "properties for each run", "property count");
     for (std::size_t i = 0; i < props; ++i) planner.properties.push_back(line(in, "property"));

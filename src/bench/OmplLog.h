@@ -16,11 +16,13 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
 
 /** What a log holds, read back by parseOmplLog. */
 struct OmplLogData {
+  std::string omplVersion;  ///< of the "OMPL version X" line
   std::string experiment;
   double timeLimit{0.0};
   std::size_t runsPerPlanner{0};
   struct Planner {
     std::string name;
+    std::map<std::string, std::string> common;                    ///< "name = value" lines
     std::vector<std::string> properties;                          ///< "name TYPE"
     std::vector<std::vector<std::string>> runs;                   ///< values in property order
     std::vector<std::string> progressProperties;                  ///< "name TYPE"

@@ -84,6 +84,11 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
 
   nlohmann::json results;
   results["benchmark"] = toJson(config);
+  {
+    const auto id = Storage(dir).identity();
+    results["build"] =
+        id.contains("build") ? nlohmann::json(id.at("build")) : nlohmann::json(buildJson());
+  }
   results["host"] = hostName();
   results["runs"] = nlohmann::json::array();
   for (const auto& r : records) results["runs"].push_back(toJson(r));
@@ -116,7 +121,7 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
 void mergeCampaigns(const std::vector<std::string>& inputs, const std::string& outDir,
                     bool figures) {
   if (inputs.empty()) throw BenchError("merge: no shard folders given");
-  std::optional<nlohmann::ordered_json> config;
+  std::optional<nlohmann::ordered_json> config, build;
   std::set<std::size_t> shardsSeen;
   std::size_t shardCount = 0;
   std::vector<RunRecord> all;
@@ -127,6 +132,7 @@ void mergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     if (id.empty() || !id.contains("config")) {
       throw BenchError("merge: '" + input + "' holds no benchmark (no benchmark.json)");
     }
+    if (!build && id.contains("build")) build = id.at("build");
     if (!config) {
       config = id.at("config");
     } else if (*config != id.at("config")) {
@@ -156,6 +162,7 @@ void mergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
   nlohmann::ordered_json identity;
   identity["config"] = *config;
   identity["shard"] = {1, 1};
+  if (build) identity["build"] = *build;
   const Storage out(outDir);
   out.open(identity, false);
   for (const auto& r : all) out.writeRun(r);

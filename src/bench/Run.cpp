@@ -125,6 +125,57 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
 
 }  // namespace
 
+void setPlannerParams(ob::Planner& planner, const std::string& name, const PlannerParams& params) {
+  auto& set = planner.params();
+  const auto valid = [&set] {
+    std::vector<std::string> names;
+    set.getParamNames(names);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    return list.empty() ? std::string("it has none") : "valid parameters: " + list;
+  };
+  for (const auto& [key, value] : params) {
+    if (!set.hasParam(key)) {
+      throw BenchError("planner " + name + " has no parameter '" + key + "' (" + valid() + ")");
+    }
+    bool accepted = false;
+    std::string why;
+    try {
+      accepted = set.setParam(key, value);
+    } catch (const std::exception& e) {
+      why = std::string(": ") + e.what();
+    }
+    if (!accepted) {
+      const auto& p = set.getParam(key);
+      const std::string range = p->getRangeSuggestion();
+      throw BenchError("invalid value '" + value + "' for parameter '" + key + "' of planner " +
+                       name + why + (range.empty() ? "" : " (suggested range " + range + ")"));
+    }
+  }
+}
+
+void checkPlannerParams(const std::string& planner, const PlannerParams& params) {
+  if (params.empty()) return;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 1.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  ob::PlannerPtr p;
+  try {
+    p = makePlanner(planner, si);
+  } catch (const std::invalid_argument& e) {
+    throw BenchError(e.what());
+  }
+  setPlannerParams(*p, planner, params);
+}
+
+std::map<std::string, std::string> plannerParamValues(const ob::Planner& planner) {
+  std::map<std::string, std::string> values;
+  planner.params().getParams(values);
+  return values;
+}
+
 RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                      const RunRequest& request, const PathValidator& validate) {
   // OMPL counts iterations in an unsigned int: a larger limit would wrap (2^32 -> 0).
@@ -138,6 +189,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   si->setStateValidityChecker(counter);
 
   ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
+  setPlannerParams(*planner, request.planner, request.params);
   if (request.configure) request.configure(*planner);
   planner->setProblemDefinition(pdef);
 
@@ -217,6 +269,8 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   } else {
     r.stateChecks = counter->count();
   }
+  r.params = plannerParamValues(*planner);
+  if (request.inspect) request.inspect(*planner);
   return r;
 }
 
@@ -261,6 +315,7 @@ nlohmann::json toJson(const RunRecord& r, bool withPath) {
   j["samples"] = orNull(r.samples);
   j["instance"] = r.instance;
   if (!r.metrics.empty()) j["metrics"] = r.metrics;
+  if (!r.params.empty()) j["params"] = r.params;
   if (withPath) j["path"] = r.path;
   return j;
 }
@@ -290,6 +345,9 @@ RunRecord runRecordFromJson(const nlohmann::json& j) {
     r.samples = optionalField<std::uint64_t>(j, "samples");
     if (const auto it = j.find("instance"); it != j.end()) r.instance = it->get<std::size_t>();
     if (const auto it = j.find("metrics"); it != j.end() && it->is_object()) r.metrics = *it;
+    if (const auto it = j.find("params"); it != j.end() && it->is_object()) {
+      r.params = it->get<std::map<std::string, std::string>>();
+    }
     if (const auto it = j.find("path"); it != j.end() && it->is_array()) {
       r.path = it->get<std::vector<std::vector<double>>>();
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "jitstar/Files.h"
+#include "jitstar/Version.h"
 
 namespace fs = std::filesystem;
 
@@ -18,6 +19,14 @@ constexpr const char* kIdentityFile = "benchmark.json";
 constexpr const char* kFormat = "jitstar-benchmark-1";
 
 }  // namespace
+
+nlohmann::ordered_json buildJson() {
+  nlohmann::ordered_json j;
+  j["jitstar"] = projectVersion();
+  j["commit"] = gitCommit();
+  j["ompl"] = omplVersion();
+  return j;
+}
 
 std::string readText(const fs::path& path) {
   std::ifstream in(path);
@@ -39,6 +48,8 @@ void Storage::open(const nlohmann::ordered_json& identity, bool resume) const {
   nlohmann::ordered_json wanted;
   wanted["format"] = kFormat;
   for (const auto& [k, v] : identity.items()) wanted[k] = v;
+  // The build measuring the runs; a resumed campaign keeps the one it started with.
+  if (!wanted.contains("build")) wanted["build"] = buildJson();
   const fs::path idFile = dir_ / kIdentityFile;
   std::error_code ec;
   if (fs::exists(idFile, ec)) {
@@ -49,10 +60,18 @@ void Storage::open(const nlohmann::ordered_json& identity, bool resume) const {
       throw BenchError("'" + dir_.string() + "' holds an unreadable " + kIdentityFile +
                        "; nothing was overwritten: choose another output folder");
     }
-    if (existing != wanted) {
+    nlohmann::ordered_json existingBenchmark = existing, wantedBenchmark = wanted;
+    existingBenchmark.erase("build");
+    wantedBenchmark.erase("build");
+    if (existingBenchmark != wantedBenchmark) {
       throw BenchError("'" + dir_.string() +
                        "' holds another benchmark (different problems, planners, runs, budgets "
                        "or shard); nothing was overwritten: choose another output folder");
+    }
+    if (existing.value("build", nlohmann::ordered_json()) != wanted["build"]) {
+      std::cerr << "warning: '" << dir_.string() << "' was started by build "
+                << existing.value("build", nlohmann::ordered_json()).dump() << "; its runs now "
+                << "come from build " << wanted["build"].dump() << '\n';
     }
     if (!resume && !readRuns().empty()) {
       throw BenchError("'" + dir_.string() +

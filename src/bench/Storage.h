@@ -15,6 +15,10 @@ namespace jitstar::bench {
  *  it: readers never see a partial file); throws BenchError. */
 void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
+/** The build measuring a campaign (project version, commit, OMPL version), as
+ *  benchmark.json records it: {"jitstar", "commit", "ompl"}. */
+nlohmann::ordered_json buildJson();
+
 /** The whole text of a file the campaign wrote; throws BenchError naming it. */
 std::string readText(const std::filesystem::path& path);
 
@@ -25,8 +29,10 @@ class Storage {
   const std::filesystem::path& dir() const { return dir_; }
 
   /** Creates the folder or checks that it holds this very benchmark (identity = config
-   *  and shard). Throws BenchError, touching nothing, if it holds another benchmark, or
-   *  results of this one without `resume`, or unrelated files. */
+   *  and shard; the identity file also records buildJson(), unless identity has "build",
+   *  and a resume by another build keeps the first one, with a warning). Throws BenchError,
+   * touching nothing, if it holds another benchmark, or results of this one without `resume`, or
+   * unrelated files. */
   void open(const nlohmann::ordered_json& identity, bool resume) const;
 
   std::filesystem::path runFile(const RunKey& key) const;

@@ -4,10 +4,16 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/export.hpp>
 #include <cmath>
 #include <string>
 
 #include "JITstarImpl.h"
+
+// The tree-tagged edges of getPlannerData survive OMPL's PlannerDataStorage.
+BOOST_CLASS_EXPORT(jitstar::JITstar::TreeEdge)
 
 namespace jitstar {
 

@@ -200,9 +200,12 @@ std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& dis
 }
 
 void JITstar::Impl::fillPlannerData(ompl::base::PlannerData& data) const {
+  const auto dataVertex = [this](VertexId id) {
+    return ompl::base::PlannerDataVertex(graph_[id].state, static_cast<int>(id));
+  };
   for (VertexId id : graph_.ids()) {
     const auto& v = graph_[id];
-    const ompl::base::PlannerDataVertex vertex(v.state, static_cast<int>(id));
+    const ompl::base::PlannerDataVertex vertex = dataVertex(id);
     if (v.isStart) {
       data.addStartVertex(vertex);
     } else if (v.isGoal) {
@@ -211,9 +214,22 @@ void JITstar::Impl::fillPlannerData(ompl::base::PlannerData& data) const {
       data.addVertex(vertex);
     }
     if (forwardValid(id) && v.forwardParent != kNoVertex)
-      data.addEdge(ompl::base::PlannerDataVertex(graph_[v.forwardParent].state,
-                                                 static_cast<int>(v.forwardParent)),
-                   vertex);
+      data.addEdge(dataVertex(v.forwardParent), vertex, TreeEdge(TreeEdge::kForward));
+  }
+  // The reverse tree, from the goal: reverse parent -> child. An edge already in the
+  // forward tree with that direction is in both.
+  for (VertexId id : graph_.ids()) {
+    const auto& v = graph_[id];
+    if (!reverseValid(id) || v.reverseParent == kNoVertex) continue;
+    const unsigned from = data.vertexIndex(dataVertex(v.reverseParent));
+    const unsigned to = data.vertexIndex(dataVertex(id));
+    unsigned trees = TreeEdge::kReverse;
+    if (from != ompl::base::PlannerData::INVALID_INDEX &&
+        to != ompl::base::PlannerData::INVALID_INDEX && data.edgeExists(from, to)) {
+      trees |= TreeEdge::kForward;
+      data.removeEdge(from, to);
+    }
+    data.addEdge(dataVertex(v.reverseParent), dataVertex(id), TreeEdge(trees));
   }
 }
 

@@ -8,34 +8,9 @@ namespace jitstar::view {
 
 namespace {
 
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
 constexpr int kRimPoints = 32;
 
 }  // namespace
-
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  p.erase(std::unique(p.begin(), p.end()), p.end());
-  if (p.size() < 3) return p;
-  // Andrew's monotone chain: lower hull, then upper hull.
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (const auto& q : p) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], q) <= 0) --k;
-    h[k++] = q;
-  }
-  for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0;) {
-    while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  h.resize(k - 1);
-  return h;
-}
 
 std::vector<Eigen::Vector3d> extentPoints(const ScenePrimitive& prim) {
   std::vector<Eigen::Vector3d> local;
@@ -65,20 +40,6 @@ std::vector<Eigen::Vector3d> extentPoints(const ScenePrimitive& prim) {
   }
   for (auto& p : local) p = prim.pose * p;
   return local;
-}
-
-Outline projectPrimitive(const ScenePrimitive& prim, const Projection& proj) {
-  Outline o;
-  if (prim.type == ScenePrimitive::Type::Sphere) {
-    o.circle = true;
-    o.center = proj(prim.pose.translation());
-    o.radius = prim.dimensions[0];
-    return o;
-  }
-  std::vector<Eigen::Vector2d> points;
-  for (const auto& p : extentPoints(prim)) points.push_back(proj(p));
-  o.polygon = convexHull(std::move(points));
-  return o;
 }
 
 ArcLengthPath::ArcLengthPath(const std::vector<Eigen::VectorXd>& waypoints)

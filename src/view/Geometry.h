@@ -1,5 +1,5 @@
-// Geometry of the path view: projected outlines of scene primitives and states sampled
-// along a joint-space path by arc length.
+// Geometry of the views: the extent of scene primitives and states sampled along a path
+// by arc length.
 #pragma once
 
 #include <Eigen/Core>
@@ -9,27 +9,8 @@
 
 namespace jitstar::view {
 
-/** An orthographic projection onto two world axes (0 x, 1 y, 2 z). */
-struct Projection {
-  int u{0};
-  int v{1};
-  Eigen::Vector2d operator()(const Eigen::Vector3d& p) const { return {p[u], p[v]}; }
-};
-
-/** Convex hull (counter-clockwise, no repeated first point) of 2-D points. */
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
-
-/** A primitive's projected outline: a circle (spheres) or a convex polygon. */
-struct Outline {
-  bool circle{false};
-  Eigen::Vector2d center{Eigen::Vector2d::Zero()};
-  double radius{0.0};
-  std::vector<Eigen::Vector2d> polygon;
-};
-Outline projectPrimitive(const ScenePrimitive& primitive, const Projection& projection);
-
 /** World points whose convex hull is the primitive (box corners, cylinder rims; for a
- *  sphere the corners of its bounding box). Used for the view's extent. */
+ *  sphere the corners of its bounding box). Used for the view's extent (camera). */
 std::vector<Eigen::Vector3d> extentPoints(const ScenePrimitive& primitive);
 
 /** A path parametrised by joint-space arc length (L2, straight segments). */

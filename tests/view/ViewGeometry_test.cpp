@@ -1,53 +1,41 @@
-// Geometry of the path view: convex hulls, projected outlines and arc-length sampling.
+// Geometry of the views: primitive extents and arc-length sampling.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 #include "view/Geometry.h"
 
 namespace jitstar::view {
 namespace {
 
-TEST(ViewGeometry, ConvexHullDropsInteriorAndCollinearPoints) {
-  const auto hull = convexHull({{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0.5, 0.5}, {0.5, 0}, {0, 0}});
-  ASSERT_EQ(hull.size(), 4u);
-  double area = 0.0;  // shoelace: positive for counter-clockwise
-  for (std::size_t i = 0; i < hull.size(); ++i) {
-    const auto& a = hull[i];
-    const auto& b = hull[(i + 1) % hull.size()];
-    area += a.x() * b.y() - b.x() * a.y();
-  }
-  EXPECT_NEAR(area / 2.0, 1.0, 1e-12);
-}
-
-TEST(ViewGeometry, RotatedBoxProjectsToARotatedRectangle) {
+TEST(ViewGeometry, ExtentOfARotatedBox) {
   ScenePrimitive box;
   box.type = ScenePrimitive::Type::Box;
   box.dimensions = {0.2, 0.2, 0.1};
   box.pose =
       Eigen::Translation3d(1.0, 0.0, 0.5) * Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ());
-  const Outline top = projectPrimitive(box, {0, 1});
-  ASSERT_EQ(top.polygon.size(), 4u);
-  double maxX = -1e9;
-  for (const auto& p : top.polygon) maxX = std::max(maxX, p.x());
+  const auto points = extentPoints(box);
+  ASSERT_EQ(points.size(), 8u);
+  double maxX = -1e9, maxZ = -1e9;
+  for (const auto& p : points) {
+    maxX = std::max(maxX, p.x());
+    maxZ = std::max(maxZ, p.z());
+  }
   EXPECT_NEAR(maxX, 1.0 + 0.1 * std::sqrt(2.0), 1e-12);
-  const Outline front = projectPrimitive(box, {0, 2});
-  ASSERT_EQ(front.polygon.size(), 4u);
-  double maxZ = -1e9;
-  for (const auto& p : front.polygon) maxZ = std::max(maxZ, p.y());
   EXPECT_NEAR(maxZ, 0.55, 1e-12);
 }
 
-TEST(ViewGeometry, CylinderAndSphereOutlines) {
+TEST(ViewGeometry, ExtentOfCylindersAndSpheres) {
   ScenePrimitive cyl;
   cyl.type = ScenePrimitive::Type::Cylinder;
   cyl.dimensions = {0.4, 0.1};  // height, radius; axis along z
-  const Outline side = projectPrimitive(cyl, {1, 2});
   double minZ = 1e9, maxZ = -1e9, maxY = -1e9;
-  for (const auto& p : side.polygon) {
-    minZ = std::min(minZ, p.y());
-    maxZ = std::max(maxZ, p.y());
-    maxY = std::max(maxY, p.x());
+  for (const auto& p : extentPoints(cyl)) {
+    minZ = std::min(minZ, p.z());
+    maxZ = std::max(maxZ, p.z());
+    maxY = std::max(maxY, p.y());
   }
   EXPECT_NEAR(minZ, -0.2, 1e-12);
   EXPECT_NEAR(maxZ, 0.2, 1e-12);
@@ -55,11 +43,14 @@ TEST(ViewGeometry, CylinderAndSphereOutlines) {
   ScenePrimitive sphere;
   sphere.type = ScenePrimitive::Type::Sphere;
   sphere.dimensions = {0.3};
-  sphere.pose.translation() = Eigen::Vector3d(1, 2, 3);
-  const Outline c = projectPrimitive(sphere, {1, 2});
-  EXPECT_TRUE(c.circle);
-  EXPECT_EQ(c.center, Eigen::Vector2d(2, 3));
-  EXPECT_DOUBLE_EQ(c.radius, 0.3);
+  sphere.pose = Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX());
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& p : extentPoints(sphere)) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  EXPECT_TRUE(lo.isApprox(Eigen::Vector3d(0.7, 1.7, 2.7)));
+  EXPECT_TRUE(hi.isApprox(Eigen::Vector3d(1.3, 2.3, 3.3)));
 }
 
 TEST(ViewGeometry, ArcLengthPathInterpolatesAndSamplesIncludeWaypoints) {
