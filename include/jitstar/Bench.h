@@ -51,7 +51,7 @@ struct RunRequest {
    *  search gets (1 - refineShare) of the budget and refinement the rest. Optional. */
   std::function<Path(const Path&, const std::function<bool()>& stop)> refine;
   double refineShare{0.1};
-  /** Planner parameters set through planner->params() before configure (name, value),
+  /** Planner parameters set through planner->params() after configure (name, value),
    *  in order; checked as setPlannerParams does. */
   std::vector<std::pair<std::string, std::string>> params;
   /** Called on the planner after the run, before it is destroyed (e.g. to read its

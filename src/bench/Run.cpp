@@ -189,8 +189,9 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   si->setStateValidityChecker(counter);
 
   ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
-  setPlannerParams(*planner, request.planner, request.params);
   if (request.configure) request.configure(*planner);
+  // After configure: the parameters given override what it set (e.g. JIT*'s alpha).
+  setPlannerParams(*planner, request.planner, request.params);
   planner->setProblemDefinition(pdef);
 
   RunRecord r;

@@ -126,11 +126,22 @@ TEST(BenchReport, OmplBenchmarkStatisticsReadsTheLog) {
   const char* tool = "/usr/bin/ompl_benchmark_statistics";
   if (!std::filesystem::exists(tool)) GTEST_SKIP() << "ompl-demos is not installed";
   testing::TempDir dir;
-  testing::writeFile(dir.file("np4.log"), omplLog("np4", sample(), {"A", "JITstar"}, "h"));
+  auto records = sample();
+  for (auto& r : records) r.params = {{"batch_size", "7"}, {"seed", std::to_string(r.seed)}};
+  testing::writeFile(dir.file("np4.log"), omplLog("np4", records, {"A", "JITstar"}, "h"));
   const std::string cmd = std::string(tool) + " " + dir.file("np4.log") + " -d " +
                           dir.file("np4.db") + " >/dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_GT(std::filesystem::file_size(dir.file("np4.db")), 0u);
+  // The planners' parameters are their configurations' settings (the seed is per run).
+  const std::string query = "sqlite3 " + dir.file("np4.db") +
+                            " 'SELECT settings FROM plannerConfigs' >" + dir.file("q") + " 2>&1";
+  if (std::system("command -v sqlite3 >/dev/null 2>&1") == 0) {
+    ASSERT_EQ(std::system(query.c_str()), 0);
+    const std::string settings = testing::readFile(dir.file("q"));
+    EXPECT_NE(settings.find("batch_size = 7"), std::string::npos) << settings;
+    EXPECT_EQ(settings.find("seed"), std::string::npos) << settings;
+  }
 }
 
 }  // namespace
