@@ -85,28 +85,23 @@ message(STATUS "Building against OMPL ${OMPL_VERSION}")
 
 set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
 
+# Generated headers (src/CMakeLists.txt gives this folder to the source that reads them).
+set(JITSTAR_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_subdirectory(src)
 # Robot and scene loading (src/robot, src/scene): private dependencies of the library.
 target_include_directories(jitstar SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS} ${TINYXML_INCLUDE_DIR})
 target_link_libraries(jitstar PRIVATE ${urdfdom_LIBRARIES} ${TINYXML_LIBRARY} yaml-cpp)
-target_compile_definitions(jitstar PRIVATE JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}")
 # JIT*'s tree-tagged PlannerData edges are exported for OMPL's PlannerDataStorage.
 target_link_libraries(jitstar PRIVATE Boost::serialization)
 # `jitstar --version`: the project version and the commit, refreshed at every build
 # (cmake/GitCommit.cmake rewrites the header only when the commit changes).
 find_package(Git QUIET)
-set(JITSTAR_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_custom_target(jitstar_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
           -DOUT=${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
   BYPRODUCTS ${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h
   COMMENT "Recording the git commit" VERBATIM)
 add_dependencies(jitstar jitstar_git_commit)
-target_include_directories(jitstar PRIVATE ${JITSTAR_GENERATED_DIR})
-# The 3-D views inline three.js from web/node_modules (npm ci in web/; JITSTAR_WEB_DIR
-# overrides at run time).
-target_compile_definitions(jitstar PRIVATE JITSTAR_VERSION="${PROJECT_VERSION}"
-                                           JITSTAR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 add_subdirectory(apps/jitstar)
 
 if(JITSTAR_BUILD_TESTS)
