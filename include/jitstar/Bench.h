@@ -167,7 +167,7 @@ struct BenchConfig {
   std::uint32_t seed{1};    ///< run r uses seed + r (runSeed), for every planner
   double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
   /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
-   *  (and warm-up) of that planner. */
+   *  (and warm-up) of that planner, in name order (JSON objects have no order). */
   std::map<std::string, PlannerParams> params;
 };
 

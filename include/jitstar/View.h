@@ -74,8 +74,11 @@ struct PlannerTrees {
 };
 
 /** The trees of getPlannerData's result: JIT*'s edges say their tree (JITstar::TreeEdge),
- *  OMPL's RRTConnect tags its vertices 1 (start tree) and 2 (goal tree); other planners'
- *  edges go to `other`. States must be real vectors. */
+ *  OMPL's RRTConnect tags its vertices 1 (start tree) and 2 (goal tree) and stores its goal
+ *  tree's edges child -> parent (turned around here); the edge it adds between its trees
+ *  repeats one of their edges and is left out, as are edges between two copies of one state.
+ *  Other planners' edges go to `other`. States
+ *  must be real vectors, and still held by the planner (or data.decoupleFromPlanner()). */
 PlannerTrees plannerTrees(const ompl::base::PlannerData& data);
 
 struct ProblemViewOptions {

@@ -62,14 +62,22 @@ PlannerTrees plannerTrees(const ompl::base::PlannerData& data) {
       const auto& b = data.getVertex(to);
       const PlannerTrees::Edge edge{values(a.getState(), dimension),
                                     values(b.getState(), dimension)};
+      // An edge between two copies of one state draws nothing (and would give the copy
+      // two parents in a tree of points).
+      if (edge[0] == edge[1]) continue;
       const auto* tagged = dynamic_cast<const JITstar::TreeEdge*>(&data.getEdge(from, to));
       if (tagged) {
         if (tagged->inForwardTree()) trees.forward.push_back(edge);
         if (tagged->inReverseTree()) trees.reverse.push_back(edge);
       } else if (a.getTag() == 1 && b.getTag() == 1) {
-        trees.forward.push_back(edge);  // RRTConnect's start tree
+        trees.forward.push_back(edge);  // RRTConnect's start tree: parent -> child
       } else if (a.getTag() == 2 && b.getTag() == 2) {
-        trees.reverse.push_back(edge);  // and its goal tree
+        // Its goal tree, whose edges it stores child -> parent.
+        trees.reverse.push_back({edge[1], edge[0]});
+      } else if (a.getTag() == 1 && b.getTag() == 2) {
+        // The edge joining its trees repeats one of their edges (its end in one tree is a
+        // copy of a state of the other): in neither tree.
+        continue;
       } else {
         trees.other.push_back(edge);
       }

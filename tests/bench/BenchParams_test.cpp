@@ -32,8 +32,9 @@ TEST(BenchParams, ConfigParsesChecksAndRoundTrips) {
       config({{"JITstar", {{"batch_size", 50}, {"use_jit_edge", false}, {"rewire_factor", 1.5}}},
               {"RRTConnect", {{"range", "0.2"}}}}));
   ASSERT_EQ(c.params.size(), 2u);
+  // A JSON object's members have no order: they come (and are set) in name order.
   const PlannerParams expected = {
-      {"batch_size", "50"}, {"use_jit_edge", "0"}, {"rewire_factor", "1.5"}};
+      {"batch_size", "50"}, {"rewire_factor", "1.5"}, {"use_jit_edge", "0"}};
   EXPECT_EQ(c.params.at("JITstar"), expected);
   EXPECT_EQ(c.params.at("RRTConnect"), (PlannerParams{{"range", "0.2"}}));
   EXPECT_NO_THROW(resolveProblems(c));

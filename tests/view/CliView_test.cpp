@@ -31,7 +31,9 @@ TEST(CliView, RobotPlanWritesASelfContainedView) {
   const std::string html = readFile(view);
   EXPECT_NE(html.find("<script type=\"module\">"), std::string::npos);
   EXPECT_NE(html.find("panda_joint7"), std::string::npos);
-  EXPECT_EQ(html.find("src="), std::string::npos);
+  const std::string own = testing::withoutThree(html);
+  ASSERT_FALSE(own.empty()) << "three.js is not inlined once";
+  EXPECT_EQ(own.find("src="), std::string::npos);
   const auto data = testing::viewData(html);
   EXPECT_EQ(data["kind"], "robot");
   EXPECT_GT(data["primitives"].size(), 0u);

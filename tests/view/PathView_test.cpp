@@ -59,7 +59,9 @@ TEST(PathView, PageInlinesThreeAndTheSceneWithoutExternalReferences) {
   EXPECT_NE(html.find("const THREE=Object.freeze({"), std::string::npos);
   EXPECT_NE(html.find("WebGLRenderer:"), std::string::npos);  // three's export, inlined
   // Nothing is loaded from elsewhere: no script or style sources, no links, no imports.
-  EXPECT_EQ(countOf(html, "src="), 0u);
+  const std::string own = testing::withoutThree(html);
+  ASSERT_FALSE(own.empty()) << "three.js is not inlined once";
+  EXPECT_EQ(countOf(own, "src="), 0u);
   EXPECT_EQ(countOf(html, "<link"), 0u);
   EXPECT_EQ(countOf(html, "https:"), 0u);
   EXPECT_EQ(countOf(html, "import{"), 0u);

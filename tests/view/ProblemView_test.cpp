@@ -5,6 +5,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -36,28 +38,31 @@ void expectTree(const std::vector<PlannerTrees::Edge>& edges, const Point& root,
 
 PlannerTrees::Edge edge(const Point& a, const Point& b) { return {a, b}; }
 
-void jitstarData(const ProblemSetup& setup, unsigned iterations, ob::PlannerData& data) {
+/** JIT*'s graph after `iterations`, or, with untilSolved, when it finds its first
+ *  solution (within `iterations`). */
+void jitstarData(const ProblemSetup& setup, unsigned iterations, ob::PlannerData& data,
+                 bool untilSolved = false) {
   JITstar planner(setup.si);
   planner.setSeed(3);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
-  EXPECT_EQ(planner.solve(ob::IterationTerminationCondition(iterations)),
+  ob::IterationTerminationCondition cap(iterations);
+  const ob::PlannerTerminationCondition solved(
+      [&planner, untilSolved] { return untilSolved && std::isfinite(planner.bestCost()); });
+  EXPECT_EQ(planner.solve(ob::plannerOrTerminationCondition(cap, solved)),
             ob::PlannerStatus::EXACT_SOLUTION);
   planner.getPlannerData(data);
+  data.decoupleFromPlanner();  // the data's states outlive the planner
 }
 
-TEST(PlannerTrees, JitstarTagsItsForwardAndReverseTrees) {
-  const Problem problem = makeNarrowPassage(2);
-  const ProblemSetup setup = makeSetup(problem);
-  ob::PlannerData data(setup.si);
-  jitstarData(setup, 3000, data);
+/** Both trees are trees rooted at the start and the goal, and every edge of the graph is
+ *  in one of them (the counts match the tagged edges). JIT* can hold copies of a state
+ *  (e.g. a shortened solution's), joined by edges of length zero. */
+PlannerTrees checkedTrees(const Problem& problem, const ob::PlannerData& data) {
   const PlannerTrees trees = plannerTrees(data);
-  ASSERT_GT(trees.forward.size(), 10u);
-  ASSERT_GT(trees.reverse.size(), 10u);
   EXPECT_TRUE(trees.other.empty());
   expectTree(trees.forward, problem.start, "forward tree");
   expectTree(trees.reverse, problem.goal, "reverse tree");
-  // Every edge of the graph is in a tree; the counts match the tagged edges.
   std::size_t forward = 0, reverse = 0;
   for (unsigned i = 0; i < data.numVertices(); ++i) {
     std::vector<unsigned> to;
@@ -65,12 +70,40 @@ TEST(PlannerTrees, JitstarTagsItsForwardAndReverseTrees) {
     for (const unsigned j : to) {
       const auto& e = dynamic_cast<const JITstar::TreeEdge&>(data.getEdge(i, j));
       EXPECT_NE(e.trees, 0u);
+      // An edge between two copies of one state draws nothing and is left out.
+      if (data.getSpaceInformation()->equalStates(data.getVertex(i).getState(),
+                                                  data.getVertex(j).getState())) {
+        continue;
+      }
       forward += e.inForwardTree();
       reverse += e.inReverseTree();
     }
   }
   EXPECT_EQ(forward, trees.forward.size());
   EXPECT_EQ(reverse, trees.reverse.size());
+  return trees;
+}
+
+TEST(PlannerTrees, JitstarTagsItsForwardAndReverseTrees) {
+  const Problem problem = makeNarrowPassage(2);
+  const ProblemSetup setup = makeSetup(problem);
+  // At its first solution the forward tree reaches the goal (through the passage: not in
+  // one edge); JIT*'s forward search follows the reverse tree, so both are small then.
+  ob::PlannerData first(setup.si);
+  jitstarData(setup, 3000, first, true);
+  const PlannerTrees atSolution = checkedTrees(problem, first);
+  EXPECT_GE(atSolution.forward.size(), 2u);
+  EXPECT_GT(atSolution.reverse.size(), 0u);
+  EXPECT_TRUE(std::any_of(atSolution.forward.begin(), atSolution.forward.end(),
+                          [&](const PlannerTrees::Edge& e) { return e[1] == problem.goal; }))
+      << "the forward tree does not reach the goal";
+  // Later batches grow the reverse tree over the graph (and restart the forward search
+  // from the start).
+  ob::PlannerData later(setup.si);
+  jitstarData(setup, 3000, later);
+  const PlannerTrees trees = checkedTrees(problem, later);
+  EXPECT_GT(trees.forward.size(), 0u);
+  EXPECT_GT(trees.reverse.size(), 10u);
 }
 
 TEST(PlannerTrees, TagsSurvivePlannerDataStorage) {
@@ -86,6 +119,8 @@ TEST(PlannerTrees, TagsSurvivePlannerDataStorage) {
   ASSERT_EQ(loaded.numVertices(), data.numVertices());
   ASSERT_EQ(loaded.numEdges(), data.numEdges());
   const PlannerTrees a = plannerTrees(data), b = plannerTrees(loaded);
+  EXPECT_GT(b.forward.size(), 0u);
+  EXPECT_GT(b.reverse.size(), 0u);
   EXPECT_EQ(a.forward.size(), b.forward.size());
   EXPECT_EQ(a.reverse.size(), b.reverse.size());
   EXPECT_TRUE(b.other.empty());
@@ -97,13 +132,16 @@ TEST(PlannerTrees, RrtConnectsStartAndGoalTreesComeFromItsVertexTags) {
   const ob::PlannerPtr planner = makePlanner("RRTConnect", setup.si, 2);
   planner->setProblemDefinition(setup.pdef);
   planner->setup();
-  planner->solve(ob::IterationTerminationCondition(2000));
+  ASSERT_EQ(planner->solve(ob::IterationTerminationCondition(2000)),
+            ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(setup.si);
   planner->getPlannerData(data);
   const PlannerTrees trees = plannerTrees(data);
   EXPECT_GT(trees.forward.size(), 0u);
   EXPECT_GT(trees.reverse.size(), 0u);
   EXPECT_TRUE(trees.other.empty());
+  // Every edge but the one joining the two trees is in one of them.
+  EXPECT_EQ(data.numEdges(), trees.forward.size() + trees.reverse.size() + 1);
   expectTree(trees.forward, problem.start, "start tree");
   expectTree(trees.reverse, problem.goal, "goal tree");
 }

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "jitstar/View.h"
+#include "view/Page.h"
 
 namespace jitstar::testing {
 
@@ -26,6 +27,16 @@ inline std::size_t countOf(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
+}
+
+/** The page without its inlined three.js (which must be in it once): what the view itself
+ *  writes around three's code. three's own text holds JavaScript such as `image.src=url`
+ *  (its loaders), which is no reference of the page. */
+inline std::string withoutThree(const std::string& html) {
+  const std::string& three = view::inlinedThree();
+  const auto at = html.find(three);
+  if (at == std::string::npos || html.find(three, at + 1) != std::string::npos) return "";
+  return html.substr(0, at) + html.substr(at + three.size());
 }
 
 }  // namespace jitstar::testing
