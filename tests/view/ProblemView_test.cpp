@@ -56,8 +56,8 @@ void jitstarData(const ProblemSetup& setup, unsigned iterations, ob::PlannerData
 }
 
 /** Both trees are trees rooted at the start and the goal, and every edge of the graph is
- *  in one of them (the counts match the tagged edges). JIT* can hold copies of a state
- *  (e.g. a shortened solution's), joined by edges of length zero. */
+ *  in one of them (the counts match the tagged edges). JIT*'s graph can hold two vertices
+ *  at one point, joined by an edge of length zero. */
 PlannerTrees checkedTrees(const Problem& problem, const ob::PlannerData& data) {
   const PlannerTrees trees = plannerTrees(data);
   EXPECT_TRUE(trees.other.empty());
