@@ -67,7 +67,7 @@ endif()
 find_package(ompl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.9 REQUIRED)
-find_package(Boost REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization)
 find_package(Threads REQUIRED)
 # Robots and scenes: URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp); FCL
 # only for the collision checker's cross-check in the tests.
@@ -94,7 +94,18 @@ message(STATUS "Building against OMPL ${OMPL_VERSION}")
 
 set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
 
+# Generated headers (src/CMakeLists.txt gives this folder to the source that reads them).
+set(JITSTAR_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 add_subdirectory(src)
+# `jitstar --version`: the project version and the commit, refreshed at every build
+# (cmake/GitCommit.cmake rewrites the header only when the commit changes).
+find_package(Git QUIET)
+add_custom_target(jitstar_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DGIT=${GIT_EXECUTABLE}
+          -DOUT=${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${JITSTAR_GENERATED_DIR}/jitstar/GitCommit.h
+  COMMENT "Recording the git commit" VERBATIM)
+add_dependencies(jitstar_bench jitstar_git_commit)
 add_subdirectory(apps/jitstar)
 include(cmake/Install.cmake)
 
@@ -102,6 +113,9 @@ if(JITSTAR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   target_link_libraries(jitstar_tests PRIVATE fcl)
+  # The browser test reads chromium's PNG screenshots.
+  find_package(ZLIB REQUIRED)
+  target_link_libraries(jitstar_tests PRIVATE ZLIB::ZLIB)
   target_compile_definitions(jitstar_tests PRIVATE
     JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}"
     JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

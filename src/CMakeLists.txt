@@ -35,6 +35,8 @@ add_library(jitstar_core
 target_include_directories(jitstar_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 target_link_libraries(jitstar_core PUBLIC $<BUILD_INTERFACE:ompl_external> $<INSTALL_INTERFACE:jitstar::OMPL>
                                           Eigen3::Eigen nlohmann_json::nlohmann_json)
+# JIT*'s tree-tagged PlannerData edges are exported for OMPL's PlannerDataStorage.
+target_link_libraries(jitstar_core PRIVATE Boost::serialization)
 
 add_library(jitstar_planners planners/Planners.cpp)
 target_link_libraries(jitstar_planners PUBLIC jitstar_core)
@@ -90,12 +92,15 @@ add_library(jitstar_bench
   bench/Runner.cpp
   bench/Slurm.cpp
   bench/Statistics.cpp
-  bench/Storage.cpp)
+  bench/Storage.cpp
+  bench/Version.cpp)
 target_link_libraries(jitstar_bench PUBLIC jitstar_core jitstar_planners jitstar_robot)
 
 add_library(jitstar_view
   view/Geometry.cpp
+  view/Page.cpp
   view/PathView.cpp
+  view/ProblemView.cpp
   view/Script.cpp)
 target_link_libraries(jitstar_view PUBLIC jitstar_robot)
 
@@ -119,6 +124,16 @@ add_library(jitstar::jitstar ALIAS jitstar)
 # installed jitstar finds them relative to its executable instead.
 set_source_files_properties(problems/DataFiles.cpp PROPERTIES COMPILE_DEFINITIONS
   "JITSTAR_SHARED_DATA_DIR=\"${JITSTAR_SHARED_DATA_DIR}\";JITSTAR_REPO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\";JITSTAR_PLOT_SCRIPT=\"${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py\"")
+
+# The 3-D views inline three.js from web/node_modules (npm ci in web/; JITSTAR_WEB_DIR
+# overrides at run time).
+set_source_files_properties(view/Page.cpp PROPERTIES COMPILE_DEFINITIONS
+  JITSTAR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
+# `jitstar --version`: the project version and the commit (a header generated at build
+# time by the jitstar_git_commit target, see the top-level CMakeLists.txt).
+set_source_files_properties(bench/Version.cpp PROPERTIES
+  COMPILE_DEFINITIONS JITSTAR_VERSION="${PROJECT_VERSION}"
+  INCLUDE_DIRECTORIES ${JITSTAR_GENERATED_DIR})
 
 # OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them
 # once, in the core, and reuse that in the other libraries.

@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -42,6 +43,9 @@ struct BenchConfig {
   double logFrequency{1000.0};
   std::uint32_t seed{1};    ///< run r uses seed + r (runSeed), for every planner
   double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
+  /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
+   *  (and warm-up) of that planner, in name order (JSON objects have no order). */
+  std::map<std::string, PlannerParams> params;
 };
 
 /** The seed of run `run` of a campaign: seed + run, computed without wrapping; throws

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -44,7 +45,29 @@ struct RunRequest {
    *  search gets (1 - refineShare) of the budget and refinement the rest. Optional. */
   std::function<Path(const Path&, const std::function<bool()>& stop)> refine;
   double refineShare{0.1};
+  /** Planner parameters set through planner->params() after configure (name, value),
+   *  in order; checked as setPlannerParams does. */
+  std::vector<std::pair<std::string, std::string>> params;
+  /** Called on the planner after the run, before it is destroyed (e.g. to read its
+   *  getPlannerData); optional. */
+  std::function<void(const ompl::base::Planner&)> inspect;
 };
+
+/** Planner parameters by name (the planner's ParamSet: name -> value as text). */
+using PlannerParams = std::vector<std::pair<std::string, std::string>>;
+
+/** Sets each parameter through planner.params(); an unknown name or a value the
+ *  parameter refuses throws BenchError naming the parameter and the planner (plannerName)
+ *  and listing the planner's parameters. */
+void setPlannerParams(ompl::base::Planner& planner, const std::string& plannerName,
+                      const PlannerParams& params);
+
+/** Checks params against a fresh planner of that name (on a small R^2 space) before any
+ *  run; throws BenchError as setPlannerParams. */
+void checkPlannerParams(const std::string& planner, const PlannerParams& params);
+
+/** The parameters of a planner as ParamSet reports them (name -> value), for logs. */
+std::map<std::string, std::string> plannerParamValues(const ompl::base::Planner& planner);
 
 /** What one run did. Costs are path lengths; a run without an exact solution has none. */
 struct RunRecord {
@@ -67,6 +90,8 @@ struct RunRecord {
   std::vector<std::vector<double>> path;  ///< solution waypoints (not kept in campaigns)
   std::size_t instance{0};                ///< which instance of the problem (families have several)
   nlohmann::json metrics = nlohmann::json::object();  ///< extra path metrics (robots)
+  /** The planner's parameters (ParamSet names and values) when its solve started. */
+  std::map<std::string, std::string> params;
 };
 
 /** A run record as the benchmark's run files store it (every field but the path, unless
