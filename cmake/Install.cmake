@@ -29,6 +29,12 @@ install(FILES ${PROJECT_BINARY_DIR}/jitstarConfig.cmake
 set(JITSTAR_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/jitstar)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/plot_benchmark.py DESTINATION ${JITSTAR_SHARE_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${JITSTAR_SHARE_DIR}/data)
+# three.js for the 3-D views (web/node_modules after `npm ci`; its MIT licence with it).
+set(JITSTAR_THREE_DIR ${PROJECT_SOURCE_DIR}/web/node_modules/three)
+install(FILES ${JITSTAR_THREE_DIR}/build/three.module.min.js
+        DESTINATION ${JITSTAR_SHARE_DIR}/web/node_modules/three/build OPTIONAL)
+install(FILES ${JITSTAR_THREE_DIR}/LICENSE
+        DESTINATION ${JITSTAR_SHARE_DIR}/web/node_modules/three OPTIONAL)
 # The presets' robots (spherized URDF and SRDF, about 170 kB, Apache-2.0) from the shared
 # data, so that `jitstar plan --robot panda` works from an installed tree; the
 # MotionBenchMaker problems stay outside (JITSTAR_DATA_DIR).

@@ -35,8 +35,6 @@ add_library(jitstar_core
 target_include_directories(jitstar_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 target_link_libraries(jitstar_core PUBLIC $<BUILD_INTERFACE:ompl_external> $<INSTALL_INTERFACE:jitstar::OMPL>
                                           Eigen3::Eigen nlohmann_json::nlohmann_json)
-# JIT*'s tree-tagged PlannerData edges are exported for OMPL's PlannerDataStorage.
-target_link_libraries(jitstar_core PRIVATE Boost::serialization)
 
 add_library(jitstar_planners planners/Planners.cpp)
 target_link_libraries(jitstar_planners PUBLIC jitstar_core)
@@ -111,9 +109,10 @@ foreach(lib IN LISTS JITSTAR_LIBRARIES)
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
     PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${lib} PRIVATE ${JITSTAR_WARNINGS})
-  # Boost's header-only libraries (OMPL's headers use them); the same definitions in every
-  # library keep the core's precompiled header usable in all of them.
-  target_link_libraries(${lib} PRIVATE Boost::boost)
+  # Boost's header-only libraries (OMPL's headers use them) and Boost.Serialization (JIT*'s
+  # tree-tagged PlannerData edges are exported for OMPL's PlannerDataStorage); the same
+  # definitions in every library keep the core's precompiled header usable in all of them.
+  target_link_libraries(${lib} PRIVATE Boost::boost Boost::serialization)
 endforeach()
 
 add_library(jitstar INTERFACE)

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "jitstar/DataFiles.h"
 #include "jitstar/View.h"
 #include "view/Script.h"
 
@@ -22,9 +23,14 @@ namespace {
 
 constexpr const char* kModuleInWebDir = "/node_modules/three/build/three.module.min.js";
 
+/** JITSTAR_WEB_DIR when set, else SHARE/web of an installed jitstar, else the source
+ *  tree's web/. */
 std::string webDirectory() {
   const char* env = std::getenv("JITSTAR_WEB_DIR");
-  return env && *env ? std::string(env) : std::string(JITSTAR_WEB_DIR);
+  if (env && *env) return std::string(env);
+  const std::string share = installedShareDirectory();
+  if (!share.empty()) return share + "/web";
+  return std::string(JITSTAR_WEB_DIR);
 }
 
 bool identifier(const std::string& s) {

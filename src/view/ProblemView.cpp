@@ -8,8 +8,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "bench/Storage.h"
-#include "jitstar/Bench.h"
+#include "jitstar/Files.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/View.h"
 #include "view/Geometry.h"
@@ -168,8 +167,8 @@ void writeProblemView(const Problem& problem, const std::vector<std::vector<doub
   if (htmlFile.empty()) throw ViewError("problem view: no output file name");
   const std::string html = problemViewHtml(problem, path, trees, options);
   try {
-    bench::writeFileAtomically(htmlFile, html);
-  } catch (const bench::BenchError& e) {
+    writeFileAtomically(htmlFile, html);
+  } catch (const FileError& e) {
     throw ViewError(std::string("problem view: ") + e.what());
   }
 }
