@@ -78,10 +78,12 @@ target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
                                             $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench
+  bench/CampaignOptions.cpp
   bench/Cluster.cpp
   bench/Config.cpp
   bench/CostLogger.cpp
   bench/OmplLog.cpp
+  bench/Plan.cpp
   bench/Report.cpp
   bench/Reports.cpp
   bench/RobotProblems.cpp

@@ -9,7 +9,7 @@ set(core_headers DataFiles Files JITstar LengthBoundedObjective Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
                   MotionRequest OmplCheckers PoseGoal Robot RobotProblem Scene)
-set(bench_headers Bench Cluster GitCommit RobotRun Run Statistics Version)  # GitCommit.h: generated
+set(bench_headers Bench Cluster GitCommit Plan RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)
 set(planners_dirs planners)

@@ -35,89 +35,19 @@ struct BenchOptions {
   std::string mergeOut;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string item; std::getline(ss, item, ',');) {
-    const auto b = item.find_first_not_of(" \t");
-    const auto e = item.find_last_not_of(" \t");
-    if (b == std::string::npos) throw UsageError("empty name in list '" + s + "'");
-    out.push_back(item.substr(b, e - b + 1));
-  }
-  if (out.empty()) throw UsageError("empty list");
-  return out;
-}
-
-std::pair<std::size_t, std::size_t> parseShard(const std::string& s) {
-  const auto slash = s.find('/');
-  const auto bad = [&] {
-    return UsageError("--shard must be K/N with 1 <= K <= N (got '" + s + "')");
-  };
-  if (slash == std::string::npos) throw bad();
-  try {
-    const std::string k = s.substr(0, slash), n = s.substr(slash + 1);
-    const auto digits = [](const std::string& t) {
-      return !t.empty() && t.size() < 7 && t.find_first_not_of("0123456789") == std::string::npos;
-    };
-    if (!digits(k) || !digits(n)) throw bad();
-    const std::size_t kk = std::stoul(k), nn = std::stoul(n);
-    if (kk < 1 || nn < 1 || kk > nn) throw bad();
-    return {kk, nn};
-  } catch (const std::logic_error&) {
-    throw bad();
-  }
-}
-
 bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
-  bench::BenchConfig c;
-  bool any = false;
-  if (!o.config.empty()) {
-    c = bench::loadConfig(o.config);
-    any = true;
-  }
-  if (app.count("--preset")) {
-    c = bench::preset(o.presetName);
-    any = true;
-  }
-  if (app.count("--problems")) c.problems = splitList(o.problems), any = true;
-  if (app.count("--planners")) c.planners = splitList(o.planners), any = true;
-  if (!any) {
-    throw UsageError("give --preset quick|paper, --config FILE, or --problems and --planners");
-  }
-  if (app.count("--runs")) {
-    if (o.runs < 1 || o.runs > static_cast<std::int64_t>(bench::kMaxRuns)) {
-      throw UsageError("--runs must be between 1 and " + std::to_string(bench::kMaxRuns) +
-                       " (got " + std::to_string(o.runs) + ")");
-    }
-    c.runs = static_cast<std::size_t>(o.runs);
-  }
-  if (c.runs == 0) throw UsageError("give the number of runs (--runs N, at least 1)");
-  if (app.count("--time")) {
-    if (!(std::isfinite(o.time) && o.time > 0.0)) {
-      throw UsageError("--time must be a positive number of seconds (got " + formatNumber(o.time) +
-                       ")");
-    }
-    c.time = o.time;
-  }
-  if (app.count("--max-iterations")) {
-    if (o.maxIterations < 1 ||
-        static_cast<std::uint64_t>(o.maxIterations) > bench::kMaxIterations) {
-      throw UsageError("--max-iterations must be between 1 and " +
-                       std::to_string(bench::kMaxIterations) + " (got " +
-                       std::to_string(o.maxIterations) + ")");
-    }
-    c.maxIterations = static_cast<std::uint64_t>(o.maxIterations);
-  }
+  bench::CampaignOptions c;
+  c.configFile = o.config;
+  if (app.count("--preset")) c.preset = o.presetName;
+  if (app.count("--problems")) c.problems = o.problems;
+  if (app.count("--planners")) c.planners = o.planners;
+  if (app.count("--runs")) c.runs = o.runs;
+  if (app.count("--time")) c.time = o.time;
+  if (app.count("--max-iterations")) c.maxIterations = o.maxIterations;
   if (app.count("--log-frequency")) c.logFrequency = o.logFrequency;
-  if (app.count("--seed")) {
-    if (o.seed < 1 || o.seed > static_cast<std::int64_t>(bench::kMaxSeed)) {
-      throw UsageError("--seed must be between 1 and " + std::to_string(bench::kMaxSeed) +
-                       " (got " + std::to_string(o.seed) + ")");
-    }
-    c.seed = static_cast<std::uint32_t>(o.seed);
-  }
-  if (app.count("--warmup")) c.warmupTime = o.warmup;
-  return c;
+  if (app.count("--seed")) c.seed = o.seed;
+  if (app.count("--warmup")) c.warmup = o.warmup;
+  return bench::buildConfig(c);
 }
 
 int runBench(const BenchOptions& o, const CLI::App& app, const SlurmCli& slurm) {
@@ -125,13 +55,11 @@ int runBench(const BenchOptions& o, const CLI::App& app, const SlurmCli& slurm) 
   if (app.count("--out") && o.out.empty()) throw UsageError("--out: the folder name is empty");
   if (slurmRequested(app)) return runSlurmCampaign(config, slurm, app, o.out, o.jobs, !o.noFigures);
   if (o.out.empty()) throw UsageError("give an output folder (--out DIR)");
-  if (o.jobs < 1 || o.jobs > 1024) {
-    throw UsageError("--jobs must be between 1 and 1024 (got " + std::to_string(o.jobs) + ")");
-  }
-  const auto [shard, shards] = parseShard(o.shard);
+  const std::size_t jobs = bench::checkJobs(o.jobs);
+  const auto [shard, shards] = bench::parseShard(o.shard);
   bench::RunnerOptions r;
   r.outDir = o.out;
-  r.jobs = static_cast<std::size_t>(o.jobs);
+  r.jobs = jobs;
   r.shard = shard;
   r.shards = shards;
   r.resume = o.resume;

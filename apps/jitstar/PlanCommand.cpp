@@ -24,6 +24,7 @@
 #include "RunSummary.h"
 #include "jitstar/Files.h"
 #include "jitstar/JITstar.h"
+#include "jitstar/Plan.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
@@ -35,15 +36,11 @@ namespace ob = ompl::base;
 namespace jitstar::cli {
 namespace {
 
-/** Time limit when only --max-iterations is given: large, so that runs are repeatable. */
-constexpr double kIterationsOnlyTimeLimit = 1e6;
-
 struct PlanOptions {
   std::string problemFile;
   std::string type{"np"};
   std::int64_t dimension{4};
   std::string seedText{"1"};
-  std::uint32_t seed{1};
   std::string planner{"JITstar"};
   double time{0.3};
   std::int64_t maxIterations{0};
@@ -56,29 +53,18 @@ struct PlanOptions {
   bool iterationsGiven{false};
 };
 
-nlohmann::ordered_json resultJson(const Problem& problem, const PlanOptions& o,
-                                  const bench::RunRecord& r) {
-  using nlohmann::ordered_json;
-  ordered_json j;
-  j["planner"] = o.planner;
-  j["problem"] = toOrderedJson(problem);
-  j["seed"] = o.seed;
-  addRunFields(j, r);
-  return j;
-}
-
 template <typename T>
 std::string countString(const std::optional<T>& v) {
   return v ? std::to_string(*v) : std::string("n/a");
 }
 
-void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o, double timeLimit,
-                  const bench::RunRecord& r) {
+void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o,
+                  std::uint32_t seed, double timeLimit, const bench::RunRecord& r) {
   os << std::setprecision(6);
   os << "problem:          " << printable(problem.type) << " in R^" << problem.dimension();
   if (problem.seed) os << " (seed " << *problem.seed << ")";
   os << ", " << problem.boxes.size() << " boxes\n";
-  os << "planner:          " << o.planner << " (seed " << o.seed << "), time limit " << timeLimit
+  os << "planner:          " << o.planner << " (seed " << seed << "), time limit " << timeLimit
      << " s";
   if (o.iterationsGiven) os << ", at most " << o.maxIterations << " iterations";
   os << "\n";
@@ -138,67 +124,30 @@ void checkOutputs(const CLI::App& app, const PlanOptions& o) {
   }
 }
 
-/** --param name=value texts as (name, value) pairs. */
-bench::PlannerParams parseParams(const std::vector<std::string>& texts) {
-  bench::PlannerParams params;
-  for (const auto& t : texts) {
-    const auto eq = t.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw UsageError("--param expects NAME=VALUE (got '" + printable(t) + "')");
-    }
-    params.emplace_back(t.substr(0, eq), t.substr(eq + 1));
-  }
-  return params;
-}
-
 int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
   checkOutputs(app, o);
-  o.seed =
-      static_cast<std::uint32_t>(parseSeed(o.seedText, std::numeric_limits<std::uint32_t>::max()));
-  // Before anything creates an OMPL RNG. OMPL cannot use seed 0: that run is unseeded.
-  if (o.seed != 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(o.seed));
+  bench::PlanOptions plan;
+  plan.problemFile = o.problemFile;
+  plan.type = o.type;
+  plan.dimension = o.dimension;
+  plan.robot = o.robot.robot;
+  plan.srdf = o.robot.srdf;
+  plan.scene = o.robot.scene;
+  plan.request = o.robot.request;
+  plan.resolution = o.robot.resolution;
+  plan.motionPerformance = o.robot.motionPerformance;
+  plan.allowUnspherized = o.robot.allowUnspherized;
+  plan.seed = o.seedText;
+  plan.planner = o.planner;
+  if (o.timeGiven) plan.time = o.time;
+  if (o.iterationsGiven) plan.maxIterations = o.maxIterations;
+  plan.params = o.paramTexts;
 
-  // OMPL's time limits overflow its clock's nanoseconds beyond about 7e9 s (undefined
-  // behaviour that in practice stops the planner at once), so the limit is capped.
-  if (o.timeGiven &&
-      !(std::isfinite(o.time) && o.time > 0.0 && o.time <= kIterationsOnlyTimeLimit)) {
-    throw UsageError("--time must be a positive number of seconds, at most " +
-                     formatNumber(kIterationsOnlyTimeLimit) + " (got " + formatNumber(o.time) +
-                     ")");
-  }
-  if (o.iterationsGiven &&
-      (o.maxIterations < 1 || o.maxIterations > std::numeric_limits<unsigned int>::max())) {
-    throw UsageError("--max-iterations must be between 1 and " +
-                     std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
-                     std::to_string(o.maxIterations) + ")");
-  }
-  const double timeLimit = (o.iterationsGiven && !o.timeGiven) ? kIterationsOnlyTimeLimit : o.time;
-
-  Problem problem;
-  if (!o.problemFile.empty()) {
-    problem = loadProblem(o.problemFile);
-  } else {
-    if (o.dimension < 2) {
-      throw UsageError("--dim must be at least 2 (got " + std::to_string(o.dimension) + ")");
-    }
-    problem = makeProblem(o.type, static_cast<std::size_t>(o.dimension), o.seed);
-  }
-  // Fail on an unknown planner name before doing any work.
-  {
-    const auto names = plannerNames();
-    if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
-      std::string valid;
-      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-      throw UsageError("unknown planner '" + o.planner + "' (valid planners: " + valid + ")");
-    }
-  }
-  // Parameters are checked on a fresh planner before planning (an unknown name or a value
-  // the planner refuses is a usage error naming both).
-  const bench::PlannerParams params = parseParams(o.paramTexts);
-  bench::checkPlannerParams(o.planner, params);
   const std::string& view = o.robot.view;
-  if (!view.empty()) {
+  bench::PlanHooks hooks;
+  hooks.checked = [&](const Problem& problem) {
+    if (view.empty()) return;
     if (!o.robot.given() && !problemViewSupports(problem.dimension())) {
       throw UsageError("--view shows robots and problems in R^2 and R^3; this problem is in R^" +
                        std::to_string(problem.dimension()));
@@ -208,36 +157,33 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
     } catch (const ViewError& e) {
       throw UsageError(std::string("--view: ") + e.what());
     }
-  }
-  if (o.robot.given()) {
-    std::optional<std::uint64_t> iterations;
-    if (o.iterationsGiven) iterations = static_cast<std::uint64_t>(o.maxIterations);
-    return runRobotPlan(o.robot, {o.planner, o.seed, timeLimit, iterations, o.out, params});
-  }
-
-  bench::RunRequest request;
-  request.planner = o.planner;
-  request.seed = o.seed;
-  request.timeLimit = timeLimit;
-  if (o.iterationsGiven) request.maxIterations = static_cast<std::uint64_t>(o.maxIterations);
-  request.params = params;
+  };
+  hooks.warn = [](const std::string& w) { std::cerr << "warning: " << w << "\n"; };
   PlannerTrees trees;
-  if (!view.empty()) {
-    request.inspect = [&trees](const ob::Planner& planner) {
+  if (!view.empty() && !o.robot.given()) {
+    hooks.inspect = [&trees](const ob::Planner& planner) {
       ob::PlannerData data(planner.getSpaceInformation());
       planner.getPlannerData(data);
       trees = plannerTrees(data);
     };
   }
-  const bench::RunRecord r = bench::runPlanner(problem, request);
-  printSummary(std::cout, problem, o, timeLimit, r);
-  if (!o.out.empty()) {
-    writeFileAtomically(o.out, formatJson(resultJson(problem, o, r)));
+  bench::PlanResult result;
+  try {
+    result = bench::plan(plan, hooks);
+  } catch (const bench::PlanError& e) {
+    throw UsageError(e.what());
   }
+  if (o.robot.given()) return reportRobotPlan(o.robot, o.planner, result, o.out);
+
+  const Problem& problem = result.problem;
+  const bench::RunRecord& r = result.record;
+  printSummary(std::cout, problem, o, result.seed, result.timeLimit, r);
+  if (!o.out.empty()) writeFileAtomically(o.out, formatJson(result.json));
   if (!view.empty()) {
     ProblemViewOptions options;
     options.title = o.planner + " on " + problem.type + " in R^" +
-                    std::to_string(problem.dimension()) + " (seed " + std::to_string(o.seed) + ")";
+                    std::to_string(problem.dimension()) + " (seed " + std::to_string(result.seed) +
+                    ")";
     // A rejected path is not shown as the plan.
     const std::vector<std::vector<double>> none;
     writeProblemView(problem, bench::solved(r) ? r.path : none, trees, view, options);

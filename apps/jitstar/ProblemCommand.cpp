@@ -8,6 +8,7 @@
 
 #include "Commands.h"
 #include "jitstar/Files.h"
+#include "jitstar/Plan.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar::cli {
@@ -34,11 +35,12 @@ Command addProblemCommand(CLI::App& parent) {
   cmd.run = [opts, app]() {
     requireNonEmpty(*app, "--out", opts->out);
     if (!opts->out.empty()) checkOutputFile(opts->out, "--out");
-    if (opts->dimension < 2) {
-      throw UsageError("--dim must be at least 2 (got " + std::to_string(opts->dimension) + ")");
+    Problem p;
+    try {
+      p = bench::generateProblem(opts->type, opts->dimension, opts->seed);
+    } catch (const bench::PlanError& e) {
+      throw UsageError(e.what());
     }
-    const Problem p = makeProblem(opts->type, static_cast<std::size_t>(opts->dimension),
-                                  parseSeed(opts->seed, std::numeric_limits<std::uint64_t>::max()));
     const std::string text = formatJson(toOrderedJson(p));
     if (opts->out.empty()) {
       std::cout << text;

@@ -27,24 +27,6 @@ namespace jitstar::cli {
 
 namespace {
 
-/** Joint-space checking resolution limits: below 1e-4 rad one edge takes tens of
- *  thousands of checks and the re-validation of a path (which no time limit bounds)
- *  takes minutes; above 0.5 rad a check certifies nothing about the motion between. */
-constexpr double kMinResolution = 1e-4;
-constexpr double kMaxResolution = 0.5;
-
-RobotModel loadRobot(const RobotPlanOptions& o) {
-  if (RobotModel::isPreset(o.robot)) {
-    if (!o.srdf.empty()) {
-      throw UsageError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
-    }
-    return RobotModel::preset(o.robot);
-  }
-  UrdfLoadOptions load;
-  load.allowUnspherized = o.allowUnspherized;
-  return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
-}
-
 template <typename T>
 std::string countString(const std::optional<T>& v) {
   return v ? std::to_string(*v) : std::string("n/a");
@@ -75,57 +57,16 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   return robot;
 }
 
-int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
-  if (o.scene.empty()) throw UsageError("--robot needs --scene");
-  if (o.request.empty()) throw UsageError("--robot needs --request");
-  if (!(std::isfinite(o.resolution) && o.resolution >= kMinResolution &&
-        o.resolution <= kMaxResolution)) {
-    throw UsageError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
-                     formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
-                     ")");
-  }
-  RobotModel robot;
-  Scene scene;
-  MotionRequest motion;
-  try {
-    robot = loadRobot(o);
-    for (const std::string& w : robot.warnings()) std::cerr << "warning: " << w << "\n";
-    scene = loadScene(o.scene);
-    motion = loadRequest(o.request);
-  } catch (const RobotError& e) {
-    throw UsageError(e.what());
-  } catch (const SceneError& e) {
-    throw UsageError(e.what());
-  }
-  bench::RobotPlanOptions options;
-  options.resolution = o.resolution;
-  options.motionPerformance = o.motionPerformance;
-  // The danger field fitted to the robot (only when the module runs: it costs a few
-  // thousand self checks).
-  options.fitDangerField = o.motionPerformance && bench::usesMotionPerformance(run.planner);
-  bench::RobotInstance instance;
-  try {
-    instance = bench::makeRobotInstance(robot, scene, motion, options);
-  } catch (const RobotError& e) {
-    throw UsageError(e.what());
-  } catch (const SceneError& e) {
-    throw UsageError(e.what());
-  }
-  const std::optional<DangerFieldFit>& field = instance.dangerFieldFit;
-  const std::size_t primitives = scene.primitives.size();
-  const RobotQuery& query = instance.problem.query;
-  const double res = instance.problem.resolution;
-
-  bench::RunRequest request;
-  request.planner = run.planner;
-  request.seed = run.seed;
-  request.timeLimit = run.timeLimit;
-  request.maxIterations = run.maxIterations;
-  request.params = run.params;
-  const bench::RobotRun result = bench::runRobotPlanner(instance, request);
-  const bench::RunRecord& r = result.record;
-  const std::optional<RobotPathCheck>& check = result.check;
-  const std::vector<double>& sigma = result.minSigmaMin;
+int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
+                    const bench::PlanResult& result, const std::string& out) {
+  const bench::RobotPlanDetails& details = *result.robot;
+  const RobotModel& robot = details.robot;
+  const std::optional<DangerFieldFit>& field = details.instance.dangerFieldFit;
+  const std::size_t primitives = details.scene.primitives.size();
+  const double res = details.instance.problem.resolution;
+  const bench::RunRecord& r = details.run.record;
+  const std::optional<RobotPathCheck>& check = details.run.check;
+  const std::vector<double>& sigma = details.run.minSigmaMin;
 
   std::ostream& os = std::cout;
   os << std::setprecision(6);
@@ -133,9 +74,9 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
      << robot.numArms() << (robot.numArms() == 1 ? " arm\n" : " arms\n");
   os << "scene:            " << printable(o.scene) << " (" << primitives << " primitives)\n";
   os << "request:          " << printable(o.request) << "\n";
-  os << "planner:          " << run.planner << " (seed " << run.seed << "), time limit "
-     << run.timeLimit << " s";
-  if (run.maxIterations) os << ", at most " << *run.maxIterations << " iterations";
+  os << "planner:          " << planner << " (seed " << result.seed << "), time limit "
+     << result.timeLimit << " s";
+  if (result.maxIterations) os << ", at most " << *result.maxIterations << " iterations";
   os << ", resolution " << res << " rad\n";
   if (field && (field->refittedWithin || field->refittedBetween)) {
     os << "danger field:     kappa refitted for this robot (kappa_links "
@@ -164,50 +105,12 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     os << "\n";
   }
 
-  if (!run.out.empty()) {
-    using nlohmann::ordered_json;
-    ordered_json j;
-    j["planner"] = run.planner;
-    ordered_json p;
-    p["type"] = "robot";
-    p["robot"] = o.robot;
-    p["srdf"] = o.srdf.empty() ? ordered_json(nullptr) : ordered_json(o.srdf);
-    p["scene"] = o.scene;
-    p["request"] = o.request;
-    p["resolution"] = res;
-    p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
-    p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
-    j["problem"] = p;
-    j["seed"] = run.seed;
-    addRunFields(j, r);
-    j["motion_performance"] = result.motionPerformance;
-    if (field) {
-      ordered_json d;
-      d["kappa_links"] = field->params.kappaLinks;
-      d["kappa_arms"] = field->params.kappaArms;
-      d["lambda"] = field->params.lambda;
-      d["refitted"] = field->refittedWithin || field->refittedBetween;
-      j["danger_field"] = d;
-    } else {
-      j["danger_field"] = nullptr;
-    }
-    j["refine_time"] = orNull(r.refineTime);
-    j["unrefined_cost"] = orNull(r.unrefinedCost);
-    j["joint_names"] = instance.robot->jointNames();
-    if (sigma.empty()) {
-      j["min_sigma_min"] = nullptr;
-    } else if (sigma.size() == 1) {
-      j["min_sigma_min"] = sigma[0];
-    } else {
-      j["min_sigma_min"] = sigma;
-    }
-    writeFileAtomically(run.out, formatJson(j));
-  }
+  if (!out.empty()) writeFileAtomically(out, formatJson(result.json));
   if (!o.view.empty() && !r.path.empty()) {
     PathViewOptions view;
-    view.title = run.planner + " path: " + o.scene + ", " + o.request;
+    view.title = planner + " path: " + o.scene + ", " + o.request;
     try {
-      writePathView(*instance.robot, scene, r.path, o.view, view);
+      writePathView(*details.instance.robot, details.scene, r.path, o.view, view);
     } catch (const ViewError& e) {
       throw UsageError(e.what());
     }

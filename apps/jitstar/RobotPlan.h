@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "jitstar/Plan.h"
+
 namespace jitstar::cli {
 
 struct RobotPlanOptions {
@@ -22,20 +24,12 @@ struct RobotPlanOptions {
   bool given() const { return !robot.empty(); }
 };
 
-/** What the plan command decided before handing over. */
-struct RobotRunSettings {
-  std::string planner;
-  std::uint32_t seed{1};
-  double timeLimit{0.3};
-  std::optional<std::uint64_t> maxIterations;
-  std::string out;
-  std::vector<std::pair<std::string, std::string>> params;  ///< --param name=value
-};
-
 /** Adds --robot, --srdf, --scene, --request, --resolution,
  *  --no-motion-performance, --allow-unspherized; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
-/** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */
-int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run);
+/** Prints the summary of a robot plan, writes its result JSON to out (unless empty) and
+ *  the view; returns the exit status. */
+int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
+                    const bench::PlanResult& result, const std::string& out);
 
 }  // namespace jitstar::cli

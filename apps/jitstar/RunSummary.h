@@ -1,7 +1,6 @@
 // The lines of a planning run's summary that abstract and robot problems share.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 
@@ -25,19 +24,6 @@ inline void printOutcome(std::ostream& os, const bench::RunRecord& r) {
   } else {
     os << "first solution:   none\n";
   }
-}
-
-/** A value, or JSON null when there is none. */
-template <typename T>
-nlohmann::ordered_json orNull(const std::optional<T>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
-/** The result fields of a run that `plan` writes for abstract and robot problems alike
- *  (after "problem" and "seed"): "solved", then the outcome with the path. */
-inline void addRunFields(nlohmann::ordered_json& j, const bench::RunRecord& r) {
-  j["solved"] = bench::solved(r);
-  bench::addOutcomeFields(j, r, true);
 }
 
 }  // namespace jitstar::cli

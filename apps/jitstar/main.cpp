@@ -11,6 +11,7 @@
 #include "Commands.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
+#include "jitstar/Plan.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Version.h"
 #include "jitstar/View.h"
@@ -87,6 +88,8 @@ int run(int argc, char** argv) {
   } catch (const UsageError& e) {
     return fail(e, 2);
   } catch (const jitstar::bench::BenchError& e) {
+    return fail(e, 2);
+  } catch (const jitstar::bench::PlanError& e) {
     return fail(e, 2);
   } catch (const jitstar::ProblemError& e) {
     return fail(e, 2);

@@ -55,6 +55,35 @@ std::uint32_t runSeed(const BenchConfig& config, std::size_t run);
 /** Reads and parses a config file (a regular file of at most kMaxConfigFileBytes). */
 BenchConfig loadConfig(const std::string& path);
 
+/** What `jitstar bench` is given: a config (a file, or a value), a preset, or problems and
+ *  planners, and the settings that override the config's. Unset fields keep the config's. */
+struct CampaignOptions {
+  std::string configFile;
+  std::optional<nlohmann::json> config;  ///< a config as a value (instead of configFile)
+  std::optional<std::string> preset;
+  std::optional<std::string> problems;  ///< comma list (splitNames)
+  std::optional<std::string> planners;  ///< comma list (splitNames)
+  std::optional<std::int64_t> runs;
+  std::optional<double> time;
+  std::optional<std::int64_t> maxIterations;
+  std::optional<double> logFrequency;
+  std::optional<std::int64_t> seed;
+  std::optional<double> warmup;
+};
+
+/** The campaign of the options, each checked (the messages name the CLI's options);
+ *  throws BenchError. */
+BenchConfig buildConfig(const CampaignOptions& options);
+
+/** The names of a comma list, trimmed; throws BenchError for an empty name or list. */
+std::vector<std::string> splitNames(const std::string& list);
+
+/** A shard "K/N" with 1 <= K <= N; throws BenchError naming --shard. */
+std::pair<std::size_t, std::size_t> parseShard(const std::string& shard);
+
+/** Concurrent runs of a campaign: 1 to 1024; throws BenchError naming --jobs. */
+std::size_t checkJobs(std::int64_t jobs);
+
 /** The names of the presets: "quick" and "paper". */
 std::vector<std::string> presetNames();
 BenchConfig preset(const std::string& name);

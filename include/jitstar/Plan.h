@@ -1,0 +1,129 @@
+// One plan as `jitstar plan` makes it, for the CLI and the Python module alike: the
+// options checked in one place (the messages name the CLI's options), the run on an
+// abstract problem or a robot in a MoveIt scene, and the result JSON that
+// `jitstar plan --out` writes. Also the checked inputs of `jitstar problem`.
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "jitstar/DangerField.h"
+#include "jitstar/Problem.h"
+#include "jitstar/Robot.h"
+#include "jitstar/RobotRun.h"
+#include "jitstar/Run.h"
+#include "jitstar/Scene.h"
+
+namespace jitstar::bench {
+
+/** Bad input of a plan or problem (what() names the option, as the CLI spells it). */
+class PlanError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/** Time limit when only an iteration budget is given: large, so that runs are repeatable;
+ *  also the largest time limit (OMPL's clock overflows beyond about 7e9 s). */
+constexpr double kIterationsOnlyTimeLimit = 1e6;
+
+/** A number for messages: the shortest text that reads back as the same double, so that
+ *  a value just over a limit never prints as the limit itself. */
+inline std::string formatNumber(double v) {
+  int digits = 17;
+  char buffer[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, v);
+    if (std::strtod(buffer, nullptr) == v) {
+      digits = precision;
+      break;
+    }
+  }
+  // Whole numbers below 10^15 in full (100, not 1e+02).
+  if (std::abs(v) >= 1.0 && std::abs(v) < 1e15) {
+    const int whole = static_cast<int>(std::floor(std::log10(std::abs(v)))) + 1;
+    digits = std::max(digits, whole);
+  }
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  return buffer;
+}
+
+/** Parses a seed: decimal digits only, at most max; throws PlanError naming --seed. */
+std::uint64_t parseSeed(const std::string& text, std::uint64_t max);
+
+/** `jitstar problem`: a generated problem of a type ("np", "rr", "rr-pdt") in R^dimension
+ *  (at least 2) with a seed as parseSeed reads it (64 bits). Throws PlanError or
+ *  ProblemError. */
+Problem generateProblem(const std::string& type, std::int64_t dimension, const std::string& seed);
+
+/** What `jitstar plan` is given. */
+struct PlanOptions {
+  // An abstract problem: a problem file, a problem given as a value, or a generated one.
+  std::string problemFile;
+  std::optional<Problem> problem;
+  std::string type{"np"};
+  std::int64_t dimension{4};
+  // Or a robot (a URDF file or a preset) in a MoveIt scene, with a MoveIt request.
+  std::string robot;
+  std::string srdf;
+  std::string scene;
+  std::string request;
+  double resolution{0.03};  ///< joint-space checking resolution (rad)
+  bool motionPerformance{true};
+  bool allowUnspherized{false};
+  // Both.
+  std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)
+  std::string planner{"JITstar"};
+  std::optional<double> time;                 ///< seconds (default 0.3)
+  std::optional<std::int64_t> maxIterations;  ///< at least 1
+  std::vector<std::string> params;            ///< planner parameters as NAME=VALUE, in order
+  bool robotGiven() const { return !robot.empty(); }
+};
+
+/** Where a caller takes part in a plan. */
+struct PlanHooks {
+  /** After the options, the problem, the planner and its parameters are checked, before
+   *  robots are loaded or anything is planned (the CLI checks its view there). */
+  std::function<void(const Problem& problem)> checked;
+  /** Warnings about the robot's model (links without collision spheres, ...). */
+  std::function<void(const std::string& warning)> warn;
+  /** Abstract problems: called on the planner after the run (RunRequest::inspect). */
+  std::function<void(const ompl::base::Planner& planner)> inspect;
+};
+
+/** A robot plan's models, for summaries and views. */
+struct RobotPlanDetails {
+  RobotModel robot;  ///< as loaded
+  Scene scene;
+  RobotInstance instance;
+  RobotRun run;
+};
+
+/** What a plan did. */
+struct PlanResult {
+  std::uint32_t seed{1};
+  double timeLimit{0.3};
+  std::optional<std::uint64_t> maxIterations;
+  Problem problem;  ///< the abstract problem (for robots the default problem, unused)
+  RunRecord record;
+  std::optional<RobotPlanDetails> robot;  ///< set for robots
+  /** The result as `jitstar plan --out` writes it. */
+  nlohmann::ordered_json json;
+};
+
+/** Checks the options, plans and assembles the result. Bad input throws PlanError (and
+ *  ProblemError, FileError or BenchError from the loaders and the parameter check) before
+ *  anything is planned. Sets OMPL's global seed (unless the seed is 0). */
+PlanResult plan(const PlanOptions& options, const PlanHooks& hooks = {});
+
+}  // namespace jitstar::bench

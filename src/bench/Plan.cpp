@@ -1,0 +1,263 @@
+// One plan (jitstar/Plan.h): the checks of `jitstar plan` and `jitstar problem`, the run
+// on an abstract problem or a robot, and the result JSON of `jitstar plan --out`.
+#include "jitstar/Plan.h"
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "jitstar/Files.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Planners.h"
+
+namespace jitstar::bench {
+
+namespace {
+
+/** Joint-space checking resolution limits: below 1e-4 rad one edge takes tens of
+ *  thousands of checks and the re-validation of a path (which no time limit bounds)
+ *  takes minutes; above 0.5 rad a check certifies nothing about the motion between. */
+constexpr double kMinResolution = 1e-4;
+constexpr double kMaxResolution = 0.5;
+
+/** A value, or JSON null when there is none. */
+template <typename T>
+nlohmann::ordered_json orNull(const std::optional<T>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+/** The result fields that abstract and robot problems share (after "problem" and
+ *  "seed"): "solved", then the outcome with the path. */
+void addRunFields(nlohmann::ordered_json& j, const RunRecord& r) {
+  j["solved"] = solved(r);
+  addOutcomeFields(j, r, true);
+}
+
+nlohmann::ordered_json abstractJson(const Problem& problem, const std::string& planner,
+                                    std::uint32_t seed, const RunRecord& r) {
+  nlohmann::ordered_json j;
+  j["planner"] = planner;
+  j["problem"] = toOrderedJson(problem);
+  j["seed"] = seed;
+  addRunFields(j, r);
+  return j;
+}
+
+nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planner,
+                                 std::uint32_t seed, const RobotPlanDetails& d) {
+  using nlohmann::ordered_json;
+  const RunRecord& r = d.run.record;
+  const RobotQuery& query = d.instance.problem.query;
+  const std::optional<DangerFieldFit>& field = d.instance.dangerFieldFit;
+  const std::vector<double>& sigma = d.run.minSigmaMin;
+  ordered_json j;
+  j["planner"] = planner;
+  ordered_json p;
+  p["type"] = "robot";
+  p["robot"] = o.robot;
+  p["srdf"] = o.srdf.empty() ? ordered_json(nullptr) : ordered_json(o.srdf);
+  p["scene"] = o.scene;
+  p["request"] = o.request;
+  p["resolution"] = d.instance.problem.resolution;
+  p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
+  p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+  j["problem"] = p;
+  j["seed"] = seed;
+  addRunFields(j, r);
+  j["motion_performance"] = d.run.motionPerformance;
+  if (field) {
+    ordered_json f;
+    f["kappa_links"] = field->params.kappaLinks;
+    f["kappa_arms"] = field->params.kappaArms;
+    f["lambda"] = field->params.lambda;
+    f["refitted"] = field->refittedWithin || field->refittedBetween;
+    j["danger_field"] = f;
+  } else {
+    j["danger_field"] = nullptr;
+  }
+  j["refine_time"] = orNull(r.refineTime);
+  j["unrefined_cost"] = orNull(r.unrefinedCost);
+  j["joint_names"] = d.instance.robot->jointNames();
+  if (sigma.empty()) {
+    j["min_sigma_min"] = nullptr;
+  } else if (sigma.size() == 1) {
+    j["min_sigma_min"] = sigma[0];
+  } else {
+    j["min_sigma_min"] = sigma;
+  }
+  return j;
+}
+
+RobotModel loadRobot(const PlanOptions& o) {
+  if (RobotModel::isPreset(o.robot)) {
+    if (!o.srdf.empty()) {
+      throw PlanError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
+    }
+    return RobotModel::preset(o.robot);
+  }
+  UrdfLoadOptions load;
+  load.allowUnspherized = o.allowUnspherized;
+  return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
+}
+
+/** Loads the robot, scene and request and builds the instance; bad input throws
+ *  PlanError. */
+RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
+                              const PlanHooks& hooks) {
+  if (o.scene.empty()) throw PlanError("--robot needs --scene");
+  if (o.request.empty()) throw PlanError("--robot needs --request");
+  if (!(std::isfinite(o.resolution) && o.resolution >= kMinResolution &&
+        o.resolution <= kMaxResolution)) {
+    throw PlanError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
+                    formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
+                    ")");
+  }
+  RobotPlanDetails d;
+  MotionRequest motion;
+  try {
+    d.robot = loadRobot(o);
+    if (hooks.warn) {
+      for (const std::string& w : d.robot.warnings()) hooks.warn(w);
+    }
+    d.scene = loadScene(o.scene);
+    motion = loadRequest(o.request);
+  } catch (const RobotError& e) {
+    throw PlanError(e.what());
+  } catch (const SceneError& e) {
+    throw PlanError(e.what());
+  }
+  RobotPlanOptions options;
+  options.resolution = o.resolution;
+  options.motionPerformance = o.motionPerformance;
+  // The danger field fitted to the robot (only when the module runs: it costs a few
+  // thousand self checks).
+  options.fitDangerField = o.motionPerformance && usesMotionPerformance(planner);
+  try {
+    d.instance = makeRobotInstance(d.robot, d.scene, motion, options);
+  } catch (const RobotError& e) {
+    throw PlanError(e.what());
+  } catch (const SceneError& e) {
+    throw PlanError(e.what());
+  }
+  return d;
+}
+
+/** --param NAME=VALUE texts as (name, value) pairs. */
+PlannerParams parseParams(const std::vector<std::string>& texts) {
+  PlannerParams params;
+  for (const auto& t : texts) {
+    const auto eq = t.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw PlanError("--param expects NAME=VALUE (got '" + printable(t) + "')");
+    }
+    params.emplace_back(t.substr(0, eq), t.substr(eq + 1));
+  }
+  return params;
+}
+
+}  // namespace
+
+std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {
+  const auto bad = [&] {
+    return PlanError("--seed must be an integer between 0 and " + std::to_string(max) + " (got '" +
+                     text + "')");
+  };
+  if (text.empty() || text.size() > 20) throw bad();
+  std::uint64_t value = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') throw bad();
+    const auto digit = static_cast<std::uint64_t>(c - '0');
+    if (value > (max - digit) / 10) throw bad();
+    value = value * 10 + digit;
+  }
+  return value;
+}
+
+Problem generateProblem(const std::string& type, std::int64_t dimension, const std::string& seed) {
+  if (dimension < 2) {
+    throw PlanError("--dim must be at least 2 (got " + std::to_string(dimension) + ")");
+  }
+  return makeProblem(type, static_cast<std::size_t>(dimension),
+                     parseSeed(seed, std::numeric_limits<std::uint64_t>::max()));
+}
+
+PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
+  PlanResult result;
+  result.seed =
+      static_cast<std::uint32_t>(parseSeed(o.seed, std::numeric_limits<std::uint32_t>::max()));
+  // Before anything creates an OMPL RNG. OMPL cannot use seed 0: that run is unseeded.
+  // (A second plan in one process reseeds: OMPL's complaint that generation already
+  // started is silenced, as in a campaign's runs.)
+  if (result.seed != 0) {
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(result.seed));
+    ompl::msg::setLogLevel(level);
+  }
+
+  // OMPL's time limits overflow its clock's nanoseconds beyond about 7e9 s (undefined
+  // behaviour that in practice stops the planner at once), so the limit is capped.
+  if (o.time && !(std::isfinite(*o.time) && *o.time > 0.0 && *o.time <= kIterationsOnlyTimeLimit)) {
+    throw PlanError("--time must be a positive number of seconds, at most " +
+                    formatNumber(kIterationsOnlyTimeLimit) + " (got " + formatNumber(*o.time) +
+                    ")");
+  }
+  if (o.maxIterations &&
+      (*o.maxIterations < 1 || *o.maxIterations > std::numeric_limits<unsigned int>::max())) {
+    throw PlanError("--max-iterations must be between 1 and " +
+                    std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
+                    std::to_string(*o.maxIterations) + ")");
+  }
+  result.timeLimit = o.time ? *o.time : o.maxIterations ? kIterationsOnlyTimeLimit : 0.3;
+  if (o.maxIterations) result.maxIterations = static_cast<std::uint64_t>(*o.maxIterations);
+
+  if (o.problem) {
+    result.problem = *o.problem;
+  } else if (!o.problemFile.empty()) {
+    result.problem = loadProblem(o.problemFile);
+  } else {
+    if (o.dimension < 2) {
+      throw PlanError("--dim must be at least 2 (got " + std::to_string(o.dimension) + ")");
+    }
+    result.problem = makeProblem(o.type, static_cast<std::size_t>(o.dimension), result.seed);
+  }
+  // Fail on an unknown planner name before doing any work.
+  {
+    const auto names = plannerNames();
+    if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
+      std::string valid;
+      for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+      throw PlanError("unknown planner '" + o.planner + "' (valid planners: " + valid + ")");
+    }
+  }
+  // Parameters are checked on a fresh planner before planning (an unknown name or a value
+  // the planner refuses is an error naming both).
+  const PlannerParams params = parseParams(o.params);
+  checkPlannerParams(o.planner, params);
+  if (hooks.checked) hooks.checked(result.problem);
+
+  RunRequest request;
+  request.planner = o.planner;
+  request.seed = result.seed;
+  request.timeLimit = result.timeLimit;
+  request.maxIterations = result.maxIterations;
+  request.params = params;
+  if (o.robotGiven()) {
+    RobotPlanDetails d = prepareRobot(o, o.planner, hooks);
+    d.run = runRobotPlanner(d.instance, request);
+    result.record = d.run.record;
+    result.json = robotJson(o, o.planner, result.seed, d);
+    result.robot = std::move(d);
+    return result;
+  }
+  request.inspect = hooks.inspect;
+  result.record = runPlanner(result.problem, request);
+  result.json = abstractJson(result.problem, o.planner, result.seed, result.record);
+  return result;
+}
+
+}  // namespace jitstar::bench
