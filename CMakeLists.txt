@@ -33,6 +33,22 @@ option(JITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(JITSTAR_TSAN "Build with ThreadSanitizer (target jitstar_tsan_tests: the concurrent tests)"
        OFF)
 option(JITSTAR_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+# The Python module (python/): with Debian's pybind11 and python3 (whose NumPy and pytest
+# it uses), not in the sanitizer and fuzzing builds (an instrumented module would need
+# the sanitizer runtime preloaded into python3).
+set(JITSTAR_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH
+    "Python interpreter the module is built for and tested with")
+set(JITSTAR_PYTHON_DEFAULT OFF)
+if(NOT (JITSTAR_SANITIZE OR JITSTAR_TSAN OR JITSTAR_BUILD_FUZZERS)
+   AND EXISTS ${JITSTAR_PYTHON_EXECUTABLE})
+  set(PYBIND11_FINDPYTHON ON)
+  set(Python_EXECUTABLE ${JITSTAR_PYTHON_EXECUTABLE})
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    set(JITSTAR_PYTHON_DEFAULT ON)
+  endif()
+endif()
+option(JITSTAR_BUILD_PYTHON "Build the Python module (needs pybind11)" ${JITSTAR_PYTHON_DEFAULT})
 option(JITSTAR_PRECOMPILED_HEADERS "Precompile the heavy third-party headers (OMPL, Eigen, JSON)"
        ON)
 
@@ -111,6 +127,16 @@ include(cmake/Install.cmake)
 
 if(JITSTAR_BUILD_TESTS)
   enable_testing()
+endif()
+if(JITSTAR_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    set(Python_EXECUTABLE ${JITSTAR_PYTHON_EXECUTABLE})
+    find_package(pybind11 CONFIG REQUIRED)
+  endif()
+  add_subdirectory(python)
+endif()
+if(JITSTAR_BUILD_TESTS)
   add_subdirectory(tests)
   target_link_libraries(jitstar_tests PRIVATE fcl)
   # The browser test reads chromium's PNG screenshots.

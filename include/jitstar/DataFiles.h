@@ -11,7 +11,9 @@ namespace jitstar {
 /** PREFIX/share/jitstar when `executable` is PREFIX/bin/NAME and that folder holds
  *  data/; empty otherwise (a build tree, a program outside an installed jitstar). */
 std::string installedShareDirectory(const std::string& executable);
-/** installedShareDirectory of the running executable (/proc/self/exe). */
+/** installedShareDirectory of the running executable (/proc/self/exe); failing that,
+ *  PREFIX/share/jitstar when the shared object holding this code is under PREFIX/lib
+ *  (the installed Python module, PREFIX/lib/python3/dist-packages/jitstar). */
 std::string installedShareDirectory();
 
 /** Robots of the presets (robots/panda, robots/baxter) and MotionBenchMaker problems

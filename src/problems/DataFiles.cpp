@@ -1,6 +1,8 @@
 // Data and script locations (see include/jitstar/DataFiles.h).
 #include "jitstar/DataFiles.h"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -31,7 +33,24 @@ std::string installedShareDirectory(const std::string& executable) {
 std::string installedShareDirectory() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string() : installedShareDirectory(self.string());
+  if (!ec) {
+    std::string share = installedShareDirectory(self.string());
+    if (!share.empty()) return share;
+  }
+  // The shared object that holds this code, when it is not the executable: the Python
+  // module, PREFIX/lib/python3/dist-packages/jitstar/_jitstar*.so.
+  static const int marker = 0;
+  Dl_info info{};
+  if (::dladdr(&marker, &info) == 0 || info.dli_fname == nullptr) return {};
+  const fs::path object = fs::absolute(info.dli_fname, ec);
+  if (ec) return {};
+  for (fs::path dir = object.parent_path(); dir.has_relative_path(); dir = dir.parent_path()) {
+    if (dir.filename() != "lib") continue;
+    const fs::path share = dir.parent_path() / "share" / "jitstar";
+    if (fs::is_directory(share / "data", ec)) return share.lexically_normal().string();
+    break;
+  }
+  return {};
 }
 
 std::string sharedDataDirectory() {
