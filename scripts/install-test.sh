@@ -8,7 +8,10 @@
 #  3. the installed CLI plans with the panda preset on the installed GPIT task from /,
 #     with JITSTAR_DATA_DIR unset; where strace is installed, it also checks that the CLI
 #     opens nothing in the source tree or in the build tree;
-#  4. installing to a read-only prefix fails with cmake's message.
+#  4. where the build has the Python module, Debian's python3 imports the installed one
+#     from / with PYTHONPATH=P/lib/python3/dist-packages and plans the same task with it
+#     (the module finds P/share/jitstar from its own location);
+#  5. installing to a read-only prefix fails with cmake's message.
 # Usage: scripts/install-test.sh [BUILD_DIR] (default build). Exits non-zero on a failure.
 set -euo pipefail
 
@@ -60,6 +63,34 @@ if [[ ${#trace[@]} -gt 0 ]]; then
   echo "(strace: no file of the source or build tree opened)"
 else
   echo "(strace not installed: file accesses not checked)"
+fi
+
+if grep -q '^JITSTAR_BUILD_PYTHON:BOOL=ON$' "$build/CMakeCache.txt"; then
+  echo "== the installed Python module from /, JITSTAR_DATA_DIR unset"
+  site=$prefix/lib/python3/dist-packages
+  [[ -f "$site/jitstar/__init__.py" ]] || fail "the prefix has no lib/python3/dist-packages/jitstar"
+  python=$(sed -n 's/^JITSTAR_PYTHON_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+  trace=()
+  if command -v strace >/dev/null 2>&1; then
+    trace=(strace -f -qq -e trace=%file -o "$work/python-files.log")
+  fi
+  (cd / && env -u JITSTAR_DATA_DIR PYTHONPATH="$site" "${trace[@]}" "${python:-/usr/bin/python3}" \
+    -c 'import sys, jitstar
+assert jitstar.__file__.startswith(sys.argv[1]), jitstar.__file__
+data = sys.argv[2]
+r = jitstar.plan(robot="panda", scene=data + "/tasks/gpit/scene.yaml",
+                 request=data + "/tasks/gpit/request.yaml", max_iterations=2000)
+assert r["exact"], r
+print("jitstar", jitstar.__version__, "from", jitstar.__file__, "planned", r["path"].shape)' \
+    "$site/jitstar" "$data") || fail "the installed Python module"
+  if [[ ${#trace[@]} -gt 0 ]]; then
+    if grep -F -e "$root/" -e "$build/" "$work/python-files.log" | grep -v -F "$work/" \
+      >"$work/python-source.log"; then
+      cat "$work/python-source.log" >&2
+      fail "the installed Python module opened files in the source or build tree"
+    fi
+    echo "(strace: no file of the source or build tree opened)"
+  fi
 fi
 
 echo "== installing to a read-only prefix fails"

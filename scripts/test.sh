@@ -1,5 +1,8 @@
 #!/usr/bin/env bash
-# Installs dependencies, builds and runs the test suite; exits with ctest's status.
+# Installs dependencies, builds and runs the test suite: ctest, then (where the Python
+# module is built) the pytest tests of python/tests, whose ctest test python_tests is
+# left out of the ctest run so that they run once, with pytest's own summary line.
+# Exits non-zero if either fails.
 # JITSTAR_BUILD_DIR (default build) and JITSTAR_JOBS (default 2) override the build;
 # JITSTAR_SANITIZE=1 builds (with clang) and runs the suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer instead (default build directory build-sanitize, which
@@ -50,5 +53,14 @@ if [[ "$tsan" == 1 ]]; then
   exit "$status"
 fi
 cmake --build "$build_dir" -j"$jobs"
-ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" || status=$?
+ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -E '^python_tests$' || status=$?
+# The Python tests, as their ctest test python_tests runs them.
+if grep -q '^JITSTAR_BUILD_PYTHON:BOOL=ON$' "$build_dir/CMakeCache.txt"; then
+  build_abs=$(cd "$build_dir" && pwd)
+  python=$(sed -n 's/^JITSTAR_PYTHON_EXECUTABLE:FILEPATH=//p' "$build_dir/CMakeCache.txt")
+  echo "== pytest python/tests (${python:-/usr/bin/python3})"
+  PYTHONPATH="$build_abs/python" JITSTAR_CLI="$build_abs/bin/jitstar" JITSTAR_SOURCE_DIR="$root" \
+    "${python:-/usr/bin/python3}" -m pytest -q -p no:cacheprovider "$root/python/tests" ||
+    status=$?
+fi
 exit "$status"
