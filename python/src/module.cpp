@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -161,9 +162,27 @@ class Keywords {
   std::map<std::string, py::object> values_;
 };
 
-/** A Python value (a dict from JSON) as JSON, through Python's json module. */
-nlohmann::json toJson(const py::object& value) {
-  const std::string text = py::module_::import("json").attr("dumps")(value).cast<std::string>();
+/** Plans and campaigns one at a time: OMPL's global seed and log level are per process,
+ *  and a campaign forks. Taken with the GIL released. */
+std::mutex gPlanning;
+
+/** A Python value (a dict from JSON) as JSON, through Python's json module; NumPy arrays
+ *  and numbers are taken as lists and numbers. */
+nlohmann::json toJson(const char* function, const char* name, const py::object& value) {
+  const py::cpp_function toList([](const py::object& o) -> py::object {
+    if (py::hasattr(o, "tolist")) return o.attr("tolist")();
+    throw py::type_error("a value of type " + typeName(o) + " is no JSON value");
+  });
+  std::string text;
+  try {
+    text = py::module_::import("json")
+               .attr("dumps")(value, py::arg("default") = toList, py::arg("allow_nan") = false)
+               .cast<std::string>();
+  } catch (const py::error_already_set& e) {
+    if (!e.matches(PyExc_TypeError) && !e.matches(PyExc_ValueError)) throw;
+    throw InputError(std::string(function) + "(): '" + name +
+                     "' is not a JSON value: " + py::str(e.value()).cast<std::string>());
+  }
   return nlohmann::json::parse(text);
 }
 
@@ -265,7 +284,7 @@ py::dict plan(const py::kwargs& kwargs) {
   if (k.has("problem")) {
     const py::object p = k.get("problem");
     if (py::isinstance<py::dict>(p)) {
-      o.problem = jitstar::problemFromJson(toJson(p));
+      o.problem = jitstar::problemFromJson(toJson("plan", "problem", p));
     } else {
       o.problemFile = *k.path("problem");
     }
@@ -293,6 +312,7 @@ py::dict plan(const py::kwargs& kwargs) {
   jitstar::bench::PlanResult result;
   {
     py::gil_scoped_release release;
+    const std::lock_guard<std::mutex> lock(gPlanning);
     result = jitstar::bench::plan(o, hooks);
   }
   const py::object warn = py::module_::import("warnings").attr("warn");
@@ -321,7 +341,7 @@ std::string bench(const py::kwargs& kwargs) {
   if (k.has("config")) {
     const py::object v = k.get("config");
     if (py::isinstance<py::dict>(v)) {
-      c.config = toJson(v);
+      c.config = toJson("bench", "config", v);
     } else {
       c.configFile = *k.path("config");
     }
@@ -347,18 +367,36 @@ std::string bench(const py::kwargs& kwargs) {
   r.shards = shards;
   r.resume = k.flag("resume").value_or(false);
   r.figures = k.flag("figures").value_or(true);
+  // A Ctrl-C during the warm-up reaches Python's handler: checked before the runs start.
+  // From then on the campaign's own handler takes SIGINT: it stops the runs, writes the
+  // reports of those that finished and returns 130.
+  bool interrupted = false;
+  r.interrupted = [&interrupted] {
+    const py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) {
+      PyErr_Clear();  // raised below, as KeyboardInterrupt
+      interrupted = true;
+    }
+    return interrupted;
+  };
   int status = 0;
   {
-    // The campaign's loop takes SIGINT (Ctrl-C) while it runs: it stops the runs, writes
-    // the reports of those that finished and returns 130.
     py::gil_scoped_release release;
-    status = jitstar::bench::runCampaign(config, r);
+    const std::lock_guard<std::mutex> lock(gPlanning);
+    // The campaign quiets OMPL for its runs; later plans get the level they had.
+    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+    try {
+      status = jitstar::bench::runCampaign(config, r);
+    } catch (...) {
+      ompl::msg::setLogLevel(level);
+      throw;
+    }
+    ompl::msg::setLogLevel(level);
   }
   if (status == 130) {
     PyErr_SetNone(PyExc_KeyboardInterrupt);
     throw py::error_already_set();
   }
-  // A Ctrl-C before the loop (in the warm-up) reached Python's handler.
   if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   if (status != 0) {
     throw std::runtime_error("the campaign failed with status " + std::to_string(status));

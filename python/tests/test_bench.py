@@ -43,27 +43,47 @@ def test_bench_rows_equal_the_clis(cli, tmp_path):
     assert (out / "results.json").is_file()
 
 
-def test_ctrl_c_interrupts_a_bench(tmp_path):
-    out = tmp_path / "campaign"
+def run_and_interrupt(out, campaign, ready):
+    """Runs jitstar.bench(out=out, **campaign) in a python3 process, sends it SIGINT once
+    ready() holds; returns its output and the run files stored."""
     script = (
         "import jitstar\n"
         "try:\n"
-        f"    jitstar.bench(problems='np4', planners='JITstar', runs=500, time=0.5,\n"
-        f"                  warmup=0.0, figures=False, out={str(out)!r})\n"
+        f"    jitstar.bench(out={str(out)!r}, **{campaign!r})\n"
         "    print('finished')\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted')\n")
     proc = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env=os.environ.copy())
-    runs = out / "runs" / "np4" / "JITstar"
-    # Wait until a run is stored (the campaign is in its loop), then press Ctrl-C.
-    while proc.poll() is None and not (runs.is_dir() and any(runs.glob("*.json"))):
+    while proc.poll() is None and not ready():
         time.sleep(0.05)
     assert proc.poll() is None, proc.communicate()
     proc.send_signal(signal.SIGINT)
     stdout, stderr = proc.communicate()
     assert proc.returncode == 0, stderr
-    assert stdout.strip() == "interrupted", stderr
+    return stdout.strip(), stderr
+
+
+def test_ctrl_c_in_the_warm_up_interrupts_a_bench(tmp_path):
+    out = tmp_path / "campaign"
+    # Each run and the warm-up take their whole 3 s (no iteration budget): the signal
+    # arrives in the warm-up, and the campaign ends before its first run.
+    stdout, stderr = run_and_interrupt(
+        out, dict(problems="rr4", planners="JITstar", runs=50, time=3.0, warmup=3.0,
+                  figures=False), lambda: (out / "runs").is_dir())
+    assert stdout == "interrupted", stderr
+    assert not list((out / "runs").rglob("*.json"))
+    assert (out / "kpi.csv").is_file()
+
+
+def test_ctrl_c_interrupts_a_bench(tmp_path):
+    out = tmp_path / "campaign"
+    runs = out / "runs" / "np4" / "JITstar"
+    # Once a run is stored the campaign is in its loop.
+    stdout, stderr = run_and_interrupt(
+        out, dict(problems="np4", planners="JITstar", runs=500, time=0.5, warmup=0.0,
+                  figures=False), lambda: runs.is_dir() and any(runs.glob("*.json")))
+    assert stdout == "interrupted", stderr
     stored = len(list(runs.glob("*.json")))
     assert 1 <= stored < 500
     # The finished runs are reported.

@@ -179,7 +179,7 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
 
   warmUp(config, problems, pending);
 
-  gInterrupted = 0;
+  gInterrupted = options.interrupted && options.interrupted() ? 1 : 0;
   struct sigaction action {};
   action.sa_handler = onInterrupt;
   sigemptyset(&action.sa_mask);
