@@ -89,7 +89,9 @@ print("jitstar", jitstar.__version__, "from", jitstar.__file__, "planned", r["pa
       cat "$work/python-source.log" >&2
       fail "the installed Python module opened files in the source or build tree"
     fi
-    echo "(strace: no file of the source or build tree opened)"
+    grep -q -F "$prefix/share/jitstar/data/robots/panda/" "$work/python-files.log" ||
+      fail "the installed Python module did not read the preset robot from the prefix"
+    echo "(strace: no file of the source or build tree opened; the robot read from the prefix)"
   fi
 fi
 
