@@ -37,6 +37,19 @@ def tasks():
     return SOURCE_DIR / "data" / "tasks"
 
 
+@pytest.fixture(scope="session")
+def panda(tasks):
+    """The panda preset, whose robot files are the shared data (../shared/data)."""
+    try:
+        jitstar.plan(robot="panda", scene=tasks / "gpit" / "scene.yaml",
+                     request=tasks / "gpit" / "request.yaml", max_iterations=1)
+    except ValueError as error:
+        if "set JITSTAR_DATA_DIR" in str(error):
+            pytest.skip(f"the preset robot's shared data is absent: {error}")
+        raise
+    return "panda"
+
+
 def run_cli(cli, *args, check=True):
     """Runs the CLI; returns the completed process."""
     proc = subprocess.run([str(cli), *map(str, args)], capture_output=True, text=True)

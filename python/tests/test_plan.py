@@ -91,8 +91,8 @@ def test_repeated_plans_are_repeatable():
     assert other["problem"] != first["problem"]
 
 
-def test_robot_plan_equals_cli(cli, tmp_path, tasks):
-    args = dict(robot="panda", scene=str(tasks / "gpit" / "scene.yaml"),
+def test_robot_plan_equals_cli(cli, tmp_path, tasks, panda):
+    args = dict(robot=panda, scene=str(tasks / "gpit" / "scene.yaml"),
                 request=str(tasks / "gpit" / "request.yaml"), max_iterations=1500)
     expected = cli_plan(cli, tmp_path, "--robot", args["robot"], "--scene", args["scene"],
                         "--request", args["request"], "--max-iterations", 1500)
@@ -103,8 +103,8 @@ def test_robot_plan_equals_cli(cli, tmp_path, tasks):
     assert_same_result(result, expected)
 
 
-def test_robot_plan_without_motion_performance(tasks):
-    result = jitstar.plan(robot="panda", scene=tasks / "gpit" / "scene.yaml",
+def test_robot_plan_without_motion_performance(tasks, panda):
+    result = jitstar.plan(robot=panda, scene=tasks / "gpit" / "scene.yaml",
                           request=tasks / "gpit" / "request.yaml", max_iterations=1500,
                           motion_performance=False, resolution=0.05)
     assert result["motion_performance"] is False
