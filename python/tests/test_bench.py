@@ -46,7 +46,11 @@ def test_bench_rows_equal_the_clis(cli, tmp_path):
 def run_and_interrupt(out, campaign, ready):
     """Runs jitstar.bench(out=out, **campaign) in a python3 process, sends it SIGINT once
     ready() holds; returns its output and the run files stored."""
+    # Python's own Ctrl-C handler, also where this test runs with SIGINT ignored (a
+    # background job of a shell: Python then leaves SIGINT ignored).
     script = (
+        "import signal\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
         "import jitstar\n"
         "try:\n"
         f"    jitstar.bench(out={str(out)!r}, **{campaign!r})\n"
