@@ -71,7 +71,13 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "--allow-unspherized", o.allowUnspherized,
       "Plan with a URDF whose links have mesh, box or cylinder collision geometry but no "
       "spheres: those links are then not checked for collisions (a warning names them)");
-  for (auto* opt : {srdf, scene, request, res, noMp, unspherized}) opt->needs(robot);
+  auto* asPose = app.add_flag(
+      "--goal-as-pose", o.goalAsPose,
+      "Plan a joint-space request to the end-effector pose its goal reaches (within 1e-4 m "
+      "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
+      "motion-performance module, the null-space goal optimisation, never worse "
+      "conditioned than the given goal");
+  for (auto* opt : {srdf, scene, request, res, noMp, unspherized, asPose}) opt->needs(robot);
   return robot;
 }
 
@@ -100,6 +106,8 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
   bench::RobotPlanOptions options;
   options.resolution = o.resolution;
   options.motionPerformance = o.motionPerformance;
+  options.goalAsPose = o.goalAsPose;
+  options.poseGoal.seed = run.seed;
   // The danger field fitted to the robot (only when the module runs: it costs a few
   // thousand self checks).
   options.fitDangerField = o.motionPerformance && bench::usesMotionPerformance(run.planner);
@@ -162,6 +170,17 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     os << "min sigma_min:   ";
     for (const double s : sigma) os << " " << s;
     os << "\n";
+    if (query.hasPoseGoal()) {
+      os << "pose goal:        ";
+      for (std::size_t i = 0; i < result.goalPoseError.size(); ++i) {
+        os << (i ? "; " : "") << printable(query.poseGoal[i].link) << " off by "
+           << result.goalPoseError[i].position << " m, " << result.goalPoseError[i].orientation
+           << " rad";
+      }
+      os << " (sigma_min there:";
+      for (const double s : result.goalSigmaMin) os << " " << s;
+      os << (result.goalOptimisation ? "; x*_goal on)\n" : "; x*_goal off)\n");
+    }
   }
 
   if (!run.out.empty()) {
@@ -176,7 +195,32 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
     p["request"] = o.request;
     p["resolution"] = res;
     p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
-    p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+    if (query.hasPoseGoal()) {
+      const Eigen::VectorXd& given = instance.jointGoal;  // the joint goal --goal-as-pose took
+      p["goal"] =
+          given.size() == 0
+              ? ordered_json(nullptr)
+              : ordered_json(std::vector<double>(given.data(), given.data() + given.size()));
+      ordered_json targets = ordered_json::array();
+      for (const PoseTarget& t : query.poseGoal) {
+        ordered_json target;
+        target["link"] = t.link;
+        target["position"] = {t.position.x(), t.position.y(), t.position.z()};
+        target["orientation"] = {t.orientation.x(), t.orientation.y(), t.orientation.z(),
+                                 t.orientation.w()};
+        target["position_tolerance"] = t.positionTolerance;
+        target["orientation_tolerance"] = {t.orientationTolerance.x(), t.orientationTolerance.y(),
+                                           t.orientationTolerance.z()};
+        target["parameterization"] =
+            t.parameterization == OrientationParameterization::RotationVector ? "rotation_vector"
+                                                                              : "xyz_euler_angles";
+        targets.push_back(target);
+      }
+      p["goal_pose"] = targets;
+      p["goal_as_pose"] = o.goalAsPose;
+    } else {
+      p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+    }
     j["problem"] = p;
     j["seed"] = run.seed;
     addRunFields(j, r);
@@ -200,6 +244,20 @@ int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run) {
       j["min_sigma_min"] = sigma[0];
     } else {
       j["min_sigma_min"] = sigma;
+    }
+    if (query.hasPoseGoal()) {
+      ordered_json errors = ordered_json::array();
+      for (std::size_t i = 0; i < result.goalPoseError.size(); ++i) {
+        ordered_json e;
+        e["link"] = query.poseGoal[i].link;
+        e["position"] = result.goalPoseError[i].position;
+        e["orientation"] = result.goalPoseError[i].orientation;
+        errors.push_back(e);
+      }
+      j["goal_pose_error"] = result.goalPoseError.empty() ? ordered_json(nullptr) : errors;
+      j["goal_sigma_min"] =
+          result.goalSigmaMin.empty() ? ordered_json(nullptr) : ordered_json(result.goalSigmaMin);
+      j["goal_optimisation"] = result.goalOptimisation;
     }
     writeFileAtomically(run.out, formatJson(j));
   }

@@ -19,6 +19,7 @@ struct RobotPlanOptions {
   std::string view;              ///< --view FILE.html (registered by the plan command)
   bool motionPerformance{true};  ///< off: --no-motion-performance
   bool allowUnspherized{false};  ///< --allow-unspherized (UrdfLoadOptions)
+  bool goalAsPose{false};        ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
   bool given() const { return !robot.empty(); }
 };
 
@@ -32,8 +33,8 @@ struct RobotRunSettings {
   std::vector<std::pair<std::string, std::string>> params;  ///< --param name=value
 };
 
-/** Adds --robot, --srdf, --scene, --request, --resolution,
- *  --no-motion-performance, --allow-unspherized; returns the --robot option. */
+/** Adds --robot, --srdf, --scene, --request, --resolution, --no-motion-performance,
+ *  --allow-unspherized, --goal-as-pose; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Plans, prints a summary, writes the result JSON. Bad input throws UsageError. */
 int runRobotPlan(const RobotPlanOptions& o, const RobotRunSettings& run);

@@ -1,5 +1,5 @@
-// What to plan: a MoveIt MotionPlanRequest (start joint state, joint-space goal) and
-// its start and goal in a robot's coordinates.
+// What to plan: a MoveIt MotionPlanRequest (start joint state, and a joint-space goal or
+// a pose goal) and its start and goal in a robot's coordinates.
 #pragma once
 
 #include <Eigen/Core>
@@ -7,30 +7,42 @@
 #include <utility>
 #include <vector>
 
+#include "jitstar/PoseGoal.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar {
 
-/** A moveit_msgs/MotionPlanRequest: start joint state and one joint-space goal. Parts the
- *  planner cannot honour are refused, not ignored: pose goals (position_constraints,
- *  orientation_constraints), visibility constraints, path and trajectory constraints,
- *  start_state.attached_collision_objects, and a start multi_dof_joint_state transform
- *  other than the identity (the base is fixed at the world origin). */
+/** A moveit_msgs/MotionPlanRequest: start joint state and one goal, either joint-space
+ *  (joint_constraints) or a pose goal (position_constraints with a SPHERE region and
+ *  orientation_constraints, one pair per arm's tip link; scene::parsePoseConstraints),
+ *  not both. Parts the planner cannot honour are refused, not ignored: visibility
+ *  constraints, path and trajectory constraints, start_state.attached_collision_objects,
+ *  and a start multi_dof_joint_state transform other than the identity (the base is fixed
+ *  at the world origin). */
 struct MotionRequest {
   std::vector<std::pair<std::string, double>> start;  ///< start_state.joint_state
   std::vector<std::pair<std::string, double>> goal;   ///< goal_constraints[0].joint_constraints
+  std::vector<PoseTarget> poseGoal;  ///< goal_constraints[0]'s pose constraints, per link
 };
 MotionRequest loadRequest(const std::string& path);
 MotionRequest requestFromYaml(const std::string& text, const std::string& source = "request");
 
 /** Start and goal in the robot's coordinates. Every state coordinate must be given by
- *  both start and goal; names the robot does not know are an error; start values of
+ *  the start and by a joint-space goal; names the robot does not know are an error; start values of
  *  joints that are no state coordinates (fingers, head) set the robot's fixed values when
  *  movable in the model and are ignored when fixed. Such joints do not move during the
  *  plan, so a goal value for one must equal its start value (or, when the start does not
- *  name it, the model's value): anything else is an error. Throws SceneError. */
+ *  name it, the model's value): anything else is an error. A pose goal's links must be
+ *  arm tips (or fixed to one), one per arm, in the robot's world frame. Throws
+ *  SceneError. */
 struct RobotQuery {
-  Eigen::VectorXd start, goal;
+  Eigen::VectorXd start;
+  Eigen::VectorXd goal;  ///< the joint-space goal; empty for a pose goal
+  /** A pose goal: its targets resolved to arms (resolvePoseTargets; frames empty or the
+   *  robot's world frame), poseArms[i] the arm of poseGoal[i]. Empty for a joint goal. */
+  std::vector<PoseTarget> poseGoal;
+  std::vector<std::size_t> poseArms;
+  bool hasPoseGoal() const { return !poseGoal.empty(); }
 };
 RobotQuery resolveRequest(RobotModel& robot, const MotionRequest& request);
 

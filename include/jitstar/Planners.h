@@ -9,7 +9,8 @@
 
 namespace jitstar {
 
-/** Planner names: JITstar, JITstar-shortcut, JITstar-noJIT, JITstar-edge, JITstar-sample, and
+/** Planner names: JITstar, JITstar-shortcut, JITstar-noJIT, JITstar-edge, JITstar-sample,
+ * JITstar-noMP, JITstar-noGoalOpt, and
  * OMPL's RRTConnect, RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar when the
  * OMPL in use has it). */
 std::vector<std::string> plannerNames();

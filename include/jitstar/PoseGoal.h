@@ -73,6 +73,9 @@ struct PoseGoalOptions {
   GoalOptimisationOptions optimisation{makeOptimisation()};
   /** Samples whose smallest sigma_min over the arms is below this are not used. */
   double minSigma{0.0};
+  /** Per arm (the model's arm order; empty: none): samples whose sigma_min on an arm is
+   *  below that arm's value are not used. */
+  std::vector<double> minArmSigma;
   unsigned int maxSamples{100};  ///< maxSampleCount() of the region
   std::uint32_t seed{1};
 };
@@ -98,6 +101,11 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
   void sampleGoal(ompl::base::State* st) const override;
   unsigned int maxSampleCount() const override { return options_.maxSamples; }
 
+  /** Starts over: forgets the samples, reseeds, switches x*_goal on or off and finds the
+   *  first sample again from the seeds given to the constructor (throws like the
+   *  constructor). For a new run on the same region. */
+  void restart(bool optimise, std::uint32_t seed);
+  bool optimises() const;
   const std::vector<PoseTarget>& targets() const { return targets_; }
   const std::vector<std::size_t>& arms() const { return arms_; }
   /** The error of q against each target (arms() order). */
@@ -108,6 +116,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
 
  private:
   bool solve(Eigen::VectorXd& q) const;  ///< one sample, false when every attempt failed
+  void findFirst();                      ///< the first sample, or throws "unreachable"
   Eigen::VectorXd configuration(const ompl::base::State* st) const;
 
   std::shared_ptr<const RobotModel> model_;
@@ -116,6 +125,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
   std::vector<Eigen::Isometry3d> tipTargets_;  ///< each target as a pose of its arm's tip
   ConfigurationValidityFn valid_;
   PoseGoalOptions options_;
+  std::vector<Eigen::VectorXd> initialSeeds_;
   mutable std::vector<Eigen::VectorXd> seeds_;
   mutable std::vector<Eigen::VectorXd> found_;
   mutable std::mt19937 rng_;

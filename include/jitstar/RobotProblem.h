@@ -12,20 +12,26 @@
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
+#include "jitstar/PoseGoal.h"
 
 namespace jitstar {
 
 /** The OMPL problem of a robot in a scene: RealVectorStateSpace bounded by the joint
  *  limits, validity checker, motion validator and the space's checking resolution set to
- *  `resolution` radians, start and goal, path-length objective. Throws SceneError when
- *  start or goal are outside the limits or in collision (naming the contact), or when a
- *  scene object is in a frame that is not the robot's world frame (requireWorldFrame). */
+ *  `resolution` radians, start and goal, path-length objective. A pose goal becomes a
+ *  PoseGoalRegion (IK solutions that are collision-free and within the limits, improved
+ *  by x*_goal as poseGoalOptions say; IK starts from poseGoalSeeds, then from the start,
+ *  then from random configurations). Throws SceneError when start or goal are outside the limits
+ *  or in collision (naming the contact), when a pose goal has no valid IK solution, or
+ *  when a scene object is in a frame that is not the robot's world frame
+ *  (requireWorldFrame). */
 struct RobotProblem {
   ompl::base::SpaceInformationPtr si;
   ompl::base::ProblemDefinitionPtr pdef;
   std::shared_ptr<const CollisionChecker> checker;
   RobotQuery query;
   double resolution{0.0};
+  std::shared_ptr<PoseGoalRegion> poseGoal;  ///< the goal region of a pose goal
 };
 /** Throws SceneError naming the object and frame when a primitive's frame is neither
  *  empty nor one of robot.worldFrames(): objects in other frames (a link of the robot, a
@@ -33,7 +39,9 @@ struct RobotProblem {
 void requireWorldFrame(const RobotModel& robot, const Scene& scene);
 constexpr double kDefaultJointResolution = 0.03;  ///< radians (L2 in joint space)
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
-                              double resolution = kDefaultJointResolution);
+                              double resolution = kDefaultJointResolution,
+                              const PoseGoalOptions& poseGoalOptions = {},
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds = {});
 
 /** Independent re-validation of a robot path (no OMPL motion validator involved). */
 struct RobotPathCheck {
@@ -41,7 +49,8 @@ struct RobotPathCheck {
   std::string reason;  ///< empty when valid
   double length{0.0};  ///< joint-space L2 length
 };
-/** Checks the path starts at the start and ends at the goal (within tol), every waypoint
+/** Checks the path starts at the start (within tol) and ends at the goal (within tol; for
+ *  a pose goal, within every target's tolerances by poseError), every waypoint
  *  is within the joint limits, and every segment is collision-free at the resolution
  *  (all segmentSteps points, both ends included). */
 RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,

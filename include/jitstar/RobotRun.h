@@ -36,6 +36,20 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
                                bool enabled = true, const DangerFieldParams& dangerField = {});
 
+/** Whether a planner's pose-goal samples are improved by x*_goal (the null-space goal
+ *  optimisation): the planners that usesMotionPerformance, except JITstar-noGoalOpt (the
+ *  module without x*_goal, for ablations). */
+bool usesGoalOptimisation(const std::string& planner);
+
+/** --goal-as-pose: the tolerances of the pose goal made of a joint goal. */
+constexpr double kGoalAsPosePositionTolerance = 1e-4;     ///< m
+constexpr double kGoalAsPoseOrientationTolerance = 1e-3;  ///< rad, angle of the rotation
+
+/** The pose goal of a joint goal: per arm, its tip link's pose at `goal` (world frame),
+ *  within kGoalAsPosePositionTolerance and, as a rotation vector, within
+ *  kGoalAsPoseOrientationTolerance in angle. */
+std::vector<PoseTarget> poseGoalOf(const RobotModel& robot, const Eigen::VectorXd& goal);
+
 /** How a robot request is planned. */
 struct RobotPlanOptions {
   double resolution{kDefaultJointResolution};  ///< joint-space checking resolution (rad)
@@ -46,6 +60,11 @@ struct RobotPlanOptions {
   /** ... or, when set, the parameters fitDangerField fits to the request's robot (with
    *  its fixed joints at the request's values). */
   bool fitDangerField{false};
+  /** Plan a joint-space request to the pose its goal puts the end effectors in
+   *  (poseGoalOf) instead of to the goal itself: IK starts from the given goal, and goal
+   *  samples whose sigma_min is below the given goal's on any arm are not used. */
+  bool goalAsPose{false};
+  PoseGoalOptions poseGoal;  ///< the goal region of pose goals (seeded per run)
 };
 
 /** One robot request, ready for runs. */
@@ -53,6 +72,9 @@ struct RobotInstance {
   /** The robot with the request's values of the joints that are no state coordinates. */
   std::shared_ptr<const RobotModel> robot;
   RobotProblem problem;
+  /** The request's joint goal (kept when goalAsPose plans to its pose); empty for a
+   *  request with a pose goal. */
+  Eigen::VectorXd jointGoal;
   /** The options, with the fitted field's parameters when fitDangerField is set. */
   RobotPlanOptions options;
   std::optional<DangerFieldFit> dangerFieldFit;  ///< the fit, when fitDangerField is set
@@ -65,7 +87,8 @@ struct RobotInstance {
 /** Resolves the request on a copy of robot (resolveRequest), builds its problem
  *  (makeRobotProblem at options.resolution) and fits the danger field if asked to. Throws
  * RobotError or SceneError for a request that cannot be planned (unknown joints, start or goal
- * invalid, ...). */
+ * invalid, an unreachable pose, ...). Each run on a pose goal restarts the goal region with
+ * the run's seed and x*_goal as usesGoalOptimisation says (off without the module). */
 RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
                                 const MotionRequest& request, const RobotPlanOptions& options = {});
 
@@ -74,6 +97,12 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
  *  arm's sigma_min at evenly spaced fractions of the length, start and goal included). */
 nlohmann::json robotPathMetrics(const RobotModel& robot,
                                 const std::vector<std::vector<double>>& path, double resolution);
+
+/** Where a path ends, against a pose goal: goal_pose_error (per target: link, position
+ *  error in m, orientation error in rad) and goal_sigma_min (per arm, at the end). An
+ *  empty object for a joint goal or an empty path. */
+nlohmann::json poseGoalMetrics(const RobotModel& robot, const RobotQuery& query,
+                               const std::vector<std::vector<double>>& path);
 
 /** A run on a robot instance, with its path checked again for the report. */
 struct RobotRun {
@@ -85,6 +114,12 @@ struct RobotRun {
   std::vector<double> minSigmaMin;
   /** The planner ran with the motion-performance module. */
   bool motionPerformance{false};
+  /** Pose goals: the errors of the path's end against each target and each arm's
+   *  sigma_min there (empty for a joint goal or without a path), and whether the goal
+   *  samples had x*_goal. */
+  std::vector<PoseError> goalPoseError;
+  std::vector<double> goalSigmaMin;
+  bool goalOptimisation{false};
 };
 
 /** runPlanner(instance.instance, request), then the path checks of RobotRun. */

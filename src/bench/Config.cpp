@@ -64,11 +64,11 @@ bool looksLikeFile(const std::string& name) {
 const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
 
 /** Abstract problems: our four variants, then every baseline the OMPL in use has
- *  (JITstar-noMP is JITstar there). */
+ *  (JITstar-noMP and JITstar-noGoalOpt are JITstar there). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
   for (auto& n : plannerNames()) {
-    if (n != "JITstar-noMP") names.push_back(std::move(n));
+    if (n != "JITstar-noMP" && n != "JITstar-noGoalOpt") names.push_back(std::move(n));
   }
   return names;
 }
@@ -180,6 +180,8 @@ BenchConfig preset(const std::string& name) {
     c.problems = {"panda:" + dir + "gpit", "two-pandas:" + dir + "dopot",
                   "two-pandas:" + dir + "pwt"};
     c.planners = robotPlanners();
+    // The grasp and place stages are pose goals: x*_goal's share, as an ablation.
+    c.planners.insert(c.planners.begin() + 2, "JITstar-noGoalOpt");
     c.runs = 30;
   } else {
     throw BenchError("unknown preset '" + name + "' (valid presets: " + joinNames(presetNames()) +

@@ -2,6 +2,7 @@
 #include "jitstar/RobotRun.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <utility>
 
@@ -47,7 +48,65 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 
 bool usesMotionPerformance(const std::string& planner) {
   return planner == "JITstar" || planner == "JITstar-shortcut" || planner == "JITstar-edge" ||
-         planner == "JITstar-sample";
+         planner == "JITstar-sample" || planner == "JITstar-noGoalOpt";
+}
+
+bool usesGoalOptimisation(const std::string& planner) {
+  return usesMotionPerformance(planner) && planner != "JITstar-noGoalOpt";
+}
+
+std::vector<PoseTarget> poseGoalOf(const RobotModel& robot, const Eigen::VectorXd& goal) {
+  std::vector<PoseTarget> targets;
+  for (std::size_t a = 0; a < robot.numArms(); ++a) {
+    const Eigen::Isometry3d tip = robot.endEffectorPose(a, goal);
+    PoseTarget t;
+    t.link = robot.arm(a).tipLink;
+    t.position = tip.translation();
+    t.orientation = Eigen::Quaterniond(tip.linear()).normalized();
+    t.positionTolerance = kGoalAsPosePositionTolerance;
+    // Per-axis bounds of the rotation vector whose norm (the angle) stays within the bound.
+    t.orientationTolerance =
+        Eigen::Vector3d::Constant(kGoalAsPoseOrientationTolerance / std::sqrt(3.0));
+    t.parameterization = OrientationParameterization::RotationVector;
+    targets.push_back(t);
+  }
+  return targets;
+}
+
+namespace {
+
+/** A pose goal's errors at the path's end and each arm's sigma_min there; false (nothing
+ *  measured) for a joint goal or an empty path. */
+bool measureGoal(const RobotModel& robot, const RobotQuery& query,
+                 const std::vector<std::vector<double>>& path, std::vector<PoseError>& errors,
+                 std::vector<double>& sigma) {
+  if (!query.hasPoseGoal() || path.empty() || path.back().size() != robot.dof()) return false;
+  const Eigen::Map<const Eigen::VectorXd> end(path.back().data(),
+                                              static_cast<Eigen::Index>(path.back().size()));
+  for (std::size_t i = 0; i < query.poseGoal.size(); ++i) {
+    errors.push_back(poseError(robot, query.poseArms.at(i), query.poseGoal[i], end));
+  }
+  for (std::size_t a = 0; a < robot.numArms(); ++a) sigma.push_back(robot.sigmaMin(a, end));
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json poseGoalMetrics(const RobotModel& robot, const RobotQuery& query,
+                               const std::vector<std::vector<double>>& path) {
+  nlohmann::json j = nlohmann::json::object();
+  std::vector<PoseError> errors;
+  std::vector<double> sigma;
+  if (!measureGoal(robot, query, path, errors, sigma)) return j;
+  nlohmann::json e = nlohmann::json::array();
+  for (std::size_t i = 0; i < errors.size(); ++i) {
+    e.push_back({{"link", query.poseGoal[i].link},
+                 {"position", errors[i].position},
+                 {"orientation", errors[i].orientation}});
+  }
+  j["goal_pose_error"] = e;
+  j["goal_sigma_min"] = sigma;
+  return j;
 }
 
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
@@ -97,10 +156,26 @@ nlohmann::json robotPathMetrics(const RobotModel& robot,
 RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
                                 const MotionRequest& request, const RobotPlanOptions& options) {
   auto model = std::make_shared<RobotModel>(robot);
-  const RobotQuery query = resolveRequest(*model, request);
+  RobotQuery query = resolveRequest(*model, request);
+  PoseGoalOptions poseGoal = options.poseGoal;
+  std::vector<Eigen::VectorXd> seeds;
+  if (options.goalAsPose) {
+    if (query.hasPoseGoal()) {
+      throw SceneError("--goal-as-pose: the request's goal is a pose goal already");
+    }
+    query.poseGoal = poseGoalOf(*model, query.goal);
+    query.poseArms = resolvePoseTargets(*model, query.poseGoal);
+    poseGoal.minArmSigma.clear();
+    for (std::size_t a = 0; a < model->numArms(); ++a) {
+      poseGoal.minArmSigma.push_back(model->sigmaMin(a, query.goal));
+    }
+    seeds.push_back(query.goal);
+    query.goal.resize(0);
+  }
   RobotInstance out;
   out.robot = model;
-  out.problem = makeRobotProblem(*model, scene, query, options.resolution);
+  out.jointGoal = options.goalAsPose ? seeds.front() : query.goal;
+  out.problem = makeRobotProblem(*model, scene, query, options.resolution, poseGoal, seeds);
   out.options = options;
   if (options.fitDangerField) {
     out.dangerFieldFit = jitstar::fitDangerField(*model);
@@ -115,12 +190,18 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
     const RobotPathCheck c = validateRobotPath(*checker, query, path, resolution);
     return c.valid ? std::string() : c.reason;
   };
-  instance.metrics = [model, resolution](const std::vector<std::vector<double>>& path) {
-    return robotPathMetrics(*model, path, resolution);
+  instance.metrics = [model, query, resolution](const std::vector<std::vector<double>>& path) {
+    nlohmann::json m = robotPathMetrics(*model, path, resolution);
+    m.update(poseGoalMetrics(*model, query, path));
+    return m;
   };
-  instance.prepare = [model, checker, resolution, options = out.options](RunRequest& run) {
+  instance.prepare = [model, checker, resolution, options = out.options,
+                      region = out.problem.poseGoal](RunRequest& run) {
     addRobotMotionPerformance(run, model, checker, resolution, options.motionPerformance,
                               options.dangerField);
+    if (region) {
+      region->restart(options.motionPerformance && usesGoalOptimisation(run.planner), run.seed);
+    }
   };
   return out;
 }
@@ -135,7 +216,9 @@ RobotRun runRobotPlanner(const RobotInstance& instance, const RunRequest& reques
     const RobotProblem& p = instance.problem;
     out.check = validateRobotPath(*p.checker, p.query, r.path, p.resolution);
     out.minSigmaMin = minSigmaMinPerArm(*instance.robot, toVectors(r.path), p.resolution);
+    measureGoal(*instance.robot, p.query, r.path, out.goalPoseError, out.goalSigmaMin);
   }
+  out.goalOptimisation = instance.problem.poseGoal && instance.problem.poseGoal->optimises();
   return out;
 }
 

@@ -153,6 +153,15 @@ PoseGoalRegion::PoseGoalRegion(const ompl::base::SpaceInformationPtr& si,
   for (auto& s : seeds_)
     if (s.size() != static_cast<Eigen::Index>(model_->dof()) || !s.allFinite())
       throw std::invalid_argument("pose goal: a seed configuration of the wrong size");
+  if (!options_.minArmSigma.empty() && options_.minArmSigma.size() != model_->numArms())
+    throw std::invalid_argument(
+        "pose goal: minArmSigma has " + std::to_string(options_.minArmSigma.size()) +
+        " values, the robot " + std::to_string(model_->numArms()) + " arms");
+  initialSeeds_ = seeds_;
+  findFirst();
+}
+
+void PoseGoalRegion::findFirst() {
   Eigen::VectorXd q;
   if (!solve(q)) {
     std::string links;
@@ -161,6 +170,23 @@ PoseGoalRegion::PoseGoalRegion(const ompl::base::SpaceInformationPtr& si,
                              std::to_string(options_.ikAttempts) + " attempts)");
   }
   found_.push_back(q);
+}
+
+void PoseGoalRegion::restart(bool optimise, std::uint32_t seed) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  options_.optimisation.enabled = optimise;
+  options_.seed = seed;
+  rng_.seed(seed);
+  seeds_ = initialSeeds_;
+  found_.clear();
+  failed_ = 0;
+  sampledFirst_ = false;
+  findFirst();
+}
+
+bool PoseGoalRegion::optimises() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return options_.optimisation.enabled;
 }
 
 Eigen::VectorXd PoseGoalRegion::configuration(const ompl::base::State* st) const {
@@ -218,7 +244,10 @@ bool PoseGoalRegion::solve(Eigen::VectorXd& q) const {
     GoalOptimisationOptions opt = options_.optimisation;
     opt.seed = static_cast<std::uint32_t>(rng_());
     q = optimiseGoal(*model_, q, valid_, opt).q;
-    if (minSigmaMin(*model_, q) < options_.minSigma) {
+    bool conditioned = minSigmaMin(*model_, q) >= options_.minSigma;
+    for (std::size_t a = 0; a < options_.minArmSigma.size(); ++a)
+      conditioned = conditioned && model_->sigmaMin(a, q) >= options_.minArmSigma[a];
+    if (!conditioned) {
       ++failed_;
       continue;
     }

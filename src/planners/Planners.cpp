@@ -129,6 +129,12 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
          return makeJit(si, "JITstar-noMP", true, true, seed);
        }},
+      // JIT* with the motion-performance module but without x*_goal on pose-goal
+      // samples (an ablation; on abstract problems identical to JITstar).
+      {"JITstar-noGoalOpt",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-noGoalOpt", true, true, seed);
+       }},
       {"RRTConnect",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
          auto p = std::make_shared<og::RRTConnect>(si);

@@ -7,6 +7,7 @@
 
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Scene.h"
+#include "scene/PoseConstraints.h"
 #include "scene/Yaml.h"
 
 namespace jitstar {
@@ -54,10 +55,6 @@ void refuseConstraints(const YAML::Node& c, const std::string& where, bool goal)
   if (!c || c.IsNull()) return;
   if (!c.IsMap()) throw SceneError(where + " must be a map");
   if (goal) {
-    for (const char* key : {"position_constraints", "orientation_constraints"}) {
-      refuseNonEmpty(c[key], where + "." + key,
-                     "pose goals are not supported yet (give the goal as joint_constraints)");
-    }
     refuseNonEmpty(c["visibility_constraints"], where + ".visibility_constraints",
                    "visibility constraints are not supported");
     return;
@@ -108,13 +105,22 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
   }
   if (goals.size() > 1) {
     throw SceneError(source + ": " + std::to_string(goals.size()) +
-                     " goal constraints; only one joint-space goal is supported");
+                     " goal constraints; only one goal (joint-space or pose) is supported");
   }
   if (!goals[0].IsMap()) throw SceneError(source + ": goal_constraints[0] must be a map");
   refuseConstraints(goals[0], source + ": goal_constraints[0]", true);
+  r.poseGoal = scene::parsePoseConstraints(goals[0], source + ": goal_constraints[0]");
   const YAML::Node jc = goals[0]["joint_constraints"];
+  if (!r.poseGoal.empty()) {
+    refuseNonEmpty(jc, source + ": goal_constraints[0].joint_constraints",
+                   "a goal is either joint_constraints or a pose (position and orientation "
+                   "constraints), not both");
+    return r;
+  }
   if (!jc || !jc.IsSequence() || jc.size() == 0) {
-    throw SceneError(source + ": goal_constraints[0].joint_constraints must be a non-empty list");
+    throw SceneError(source +
+                     ": goal_constraints[0] needs joint_constraints (a non-empty list) or "
+                     "position and orientation constraints");
   }
   for (std::size_t i = 0; i < jc.size(); ++i) {
     const std::string where =
@@ -204,8 +210,25 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
 RobotQuery resolveRequest(RobotModel& robot, const MotionRequest& request) {
   RobotQuery q;
   q.start = resolve(robot, request.start, "start state", nullptr);
-  const std::map<std::string, double> startValues(request.start.begin(), request.start.end());
-  q.goal = resolve(robot, request.goal, "goal", &startValues);
+  if (request.poseGoal.empty()) {
+    const std::map<std::string, double> startValues(request.start.begin(), request.start.end());
+    q.goal = resolve(robot, request.goal, "goal", &startValues);
+    return q;
+  }
+  q.poseGoal = request.poseGoal;
+  for (const PoseTarget& t : q.poseGoal) {
+    if (t.frame.empty() || robot.isWorldFrame(t.frame)) continue;
+    std::string frames;
+    for (const std::string& f : robot.worldFrames()) frames += ", '" + f + "'";
+    throw SceneError("goal: the pose constraints of link '" + t.link + "' are in frame '" +
+                     t.frame + "', not in the world frame of robot '" + robot.name() + "' (empty" +
+                     frames + ")");
+  }
+  try {
+    q.poseArms = resolvePoseTargets(robot, q.poseGoal);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(std::string("goal: ") + e.what());
+  }
   return q;
 }
 

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <sstream>
 
-
 namespace ob = ompl::base;
 
 namespace jitstar {
@@ -51,7 +50,8 @@ void requireWorldFrame(const RobotModel& robot, const Scene& scene) {
 }
 
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
-                              double resolution) {
+                              double resolution, const PoseGoalOptions& poseGoalOptions,
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds) {
   if (!(std::isfinite(resolution) && resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
   }
@@ -61,7 +61,7 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   p.query = query;
   p.resolution = resolution;
   requireValid(*p.checker, query.start, "start state");
-  requireValid(*p.checker, query.goal, "goal state");
+  if (!query.hasPoseGoal()) requireValid(*p.checker, query.goal, "goal state");
 
   const auto n = static_cast<unsigned int>(robot.dof());
   auto space = std::make_shared<ob::RealVectorStateSpace>(n);
@@ -78,13 +78,29 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   p.si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
   p.si->setup();
 
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  for (unsigned int i = 0; i < n; ++i) {
-    start[i] = query.start[i];
-    goal[i] = query.goal[i];
-  }
+  ob::ScopedState<ob::RealVectorStateSpace> start(space);
+  for (unsigned int i = 0; i < n; ++i) start[i] = query.start[i];
   p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
-  p.pdef->setStartAndGoalStates(start, goal);
+  if (query.hasPoseGoal()) {
+    std::vector<Eigen::VectorXd> seeds = poseGoalSeeds;
+    seeds.push_back(query.start);
+    const auto checker = p.checker;
+    const ConfigurationValidityFn valid = [checker](const Eigen::VectorXd& q) {
+      return !checker->inCollision(q.data());
+    };
+    try {
+      p.poseGoal = std::make_shared<PoseGoalRegion>(p.si, std::make_shared<const RobotModel>(robot),
+                                                    query.poseGoal, valid, poseGoalOptions, seeds);
+    } catch (const std::exception& e) {
+      throw SceneError(std::string("goal: ") + e.what());
+    }
+    p.pdef->addStartState(start);
+    p.pdef->setGoal(p.poseGoal);
+  } else {
+    ob::ScopedState<ob::RealVectorStateSpace> goal(space);
+    for (unsigned int i = 0; i < n; ++i) goal[i] = query.goal[i];
+    p.pdef->setStartAndGoalStates(start, goal);
+  }
   p.pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p.si));
   return p;
 }
@@ -119,7 +135,23 @@ RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQue
     return false;
   };
   if (far(path.front(), query.start)) return fail("the path does not begin at the start");
-  if (far(path.back(), query.goal)) return fail("the path does not end at the goal");
+  if (query.hasPoseGoal()) {
+    const Eigen::Map<const Eigen::VectorXd> end(path.back().data(), static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < query.poseGoal.size(); ++i) {
+      const PoseTarget& t = query.poseGoal[i];
+      const PoseError e = poseError(robot, query.poseArms.at(i), t, end);
+      if (!e.within) {
+        std::ostringstream os;
+        os << "the path does not end at the pose goal of link '" << t.link << "' (position error "
+           << e.position << " m, tolerance " << t.positionTolerance << "; axis errors "
+           << e.axes.transpose() << " rad, tolerances " << t.orientationTolerance.transpose()
+           << ")";
+        return fail(os.str());
+      }
+    }
+  } else if (far(path.back(), query.goal)) {
+    return fail("the path does not end at the goal");
+  }
   std::vector<double> q(n);
   if (checker.inCollision(path.front().data())) return fail("waypoint 0 is in collision");
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {

@@ -83,6 +83,57 @@ TEST(CliRobotPlan, NoMotionPerformancePlansPlainJitStar) {
   EXPECT_EQ(bad.status, 2) << bad.err;
 }
 
+TEST(CliRobotPlan, GoalAsPoseReachesTheGoalsPoseAndReportsIt) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  const std::string out = dir.file("result.json");
+  const auto r = planBox("--goal-as-pose --out " + shellQuote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("pose goal:        panda_hand off by"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(readFile(out));
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_TRUE(j["problem"]["goal_as_pose"].get<bool>());
+  ASSERT_EQ(j["problem"]["goal_pose"].size(), 1u);
+  EXPECT_EQ(j["problem"]["goal_pose"][0]["link"], "panda_hand");
+  ASSERT_EQ(j["goal_pose_error"].size(), 1u);
+  EXPECT_LE(j["goal_pose_error"][0]["position"].get<double>(), 1e-4);
+  EXPECT_LE(j["goal_pose_error"][0]["orientation"].get<double>(), 1e-3);
+  EXPECT_TRUE(j["goal_optimisation"].get<bool>());
+  // The given joint goal stays in the problem; the goal reached is no worse conditioned.
+  RobotModel panda = RobotModel::panda();
+  const auto goal = j["problem"]["goal"].get<std::vector<double>>();
+  ASSERT_EQ(goal.size(), 7u);
+  const double given = panda.sigmaMin(0, Eigen::Map<const Eigen::VectorXd>(goal.data(), 7));
+  ASSERT_EQ(j["goal_sigma_min"].size(), 1u);
+  EXPECT_GE(j["goal_sigma_min"][0].get<double>(), given - 1e-12);
+  const auto path = j["path"].get<std::vector<std::vector<double>>>();
+  EXPECT_DOUBLE_EQ(j["goal_sigma_min"][0].get<double>(),
+                   panda.sigmaMin(0, Eigen::Map<const Eigen::VectorXd>(path.back().data(), 7)));
+}
+
+TEST(CliRobotPlan, PlansATaskStageWithAPoseGoal) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  TempDir dir;
+  const std::string out = dir.file("result.json");
+  const std::string scene = shellQuote(testing::repoData("tasks/dopot/scene.yaml"));
+  const std::string request = shellQuote(testing::repoData("tasks/dopot/request1.yaml"));
+  const auto r = runCli("plan --robot two-pandas --scene " + scene + " --request " + request +
+                        " --max-iterations 400 --seed 1 --time 10 --out " + shellQuote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(readFile(out));
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_TRUE(j["problem"]["goal"].is_null());
+  EXPECT_FALSE(j["problem"]["goal_as_pose"].get<bool>());
+  ASSERT_EQ(j["goal_pose_error"].size(), 2u);
+  for (const auto& e : j["goal_pose_error"]) EXPECT_LE(e["position"].get<double>(), 1e-3);
+  EXPECT_EQ(j["goal_sigma_min"].size(), 2u);
+  // --goal-as-pose needs a joint goal.
+  const auto twice = runCli("plan --robot two-pandas --scene " + scene + " --request " + request +
+                            " --goal-as-pose --max-iterations 10");
+  EXPECT_EQ(twice.status, 2) << twice.out << twice.err;
+  EXPECT_NE(twice.err.find("--goal-as-pose"), std::string::npos) << twice.err;
+}
+
 TEST(CliRobotPlan, BadInputExitsWithStatusTwo) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir dir;

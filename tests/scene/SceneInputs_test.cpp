@@ -1,6 +1,7 @@
 // Scene and request files whose content would be silently ignored are refused with a
 // message naming the file and the key: a missing or empty world, objects in other frames,
-// REMOVE operations, attached objects, path constraints, pose goals, moved fixed joints,
+// REMOVE operations, attached objects, path constraints, goals that are both joint-space
+// and pose goals, moved fixed joints,
 // and files that are no regular files of bounded size.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -172,20 +173,29 @@ TEST(RequestInputs, ConstraintsThePlannerCannotHonourAreRefused) {
       },
       {"path_constraints.joint_constraints"});
   const std::string goal = "goal_constraints:\n  - ";
+  // A pose goal beside joint constraints is refused (one or the other), naming the field.
+  const std::string pose =
+      "position_constraints: [{link_name: panda_hand, constraint_region: {primitives: "
+      "[{type: 2, dimensions: [0.01]}], primitive_poses: [{position: [0.3, 0, 0.5]}]}}]\n"
+      "    orientation_constraints: [{link_name: panda_hand, orientation: [1, 0, 0, 0], "
+      "absolute_x_axis_tolerance: 0.01, absolute_y_axis_tolerance: 0.01, "
+      "absolute_z_axis_tolerance: 0.01}]\n    ";
+  expectSceneError([&] { load(withLine(goal, pose)); },
+                   {source, "goal_constraints[0].joint_constraints", "not both"});
+  // Half a pose goal names the link and what is missing.
   expectSceneError(
-      [&] { load(withLine(goal, "position_constraints: [{link_name: panda_hand}]\n    ")); },
-      {source, "goal_constraints[0].position_constraints", "pose goals are not supported yet"});
-  expectSceneError(
-      [&] { load(withLine(goal, "orientation_constraints: [{link_name: panda_hand}]\n    ")); },
-      {"goal_constraints[0].orientation_constraints", "pose goals are not supported yet"});
-  // A pose goal without joint constraints gets the same answer, not "joint_constraints".
-  expectSceneError(
-      [&] {
-        load(
-            "start_state: {joint_state: {name: [a], position: [0]}}\n"
-            "goal_constraints: [{position_constraints: [{link_name: panda_hand}]}]\n");
-      },
-      {"pose goals are not supported yet"});
+      [&] { load(withLine(goal, pose.substr(0, pose.find("    orientation")) + "    ")); },
+      {"goal_constraints[0]", "panda_hand", "needs both a position and an orientation"});
+  // A pose goal without joint constraints is read as one.
+  const std::string start = "start_state: {joint_state: {name: [a], position: [0]}}\n";
+  const MotionRequest poseGoal = load(start + "goal_constraints:\n  - " + pose);
+  ASSERT_EQ(poseGoal.poseGoal.size(), 1u);
+  EXPECT_TRUE(poseGoal.goal.empty());
+  EXPECT_EQ(poseGoal.poseGoal[0].link, "panda_hand");
+  EXPECT_DOUBLE_EQ(poseGoal.poseGoal[0].positionTolerance, 0.01);
+  // A goal with neither says so.
+  expectSceneError([&] { load(start + "goal_constraints: [{name: g}]\n"); },
+                   {"goal_constraints[0] needs joint_constraints", "position and orientation"});
   expectSceneError(
       [&] { load(std::string(kRequest) + "trajectory_constraints: {constraints: [{name: c}]}\n"); },
       {"trajectory_constraints"});

@@ -1,5 +1,6 @@
 // The manipulation tasks of data/tasks (GPIT, DOPOT, PWT): every scene and request loads,
-// start and goal are valid, the straight joint-space line between them is blocked, and
+// start and goal are valid (a pose goal's first IK sample for the grasp and place
+// stages), the straight joint-space line between them is blocked, and
 // JIT* (seeded, iteration budget, stopped at its first solution) finds a path that
 // re-validates independently of the planner's motion checks.
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
+#include "jitstar/PoseGoal.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
@@ -51,16 +53,36 @@ TEST_P(TaskStage, StartAndGoalAreValidAndTheStraightLineIsBlocked) {
   const RobotQuery q = resolveRequest(robot, loadRequest(taskFile(s.task, s.request)));
   const CollisionChecker checker(robot, scene);
   EXPECT_TRUE(robot.withinLimits(q.start));
-  EXPECT_TRUE(robot.withinLimits(q.goal));
   EXPECT_TRUE(checker.isValid(q.start)) << checker.describeCollision(q.start);
-  EXPECT_TRUE(checker.isValid(q.goal)) << checker.describeCollision(q.goal);
-  EXPECT_GT((q.goal - q.start).norm(), 0.5);
+  // A pose goal (the grasp and place stages): the goal region's first sample, an IK
+  // solution improved by x*_goal, stands in for the goal configuration; the start is not
+  // in the region.
+  Eigen::VectorXd goal = q.goal;
+  if (q.hasPoseGoal()) {
+    ASSERT_EQ(q.poseGoal.size(), robot.numArms());
+    const RobotProblem p = makeRobotProblem(robot, scene, q);
+    ompl::base::State* st = p.si->allocState();
+    p.poseGoal->sampleGoal(st);
+    goal = Eigen::Map<const Eigen::VectorXd>(
+        st->as<ompl::base::RealVectorStateSpace::StateType>()->values,
+        static_cast<Eigen::Index>(robot.dof()));
+    EXPECT_TRUE(p.poseGoal->isSatisfied(st));
+    p.si->freeState(st);
+    bool startReaches = true;
+    for (std::size_t i = 0; i < q.poseGoal.size(); ++i) {
+      startReaches = startReaches && poseError(robot, q.poseArms[i], q.poseGoal[i], q.start).within;
+    }
+    EXPECT_FALSE(startReaches) << "the start is in the goal region already";
+  }
+  EXPECT_TRUE(robot.withinLimits(goal));
+  EXPECT_TRUE(checker.isValid(goal)) << checker.describeCollision(goal);
+  EXPECT_GT((goal - q.start).norm(), 0.5);
 
-  const std::size_t steps = segmentSteps((q.goal - q.start).norm(), kDefaultJointResolution);
+  const std::size_t steps = segmentSteps((goal - q.start).norm(), kDefaultJointResolution);
   std::size_t blocked = 0;
   for (std::size_t i = 1; i < steps; ++i) {
     const Eigen::VectorXd x =
-        q.start + (q.goal - q.start) * (static_cast<double>(i) / static_cast<double>(steps));
+        q.start + (goal - q.start) * (static_cast<double>(i) / static_cast<double>(steps));
     if (!checker.isValid(x)) ++blocked;
   }
   EXPECT_GT(blocked, 0u) << "the straight line from start to goal is collision-free";
@@ -98,7 +120,10 @@ TEST_P(TaskStage, JitStarFindsAPathThatRevalidates) {
   EXPECT_TRUE(check.valid) << check.reason;
   EXPECT_NEAR(check.length, planner.statistics().bestCost, 1e-6);
   // The straight line is blocked, so the path is strictly longer.
-  EXPECT_GT(check.length, (query.goal - query.start).norm() + 1e-6);
+  const Eigen::VectorXd end = Eigen::Map<const Eigen::VectorXd>(
+      points.back().data(), static_cast<Eigen::Index>(robot.dof()));
+  EXPECT_GT(check.length, (end - query.start).norm() + 1e-6);
+  if (query.hasPoseGoal()) EXPECT_TRUE(p.poseGoal->isSatisfied(path->getStates().back()));
   EXPECT_GE(points.size(), 3u);
 }
 
@@ -113,18 +138,25 @@ INSTANTIATE_TEST_SUITE_P(
       return name.substr(0, name.find('.'));
     });
 
-/** Consecutive stages of a task chain: each starts where the previous one ended. */
+/** Consecutive stages of a task chain: each starts where the previous one ended (at its
+ *  joint goal, or at a configuration within its pose goal). */
 void expectChained(const std::string& task, int stages) {
   RobotModel robot = taskRobot(task);
-  Eigen::VectorXd previousGoal;
+  RobotQuery previous;
   for (int k = 1; k <= stages; ++k) {
     SCOPED_TRACE(task + " stage " + std::to_string(k));
     const RobotQuery q =
         resolveRequest(robot, loadRequest(taskFile(task, "request" + std::to_string(k) + ".yaml")));
-    if (k > 1) {
-      EXPECT_LT((q.start - previousGoal).norm(), 1e-9);
+    if (k > 1 && previous.hasPoseGoal()) {
+      for (std::size_t i = 0; i < previous.poseGoal.size(); ++i) {
+        const PoseError e = poseError(robot, previous.poseArms[i], previous.poseGoal[i], q.start);
+        EXPECT_TRUE(e.within) << previous.poseGoal[i].link << ": " << e.position << " m, "
+                              << e.orientation << " rad";
+      }
+    } else if (k > 1) {
+      EXPECT_LT((q.start - previous.goal).norm(), 1e-9);
     }
-    previousGoal = q.goal;
+    previous = q;
   }
 }
 

@@ -11,76 +11,47 @@ num_planning_attempts: 1
 max_velocity_scaling_factor: 0
 allowed_planning_time: 10
 goal_constraints:
-  - joint_constraints:
-      - joint_name: left_panda_joint1
-        position: -0.982901
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+  - position_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [-0.100010, -0.379992, 0.173431]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint2
-        position: 0.321419
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [0.100010, -0.379993, 0.173430]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint3
-        position: 0.071220
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+    orientation_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.999999969, 0.000004848, 0.000014372, 0.000249540]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
-      - joint_name: left_panda_joint4
-        position: -2.443222
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint5
-        position: -0.061721
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint6
-        position: 2.763641
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint7
-        position: -0.072563
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint1
-        position: 0.985946
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint2
-        position: 0.321500
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint3
-        position: -0.073925
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint4
-        position: -2.443183
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint5
-        position: 0.063987
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint6
-        position: 2.763549
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint7
-        position: 1.641733
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.000004799, 0.999999973, -0.000233757, -0.000013449]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
 start_state:
   joint_state:

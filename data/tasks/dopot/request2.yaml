@@ -11,76 +11,47 @@ num_planning_attempts: 1
 max_velocity_scaling_factor: 0
 allowed_planning_time: 10
 goal_constraints:
-  - joint_constraints:
-      - joint_name: left_panda_joint1
-        position: 0.918117
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+  - position_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [-0.079962, 0.379987, 0.263403]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint2
-        position: 0.121355
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [0.080001, 0.379982, 0.263424]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint3
-        position: -0.046635
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+    orientation_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.999999998, 0.000004534, -0.000009936, -0.000054022]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
-      - joint_name: left_panda_joint4
-        position: -2.406286
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint5
-        position: 0.009942
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint6
-        position: 2.527557
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint7
-        position: 1.649088
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint1
-        position: -0.927427
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint2
-        position: 0.121279
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint3
-        position: 0.055755
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint4
-        position: -2.406492
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint5
-        position: -0.012221
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint6
-        position: 2.527923
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint7
-        position: -0.076703
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        orientation: [-0.000004608, 0.999999972, 0.000238195, -0.000007003]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
 start_state:
   joint_state:

@@ -11,41 +11,27 @@ num_planning_attempts: 1
 max_velocity_scaling_factor: 0
 allowed_planning_time: 10
 goal_constraints:
-  - joint_constraints:
-      - joint_name: panda_joint1
-        position: -0.123636
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+  - position_constraints:
+      - link_name: panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [0.609995, 0.000001, 0.373429]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: panda_joint2
-        position: 0.241136
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: panda_joint3
-        position: 0.132071
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: panda_joint4
-        position: -1.907800
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: panda_joint5
-        position: -0.037517
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: panda_joint6
-        position: 2.147075
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: panda_joint7
-        position: -0.760308
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+    orientation_constraints:
+      - link_name: panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.707106417, 0.707107105, 0.000169861, 0.000170231]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
 start_state:
   joint_state:

@@ -11,76 +11,47 @@ num_planning_attempts: 1
 max_velocity_scaling_factor: 0
 allowed_planning_time: 10
 goal_constraints:
-  - joint_constraints:
-      - joint_name: left_panda_joint1
-        position: -0.843587
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+  - position_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [-0.120037, -0.299960, 0.323459]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint2
-        position: -0.245339
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [0.139977, -0.300027, 0.303367]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint3
-        position: 0.024446
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+    orientation_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.908981140, -0.416837242, -0.000001731, -0.000000987]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
-      - joint_name: left_panda_joint4
-        position: -2.650526
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint5
-        position: 0.008841
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint6
-        position: 2.405234
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint7
-        position: 0.818901
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint1
-        position: 0.871273
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint2
-        position: -0.238785
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint3
-        position: -0.015305
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint4
-        position: -2.708448
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint5
-        position: -0.005815
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint6
-        position: 2.469681
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint7
-        position: 0.746422
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        orientation: [-0.434933746, 0.900462457, 0.000000083, 0.000000334]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
 start_state:
   joint_state:

@@ -11,76 +11,47 @@ num_planning_attempts: 1
 max_velocity_scaling_factor: 0
 allowed_planning_time: 10
 goal_constraints:
-  - joint_constraints:
-      - joint_name: left_panda_joint1
-        position: 0.000000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+  - position_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [-0.092980, -0.000000, 0.590270]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint2
-        position: -0.785000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        constraint_region:
+          primitives:
+            - type: 2
+              dimensions: [0.001]
+          primitive_poses:
+            - position: [0.030004, 0.319985, 0.223409]
+              orientation: [0, 0, 0, 1]
         weight: 1
-      - joint_name: left_panda_joint3
-        position: 0.000000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+    orientation_constraints:
+      - link_name: left_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.999999980, 0.000199082, -0.000000000, 0.000000000]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
-      - joint_name: left_panda_joint4
-        position: -2.356000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint5
-        position: 0.000000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint6
-        position: 1.571000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: left_panda_joint7
-        position: 0.785000
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint1
-        position: -0.759742
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint2
-        position: 0.198604
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint3
-        position: 0.044662
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint4
-        position: -2.438093
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint5
-        position: -0.018219
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint6
-        position: 2.636435
-        tolerance_above: 0.001
-        tolerance_below: 0.001
-        weight: 1
-      - joint_name: right_panda_joint7
-        position: 0.729430
-        tolerance_above: 0.001
-        tolerance_below: 0.001
+      - link_name: right_panda_hand
+        header:
+          frame_id: ""
+        orientation: [0.316485654, 0.948597296, 0.000003728, 0.000000915]
+        absolute_x_axis_tolerance: 0.01
+        absolute_y_axis_tolerance: 0.01
+        absolute_z_axis_tolerance: 0.01
+        parameterization: 0
         weight: 1
 start_state:
   joint_state:
