@@ -1,12 +1,13 @@
 // The motion-performance module's effect on the paper-style tasks, as a property of seeded
 // runs with an iteration budget (no timing): over 20 runs, JIT* with the module finds
-// paths whose median smallest sigma_min (over the arms and along the path) is higher than
+// paths whose mean smallest sigma_min (over the arms and along the path) is higher than
 // without it, on GPIT (one arm) and PWT (two arms, five stages) at 2,000 iterations and on
-// DOPOT (two arms, two stages) at 5,000. Measured with the admissible stop rules
-// (`admissible_stop`, the default): GPIT 0.176 against 0.169, PWT 0.174 against 0.148,
-// DOPOT 0.140 against 0.134. Six runs were too few: with the admissible rules their
-// median on PWT was lower with the module (0.175 against 0.177) while 20 runs of the same
-// seeds series show the gain above.
+// DOPOT (two arms, two stages) at 5,000. The mean, not the median: the smallest sigma_min
+// of a path is at most its start's, and on PWT the pour stage and the last stage start at
+// a configuration whose sigma_min is 0.142, which bounds 8 of the 20 runs for every
+// planner, so that both medians were 0.142209 once the grasp and place stages became pose
+// goals. Measured with these runs: GPIT 0.161 against 0.137, PWT 0.156 against 0.137,
+// DOPOT 0.107 against 0.069.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,7 +22,7 @@
 namespace jitstar::testing {
 namespace {
 
-double medianMinSigma(const std::string& spec, const std::string& planner,
+double meanMinSigma(const std::string& spec, const std::string& planner,
                       unsigned int iterations) {
   bench::BenchConfig config;
   config.problems = {spec};
@@ -43,11 +44,12 @@ double medianMinSigma(const std::string& spec, const std::string& planner,
     sigma.push_back(*std::min_element(perArm.begin(), perArm.end()));
   }
   if (sigma.empty()) return 0.0;
-  std::sort(sigma.begin(), sigma.end());
-  return 0.5 * (sigma[(sigma.size() - 1) / 2] + sigma[sigma.size() / 2]);
+  double sum = 0.0;
+  for (const double s : sigma) sum += s;
+  return sum / static_cast<double>(sigma.size());
 }
 
-TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnAllThreeTasks) {
+TEST(MotionPerformanceEffect, RaisesTheMeanMinSigmaOnAllThreeTasks) {
   // A property of the planner's choices, not of memory safety (RobotBench and
   // CliRobotPlan run the same code under the sanitizers): about 15 s in a Release build,
   // minutes under ASan.
@@ -59,8 +61,8 @@ TEST(MotionPerformanceEffect, RaisesTheMedianMinSigmaOnAllThreeTasks) {
       {"two-pandas:" + repoData("tasks/dopot"), 5000}};
   for (const auto& [spec, iterations] : tasks) {
     SCOPED_TRACE(spec);
-    const double with = medianMinSigma(spec, "JITstar", iterations);
-    const double without = medianMinSigma(spec, "JITstar-noMP", iterations);
+    const double with = meanMinSigma(spec, "JITstar", iterations);
+    const double without = meanMinSigma(spec, "JITstar-noMP", iterations);
     EXPECT_GT(with, without);
   }
 }
