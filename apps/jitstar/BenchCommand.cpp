@@ -31,6 +31,7 @@ struct BenchOptions {
   std::string shard{"1/1"};
   bool resume{false};
   bool noFigures{false};
+  bool goalAsPose{false};
   std::vector<std::string> mergeInputs;
   std::string mergeOut;
 };
@@ -47,6 +48,7 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   if (app.count("--log-frequency")) c.logFrequency = o.logFrequency;
   if (app.count("--seed")) c.seed = o.seed;
   if (app.count("--warmup")) c.warmup = o.warmup;
+  if (o.goalAsPose) c.goalAsPose = true;
   return bench::buildConfig(c);
 }
 
@@ -100,6 +102,9 @@ Command addBenchCommand(CLI::App& parent) {
   app->add_option("--shard", opts->shard, "Run the K-th of N disjoint slices: K/N (1/1)");
   app->add_flag("--resume", opts->resume, "Continue an interrupted benchmark in --out");
   app->add_flag("--no-figures", opts->noFigures, "Do not render figures (data is still written)");
+  app->add_flag("--goal-as-pose", opts->goalAsPose,
+                "Robot problems: plan each joint-space request to the end-effector pose of its "
+                "goal (as plan --goal-as-pose; requests with pose goals as given)");
   const auto slurm = addSlurmOptions(*app);
 
   CLI::App* merge = app->add_subcommand("merge", "Join shard folders into one report");

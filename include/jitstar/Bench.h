@@ -43,6 +43,10 @@ struct BenchConfig {
   double logFrequency{1000.0};
   std::uint32_t seed{1};    ///< run r uses seed + r (runSeed), for every planner
   double warmupTime{0.25};  ///< one warm-up solve per planner (0: none)
+  /** Robot problems: plan each joint-space request to the pose its goal puts the end
+   *  effectors in (RobotPlanOptions::goalAsPose); requests with pose goals as given. An
+   *  error for a campaign without robot problems. */
+  bool goalAsPose{false};
   /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
    *  (and warm-up) of that planner, in name order (JSON objects have no order). */
   std::map<std::string, PlannerParams> params;
@@ -69,6 +73,7 @@ struct CampaignOptions {
   std::optional<double> logFrequency;
   std::optional<std::int64_t> seed;
   std::optional<double> warmup;
+  std::optional<bool> goalAsPose;
 };
 
 /** The campaign of the options, each checked (the messages name the CLI's options);

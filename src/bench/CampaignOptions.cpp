@@ -99,6 +99,7 @@ BenchConfig buildConfig(const CampaignOptions& o) {
     c.seed = static_cast<std::uint32_t>(*o.seed);
   }
   if (o.warmup) c.warmupTime = *o.warmup;
+  if (o.goalAsPose) c.goalAsPose = *o.goalAsPose;
   return c;
 }
 

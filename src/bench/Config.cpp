@@ -193,14 +193,14 @@ BenchConfig preset(const std::string& name) {
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
   static const std::set<std::string> kKeys = {
-      "preset", "problems",       "planners",      "runs", "time",
-      "params", "max_iterations", "log_frequency", "seed", "warmup_time"};
+      "preset",         "problems",      "planners", "runs",        "time",        "params",
+      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
       throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
                        "planners, params, runs, time, max_iterations, log_frequency, seed, " +
-                       "warmup_time, preset)");
+                       "warmup_time, goal_as_pose, preset)");
     }
   }
   BenchConfig c;
@@ -229,6 +229,7 @@ BenchConfig configFromJson(const nlohmann::json& j) {
   if (j.contains("warmup_time")) {
     c.warmupTime = fieldAs<double>(j, "warmup_time", "a number of seconds");
   }
+  if (j.contains("goal_as_pose")) c.goalAsPose = fieldAs<bool>(j, "goal_as_pose", "true or false");
   return c;
 }
 
@@ -272,6 +273,7 @@ nlohmann::ordered_json toJson(const BenchConfig& c) {
   j["log_frequency"] = c.logFrequency;
   j["seed"] = c.seed;
   j["warmup_time"] = c.warmupTime;
+  if (c.goalAsPose) j["goal_as_pose"] = true;  // absent when off: older configs read the same
   if (!c.params.empty()) {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& [planner, list] : c.params) {
@@ -353,12 +355,14 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   }
   std::vector<NamedProblem> out;
   std::set<std::string> seen;
+  std::size_t robotProblems = 0;
   for (const auto& name : c.problems) {
     if (auto robot = robotProblem(name, c)) {
       if (!seen.insert(robot->name).second) {
         throw BenchError("problem '" + robot->name + "' is listed twice");
       }
       out.push_back(std::move(*robot));
+      ++robotProblems;
       continue;
     }
     NamedProblem np;
@@ -404,6 +408,11 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
       return instance;
     };
     out.push_back(std::move(np));
+  }
+  if (c.goalAsPose && robotProblems == 0) {
+    throw BenchError(
+        "goal_as_pose (--goal-as-pose) applies to robot problems, and the campaign "
+        "has none");
   }
   return out;
 }

@@ -130,9 +130,12 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   np.timeLimit = config.time ? *config.time : defaultRobotBudget(robot->numArms());
   RobotPlanOptions options;
   options.dangerField = field;
-  np.make = [robot, loaded, options](std::size_t index) {
+  const bool goalAsPose = config.goalAsPose;
+  np.make = [robot, loaded, options, goalAsPose](std::size_t index) {
     const Loaded& l = loaded->at(index);
-    return makeRobotInstance(*robot, l.scene, l.request, options).instance;
+    RobotPlanOptions o = options;
+    o.goalAsPose = goalAsPose && l.request.poseGoal.empty();  // pose goals as given
+    return makeRobotInstance(*robot, l.scene, l.request, o).instance;
   };
   return np;
 }

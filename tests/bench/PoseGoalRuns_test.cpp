@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "jitstar/Bench.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
@@ -265,6 +266,42 @@ TEST(PoseGoalRuns, PoseGoalsThatCannotBePlannedAreRefusedWithTheFieldNamed) {
                                  asPose);
       },
       {"--goal-as-pose", "pose goal already"});
+}
+
+TEST(PoseGoalRuns, CampaignsPlanJointGoalsToTheirPosesWhenAsked) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  // The config field reads, round-trips and is checked.
+  bench::BenchConfig config = bench::configFromJson(nlohmann::json::parse(
+      R"({"problems": ["mbm:panda/box"], "planners": ["JITstar"], "runs": 1,
+          "max_iterations": 1500, "goal_as_pose": true})"));
+  EXPECT_TRUE(config.goalAsPose);
+  EXPECT_TRUE(
+      bench::configFromJson(nlohmann::json::parse(bench::toJson(config).dump())).goalAsPose);
+  EXPECT_FALSE(bench::toJson(bench::BenchConfig{}).contains("goal_as_pose"));
+  EXPECT_THROW(bench::configFromJson(nlohmann::json::parse(R"({"goal_as_pose": 1})")),
+               bench::BenchError);
+  bench::BenchConfig abstract = config;
+  abstract.problems = {"np4"};
+  try {
+    bench::resolveProblems(abstract);
+    ADD_FAILURE() << "goal_as_pose without robot problems was accepted";
+  } catch (const bench::BenchError& e) {
+    EXPECT_NE(std::string(e.what()).find("goal_as_pose"), std::string::npos) << e.what();
+  }
+
+  const bench::NamedProblem problem = bench::resolveProblems(config).at(0);
+  const bench::Instance instance = problem.make(0);
+  bench::RunRequest request = runOf("JITstar", 1500);
+  const bench::RunRecord r = bench::runPlanner(instance, request);
+  ASSERT_TRUE(r.exact) << r.status;
+  ASSERT_TRUE(r.metrics.contains("goal_pose_error")) << r.metrics.dump();
+  EXPECT_LE(r.metrics["goal_pose_error"][0]["position"].get<double>(), 1e-4);
+  EXPECT_LE(r.metrics["goal_pose_error"][0]["orientation"].get<double>(), 1e-3);
+  // Without the field the same instance plans to the joint goal: no pose fields.
+  config.goalAsPose = false;
+  const bench::RunRecord joint =
+      bench::runPlanner(bench::resolveProblems(config).at(0).make(0), request);
+  EXPECT_FALSE(joint.metrics.contains("goal_pose_error"));
 }
 
 }  // namespace

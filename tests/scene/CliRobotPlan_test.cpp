@@ -127,6 +127,18 @@ TEST(CliRobotPlan, PlansATaskStageWithAPoseGoal) {
   ASSERT_EQ(j["goal_pose_error"].size(), 2u);
   for (const auto& e : j["goal_pose_error"]) EXPECT_LE(e["position"].get<double>(), 1e-3);
   EXPECT_EQ(j["goal_sigma_min"].size(), 2u);
+  // A pose out of reach: exit 2 naming the link, before planning.
+  std::string text = readFile(testing::repoData("tasks/dopot/request1.yaml"));
+  const std::string position = "- position: [";
+  const std::size_t x = text.find(position) + position.size();
+  text.replace(x, text.find(',', x) - x, "3.0");  // the left hand's target at x = 3 m
+  const std::string far = dir.file("far.yaml");
+  writeFile(far, text);
+  const auto unreachable = runCli("plan --robot two-pandas --scene " + scene + " --request " +
+                                  shellQuote(far) + " --max-iterations 10");
+  EXPECT_EQ(unreachable.status, 2) << unreachable.out << unreachable.err;
+  EXPECT_NE(unreachable.err.find("unreachable"), std::string::npos) << unreachable.err;
+  EXPECT_NE(unreachable.err.find("left_panda_hand"), std::string::npos) << unreachable.err;
   // --goal-as-pose needs a joint goal.
   const auto twice = runCli("plan --robot two-pandas --scene " + scene + " --request " + request +
                             " --goal-as-pose --max-iterations 10");
