@@ -17,22 +17,12 @@
 #include "jitstar/RobotRun.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
+#include "support/SceneErrors.h"
 
 namespace jitstar {
 namespace {
 
-/** Expects SceneError whose message contains every part. */
-template <typename F>
-void expectSceneError(F&& f, std::initializer_list<std::string> parts) {
-  try {
-    f();
-    ADD_FAILURE() << "expected SceneError mentioning '" << *parts.begin() << "'";
-  } catch (const SceneError& e) {
-    for (const auto& part : parts) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  }
-}
+using testing::expectSceneError;
 
 bench::RunRequest runOf(const std::string& planner, std::uint64_t iterations) {
   bench::RunRequest r;
@@ -86,6 +76,22 @@ std::vector<PoseTarget> stagePose(const RobotModel& robot, const RobotQuery& q) 
     t.parameterization = OrientationParameterization::XyzEulerAngles;
   }
   return targets;
+}
+
+/** MotionBenchMaker Panda box problem 1: its joint request and the pose of its goal. */
+struct BoxPose {
+  RobotModel robot{RobotModel::panda()};
+  Scene scene;
+  MotionRequest joint;
+  std::vector<PoseTarget> targets;  ///< stagePose of the joint goal
+};
+BoxPose boxPose() {
+  BoxPose b;
+  b.scene = loadScene(testing::sharedData("mbm/panda/box/scene0001.yaml"));
+  b.joint = loadRequest(testing::sharedData("mbm/panda/box/request0001.yaml"));
+  RobotModel copy = b.robot;
+  b.targets = stagePose(copy, resolveRequest(copy, b.joint));
+  return b;
 }
 
 /** A joint-space request: a MotionBenchMaker Panda problem or a two-arm task stage. */
@@ -150,12 +156,11 @@ INSTANTIATE_TEST_SUITE_P(Requests, GoalAsPose,
 
 TEST(PoseGoalRuns, AMoveItPoseRequestIsPlannedToThePose) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
-  RobotModel robot = RobotModel::panda();
-  const Scene scene = loadScene(stageFile("mbm:box/scene0001.yaml"));
-  const MotionRequest joint = loadRequest(stageFile("mbm:box/request0001.yaml"));
-  RobotModel copy = robot;
-  const RobotQuery q = resolveRequest(copy, joint);
-  const std::vector<PoseTarget> targets = stagePose(copy, q);
+  const BoxPose box = boxPose();
+  const RobotModel& robot = box.robot;
+  const Scene& scene = box.scene;
+  const MotionRequest& joint = box.joint;
+  const std::vector<PoseTarget>& targets = box.targets;
   const MotionRequest pose = requestFromYaml(poseRequest(joint, targets));
   ASSERT_EQ(pose.poseGoal.size(), 1u);
 
@@ -185,12 +190,12 @@ TEST(PoseGoalRuns, GoalOptimisationNeverLowersTheGoalsSigmaMin) {
   // The pose of a MotionBenchMaker goal: the first goal sample with x*_goal against the
   // same IK solution without it, over several seeds (the seeds change the random IK
   // starts after the start configuration's).
-  RobotModel robot = RobotModel::panda();
-  const Scene scene = loadScene(stageFile("mbm:box/scene0001.yaml"));
-  const MotionRequest joint = loadRequest(stageFile("mbm:box/request0001.yaml"));
-  RobotModel copy = robot;
-  const RobotQuery q = resolveRequest(copy, joint);
-  const MotionRequest pose = requestFromYaml(poseRequest(joint, stagePose(copy, q)));
+  const BoxPose box = boxPose();
+  const RobotModel& robot = box.robot;
+  const Scene& scene = box.scene;
+  const MotionRequest& joint = box.joint;
+  const std::vector<PoseTarget>& targets = box.targets;
+  const MotionRequest pose = requestFromYaml(poseRequest(joint, targets));
   const bench::RobotInstance instance = bench::makeRobotInstance(robot, scene, pose);
   PoseGoalRegion& region = *instance.problem.poseGoal;
   const auto si = instance.problem.si;
@@ -226,12 +231,11 @@ TEST(PoseGoalRuns, GoalOptimisationNeverLowersTheGoalsSigmaMin) {
 
 TEST(PoseGoalRuns, PoseGoalsThatCannotBePlannedAreRefusedWithTheFieldNamed) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
-  RobotModel robot = RobotModel::panda();
-  const Scene scene = loadScene(stageFile("mbm:box/scene0001.yaml"));
-  const MotionRequest joint = loadRequest(stageFile("mbm:box/request0001.yaml"));
-  RobotModel copy = robot;
-  const RobotQuery q = resolveRequest(copy, joint);
-  const std::vector<PoseTarget> reachable = stagePose(copy, q);
+  const BoxPose box = boxPose();
+  const RobotModel& robot = box.robot;
+  const Scene& scene = box.scene;
+  const MotionRequest& joint = box.joint;
+  const std::vector<PoseTarget>& reachable = box.targets;
 
   std::vector<PoseTarget> far = reachable;
   far[0].position = Eigen::Vector3d(3.0, 0.0, 0.5);  // 3 m away: beyond the arm's reach

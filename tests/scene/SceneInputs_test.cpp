@@ -15,22 +15,12 @@
 #include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
+#include "support/SceneErrors.h"
 
 namespace jitstar {
 namespace {
 
-/** Expects SceneError whose message contains every part. */
-template <typename F>
-void expectSceneError(F&& f, std::initializer_list<std::string> parts) {
-  try {
-    f();
-    ADD_FAILURE() << "expected SceneError mentioning '" << *parts.begin() << "'";
-  } catch (const SceneError& e) {
-    for (const auto& part : parts) {
-      EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-    }
-  }
-}
+using testing::expectSceneError;
 
 std::string tempPath(const std::string& name) {
   return ::testing::TempDir() + "/scene_inputs_" + std::to_string(::getpid()) + "_" + name;

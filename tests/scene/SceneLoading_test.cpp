@@ -7,20 +7,12 @@
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
+#include "support/SceneErrors.h"
 
 namespace jitstar {
 namespace {
 
-/** Expects SceneError whose message contains `part`. */
-template <typename F>
-void expectSceneError(F&& f, const std::string& part) {
-  try {
-    f();
-    ADD_FAILURE() << "expected SceneError mentioning '" << part << "'";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
-  }
-}
+using testing::expectSceneError;
 
 const char* kScene = R"(
 world:
