@@ -157,14 +157,10 @@ INSTANTIATE_TEST_SUITE_P(Requests, GoalAsPose,
 TEST(PoseGoalRuns, AMoveItPoseRequestIsPlannedToThePose) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   const BoxPose box = boxPose();
-  const RobotModel& robot = box.robot;
-  const Scene& scene = box.scene;
-  const MotionRequest& joint = box.joint;
-  const std::vector<PoseTarget>& targets = box.targets;
-  const MotionRequest pose = requestFromYaml(poseRequest(joint, targets));
+  const MotionRequest pose = requestFromYaml(poseRequest(box.joint, box.targets));
   ASSERT_EQ(pose.poseGoal.size(), 1u);
 
-  const bench::RobotInstance instance = bench::makeRobotInstance(robot, scene, pose);
+  const bench::RobotInstance instance = bench::makeRobotInstance(box.robot, box.scene, pose);
   ASSERT_TRUE(instance.problem.query.hasPoseGoal());
   EXPECT_EQ(instance.jointGoal.size(), 0);
   const bench::RobotRun run = bench::runRobotPlanner(instance, runOf("JITstar", 1500));
@@ -191,12 +187,8 @@ TEST(PoseGoalRuns, GoalOptimisationNeverLowersTheGoalsSigmaMin) {
   // same IK solution without it, over several seeds (the seeds change the random IK
   // starts after the start configuration's).
   const BoxPose box = boxPose();
-  const RobotModel& robot = box.robot;
-  const Scene& scene = box.scene;
-  const MotionRequest& joint = box.joint;
-  const std::vector<PoseTarget>& targets = box.targets;
-  const MotionRequest pose = requestFromYaml(poseRequest(joint, targets));
-  const bench::RobotInstance instance = bench::makeRobotInstance(robot, scene, pose);
+  const MotionRequest pose = requestFromYaml(poseRequest(box.joint, box.targets));
+  const bench::RobotInstance instance = bench::makeRobotInstance(box.robot, box.scene, pose);
   PoseGoalRegion& region = *instance.problem.poseGoal;
   const auto si = instance.problem.si;
   ompl::base::State* st = si->allocState();
@@ -212,8 +204,8 @@ TEST(PoseGoalRuns, GoalOptimisationNeverLowersTheGoalsSigmaMin) {
     const Eigen::VectorXd optimised = first(true, seed);
     EXPECT_TRUE(region.isSatisfied(st));
     EXPECT_TRUE(instance.problem.checker->isValid(optimised));
-    EXPECT_GE(robot.sigmaMin(0, optimised), robot.sigmaMin(0, plain) - 1e-12) << seed;
-    if (robot.sigmaMin(0, optimised) > robot.sigmaMin(0, plain) + 1e-6) ++improved;
+    EXPECT_GE(box.robot.sigmaMin(0, optimised), box.robot.sigmaMin(0, plain) - 1e-12) << seed;
+    if (box.robot.sigmaMin(0, optimised) > box.robot.sigmaMin(0, plain) + 1e-6) ++improved;
   }
   EXPECT_GT(improved, 0) << "x*_goal improved no goal sample";
   si->freeState(st);
@@ -232,33 +224,36 @@ TEST(PoseGoalRuns, GoalOptimisationNeverLowersTheGoalsSigmaMin) {
 TEST(PoseGoalRuns, PoseGoalsThatCannotBePlannedAreRefusedWithTheFieldNamed) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   const BoxPose box = boxPose();
-  const RobotModel& robot = box.robot;
-  const Scene& scene = box.scene;
-  const MotionRequest& joint = box.joint;
-  const std::vector<PoseTarget>& reachable = box.targets;
 
-  std::vector<PoseTarget> far = reachable;
+  std::vector<PoseTarget> far = box.targets;
   far[0].position = Eigen::Vector3d(3.0, 0.0, 0.5);  // 3 m away: beyond the arm's reach
   expectSceneError(
-      [&] { bench::makeRobotInstance(robot, scene, requestFromYaml(poseRequest(joint, far))); },
+      [&] {
+        bench::makeRobotInstance(box.robot, box.scene,
+                                 requestFromYaml(poseRequest(box.joint, far)));
+      },
       {"goal", far[0].link, "unreachable"});
 
-  std::vector<PoseTarget> unknown = reachable;
+  std::vector<PoseTarget> unknown = box.targets;
   unknown[0].link = "panda_link_nowhere";
   expectSceneError(
-      [&] { bench::makeRobotInstance(robot, scene, requestFromYaml(poseRequest(joint, unknown))); },
+      [&] {
+        bench::makeRobotInstance(box.robot, box.scene,
+                                 requestFromYaml(poseRequest(box.joint, unknown)));
+      },
       {"goal", "panda_link_nowhere"});
 
   expectSceneError(
       [&] {
-        bench::makeRobotInstance(robot, scene,
-                                 requestFromYaml(poseRequest(joint, reachable, "camera_link")));
+        bench::makeRobotInstance(
+            box.robot, box.scene,
+            requestFromYaml(poseRequest(box.joint, box.targets, "camera_link")));
       },
       {"goal", "frame 'camera_link'", "world frame"});
 
-  std::vector<PoseTarget> zero = reachable;
+  std::vector<PoseTarget> zero = box.targets;
   zero[0].positionTolerance = 0.0;
-  expectSceneError([&] { requestFromYaml(poseRequest(joint, zero), "r.yaml"); },
+  expectSceneError([&] { requestFromYaml(poseRequest(box.joint, zero), "r.yaml"); },
                    {"r.yaml", "position_constraints[0]", "dimensions[0]"});
 
   // --goal-as-pose needs a joint goal.
@@ -266,8 +261,8 @@ TEST(PoseGoalRuns, PoseGoalsThatCannotBePlannedAreRefusedWithTheFieldNamed) {
   asPose.goalAsPose = true;
   expectSceneError(
       [&] {
-        bench::makeRobotInstance(robot, scene, requestFromYaml(poseRequest(joint, reachable)),
-                                 asPose);
+        bench::makeRobotInstance(box.robot, box.scene,
+                                 requestFromYaml(poseRequest(box.joint, box.targets)), asPose);
       },
       {"--goal-as-pose", "pose goal already"});
 }
