@@ -137,6 +137,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.resolution = o.robot.resolution;
   plan.motionPerformance = o.robot.motionPerformance;
   plan.allowUnspherized = o.robot.allowUnspherized;
+  plan.goalAsPose = o.robot.goalAsPose;
   plan.seed = o.seedText;
   plan.planner = o.planner;
   if (o.timeGiven) plan.time = o.time;

@@ -53,7 +53,13 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "--allow-unspherized", o.allowUnspherized,
       "Plan with a URDF whose links have mesh, box or cylinder collision geometry but no "
       "spheres: those links are then not checked for collisions (a warning names them)");
-  for (auto* opt : {srdf, scene, request, res, noMp, unspherized}) opt->needs(robot);
+  auto* asPose = app.add_flag(
+      "--goal-as-pose", o.goalAsPose,
+      "Plan a joint-space request to the end-effector pose its goal reaches (within 1e-4 m "
+      "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
+      "motion-performance module, the null-space goal optimisation, never worse "
+      "conditioned than the given goal");
+  for (auto* opt : {srdf, scene, request, res, noMp, unspherized, asPose}) opt->needs(robot);
   return robot;
 }
 
@@ -103,6 +109,19 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
     os << "min sigma_min:   ";
     for (const double s : sigma) os << " " << s;
     os << "\n";
+    const RobotQuery& query = details.instance.problem.query;
+    const bench::RobotRun& run = details.run;
+    if (query.hasPoseGoal()) {
+      os << "pose goal:        ";
+      for (std::size_t i = 0; i < run.goalPoseError.size(); ++i) {
+        os << (i ? "; " : "") << printable(query.poseGoal[i].link) << " off by "
+           << run.goalPoseError[i].position << " m, " << run.goalPoseError[i].orientation
+           << " rad";
+      }
+      os << " (sigma_min there:";
+      for (const double s : run.goalSigmaMin) os << " " << s;
+      os << (run.goalOptimisation ? "; x*_goal on)\n" : "; x*_goal off)\n");
+    }
   }
 
   if (!out.empty()) writeFileAtomically(out, formatJson(result.json));

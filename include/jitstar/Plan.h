@@ -81,6 +81,7 @@ struct PlanOptions {
   double resolution{0.03};  ///< joint-space checking resolution (rad)
   bool motionPerformance{true};
   bool allowUnspherized{false};
+  bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
   // Both.
   std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)
   std::string planner{"JITstar"};

@@ -64,7 +64,31 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
   p["request"] = o.request;
   p["resolution"] = d.instance.problem.resolution;
   p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
-  p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+  if (query.hasPoseGoal()) {
+    const Eigen::VectorXd& given = d.instance.jointGoal;  // the joint goal --goal-as-pose took
+    p["goal"] = given.size() == 0
+                    ? ordered_json(nullptr)
+                    : ordered_json(std::vector<double>(given.data(), given.data() + given.size()));
+    ordered_json targets = ordered_json::array();
+    for (const PoseTarget& t : query.poseGoal) {
+      ordered_json target;
+      target["link"] = t.link;
+      target["position"] = {t.position.x(), t.position.y(), t.position.z()};
+      target["orientation"] = {t.orientation.x(), t.orientation.y(), t.orientation.z(),
+                               t.orientation.w()};
+      target["position_tolerance"] = t.positionTolerance;
+      target["orientation_tolerance"] = {t.orientationTolerance.x(), t.orientationTolerance.y(),
+                                         t.orientationTolerance.z()};
+      target["parameterization"] =
+          t.parameterization == OrientationParameterization::RotationVector ? "rotation_vector"
+                                                                            : "xyz_euler_angles";
+      targets.push_back(target);
+    }
+    p["goal_pose"] = targets;
+    p["goal_as_pose"] = o.goalAsPose;
+  } else {
+    p["goal"] = std::vector<double>(query.goal.data(), query.goal.data() + query.goal.size());
+  }
   j["problem"] = p;
   j["seed"] = seed;
   addRunFields(j, r);
@@ -88,6 +112,21 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
     j["min_sigma_min"] = sigma[0];
   } else {
     j["min_sigma_min"] = sigma;
+  }
+  if (query.hasPoseGoal()) {
+    const RobotRun& run = d.run;
+    ordered_json errors = ordered_json::array();
+    for (std::size_t i = 0; i < run.goalPoseError.size(); ++i) {
+      ordered_json e;
+      e["link"] = query.poseGoal[i].link;
+      e["position"] = run.goalPoseError[i].position;
+      e["orientation"] = run.goalPoseError[i].orientation;
+      errors.push_back(e);
+    }
+    j["goal_pose_error"] = run.goalPoseError.empty() ? ordered_json(nullptr) : errors;
+    j["goal_sigma_min"] =
+        run.goalSigmaMin.empty() ? ordered_json(nullptr) : ordered_json(run.goalSigmaMin);
+    j["goal_optimisation"] = run.goalOptimisation;
   }
   return j;
 }
@@ -133,6 +172,7 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
   RobotPlanOptions options;
   options.resolution = o.resolution;
   options.motionPerformance = o.motionPerformance;
+  options.goalAsPose = o.goalAsPose;
   // The danger field fitted to the robot (only when the module runs: it costs a few
   // thousand self checks).
   options.fitDangerField = o.motionPerformance && usesMotionPerformance(planner);
