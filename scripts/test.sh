@@ -58,8 +58,10 @@ ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" -E '^python_tests$' 
 if grep -q '^JITSTAR_BUILD_PYTHON:BOOL=ON$' "$build_dir/CMakeCache.txt"; then
   build_abs=$(cd "$build_dir" && pwd)
   python=$(sed -n 's/^JITSTAR_PYTHON_EXECUTABLE:FILEPATH=//p' "$build_dir/CMakeCache.txt")
+  shared=$(sed -n 's/^JITSTAR_SHARED_DATA_DIR:PATH=//p' "$build_dir/CMakeCache.txt")
   echo "== pytest python/tests (${python:-/usr/bin/python3})"
   PYTHONPATH="$build_abs/python" JITSTAR_CLI="$build_abs/bin/jitstar" JITSTAR_SOURCE_DIR="$root" \
+    JITSTAR_SHARED_DATA_DIR="$shared" \
     "${python:-/usr/bin/python3}" -m pytest -q -p no:cacheprovider "$root/python/tests" ||
     status=$?
 fi

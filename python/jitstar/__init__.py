@@ -34,7 +34,8 @@ def plan(**options):
     Abstract problems: ``type`` ("np", "rr", "rr-pdt"), ``dim``, ``seed``, or ``problem``
     (a problem JSON file, or a dict in that format). Robots: ``robot`` (a URDF file or a
     preset: "panda", "baxter", "two-pandas"), ``srdf``, ``scene``, ``request``,
-    ``resolution``, ``motion_performance`` (bool), ``allow_unspherized`` (bool). Both:
+    ``resolution``, ``motion_performance`` (bool), ``allow_unspherized`` (bool),
+    ``goal_as_pose`` (bool). Both:
     ``planner``, ``time``, ``max_iterations``, ``params`` (a dict of planner parameters).
     """
     return _jitstar.plan(**options)
@@ -64,8 +65,9 @@ def bench(**options):
 
     ``config`` (a config file or a dict in that format), ``preset``, ``problems`` and
     ``planners`` (a comma list or a list of str), ``runs``, ``time``, ``max_iterations``,
-    ``log_frequency``, ``seed``, ``warmup``, ``out`` (the output folder, required),
-    ``jobs``, ``shard`` ("K/N"), ``resume`` (bool), ``figures`` (bool, default True).
+    ``log_frequency``, ``seed``, ``warmup``, ``goal_as_pose`` (bool), ``out`` (the output
+    folder, required), ``jobs``, ``shard`` ("K/N"), ``resume`` (bool), ``figures`` (bool,
+    default True).
     """
     out = _jitstar.bench(**options)
     with open(_os.path.join(out, "kpi.csv"), newline="") as f:

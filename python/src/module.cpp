@@ -265,8 +265,8 @@ void checkExclusions(const Keywords& k) {
   excludes("problem", "type");
   excludes("problem", "dim");
   for (const char* abstract : {"problem", "type", "dim"}) excludes("robot", abstract);
-  for (const char* robotOnly :
-       {"srdf", "scene", "request", "resolution", "motion_performance", "allow_unspherized"}) {
+  for (const char* robotOnly : {"srdf", "scene", "request", "resolution", "motion_performance",
+                                "allow_unspherized", "goal_as_pose"}) {
     if (k.has(robotOnly) && !k.has("robot")) {
       throw InputError(std::string(k.function()) + "(): '" + robotOnly + "' needs 'robot'");
     }
@@ -274,10 +274,10 @@ void checkExclusions(const Keywords& k) {
 }
 
 py::dict plan(const py::kwargs& kwargs) {
-  const Keywords k(
-      "plan", kwargs,
-      {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request", "resolution",
-       "motion_performance", "allow_unspherized", "planner", "time", "max_iterations", "params"});
+  const Keywords k("plan", kwargs,
+                   {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request",
+                    "resolution", "motion_performance", "allow_unspherized", "goal_as_pose",
+                    "planner", "time", "max_iterations", "params"});
   checkExclusions(k);
   jitstar::bench::PlanOptions o;
   if (k.has("problem")) {
@@ -298,6 +298,7 @@ py::dict plan(const py::kwargs& kwargs) {
   if (auto v = k.number("resolution")) o.resolution = *v;
   if (auto v = k.flag("motion_performance")) o.motionPerformance = *v;
   if (auto v = k.flag("allow_unspherized")) o.allowUnspherized = *v;
+  if (auto v = k.flag("goal_as_pose")) o.goalAsPose = *v;
   if (auto v = k.text("planner")) o.planner = *v;
   o.time = k.number("time");
   o.maxIterations = k.integer("max_iterations");
@@ -332,10 +333,10 @@ py::dict problem(const py::kwargs& kwargs) {
 
 /** Runs a campaign; returns the output folder (the Python side reads its kpi.csv). */
 std::string bench(const py::kwargs& kwargs) {
-  const Keywords k(
-      "bench", kwargs,
-      {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
-       "log_frequency", "seed", "warmup", "out", "jobs", "shard", "resume", "figures"});
+  const Keywords k("bench", kwargs,
+                   {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
+                    "log_frequency", "seed", "warmup", "goal_as_pose", "out", "jobs", "shard",
+                    "resume", "figures"});
   jitstar::bench::CampaignOptions c;
   if (k.has("config")) {
     const py::object v = k.get("config");
@@ -354,6 +355,8 @@ std::string bench(const py::kwargs& kwargs) {
   c.logFrequency = k.number("log_frequency");
   c.seed = k.integer("seed");
   c.warmup = k.number("warmup");
+  // As the CLI's flag: given or not (false leaves the config's).
+  if (k.flag("goal_as_pose").value_or(false)) c.goalAsPose = true;
   const jitstar::bench::BenchConfig config = jitstar::bench::buildConfig(c);
   const std::optional<std::string> out = k.path("out");
   if (out && out->empty()) throw jitstar::bench::BenchError("--out: the folder name is empty");

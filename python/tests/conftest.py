@@ -17,6 +17,13 @@ SOURCE_DIR = pathlib.Path(os.environ.get("JITSTAR_SOURCE_DIR",
                                          pathlib.Path(__file__).resolve().parents[2]))
 
 
+# The shared robots and MotionBenchMaker problems, as the module finds them:
+# JITSTAR_DATA_DIR, else the build's (JITSTAR_SHARED_DATA_DIR: ../shared/data by default).
+SHARED_DATA = pathlib.Path(os.environ.get("JITSTAR_DATA_DIR") or
+                           os.environ.get("JITSTAR_SHARED_DATA_DIR") or
+                           SOURCE_DIR.parent / "shared" / "data")
+
+
 def _default_cli():
     # build/python/jitstar/__init__.py -> build/bin/jitstar
     return pathlib.Path(jitstar.__file__).resolve().parents[2] / "bin" / "jitstar"

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import jitstar
-from conftest import cli_plan, run_cli
+from conftest import SHARED_DATA, cli_plan, run_cli
 
 # Fields that measure time: they differ from run to run.
 TIMED = {"elapsed", "cpu_time", "initial_solution_time", "cost_history", "refine_time"}
@@ -111,3 +111,19 @@ def test_robot_plan_without_motion_performance(tasks, panda):
     assert result["danger_field"] is None
     assert result["problem"]["resolution"] == 0.05
     assert result["exact"] is True
+
+
+def test_robot_plan_to_the_goal_pose_equals_cli(cli, tmp_path, panda):
+    # A MotionBenchMaker request (a joint goal) from the shared data, planned to the pose
+    # its goal reaches.
+    box = SHARED_DATA / "mbm" / "panda" / "box"
+    if not (box / "request0001.yaml").is_file():
+        pytest.skip(f"the shared MotionBenchMaker data is absent ({box})")
+    scene, request = box / "scene0001.yaml", box / "request0001.yaml"
+    expected = cli_plan(cli, tmp_path, "--robot", panda, "--scene", scene, "--request",
+                        request, "--goal-as-pose", "--max-iterations", 1500)
+    result = jitstar.plan(robot=panda, scene=scene, request=request, goal_as_pose=True,
+                          max_iterations=1500)
+    assert result["problem"]["goal_as_pose"] is True
+    assert result["goal_pose_error"] is not None
+    assert_same_result(result, expected)
