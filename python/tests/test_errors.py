@@ -3,7 +3,9 @@
 import pytest
 
 import jitstar
-from conftest import run_cli
+from conftest import SOURCE_DIR, run_cli
+
+GPIT = SOURCE_DIR / "data" / "tasks" / "gpit"
 
 
 def cli_error(cli, *args):
@@ -35,6 +37,10 @@ def cli_error(cli, *args):
      ["--robot", "panda", "--scene", "s", "--request", "r", "--resolution", "0.9"]),
     (dict(robot="panda", scene="/no/scene.yaml", request="/no/request.yaml"),
      ["--robot", "panda", "--scene", "/no/scene.yaml", "--request", "/no/request.yaml"]),
+    (dict(robot="panda", scene=GPIT / "scene.yaml", request=GPIT / "request.yaml",
+          goal_as_pose=True),
+     ["--robot", "panda", "--scene", GPIT / "scene.yaml", "--request", GPIT / "request.yaml",
+      "--goal-as-pose"]),
 ])
 def test_plan_errors_are_the_clis(cli, kwargs, cli_args):
     message = cli_error(cli, "plan", *cli_args)
