@@ -34,7 +34,8 @@ def plan(**options):
     Abstract problems: ``type`` ("np", "rr", "rr-pdt"), ``dim``, ``seed``, or ``problem``
     (a problem JSON file, or a dict in that format). Robots: ``robot`` (a URDF file or a
     preset: "panda", "baxter", "two-pandas"), ``srdf``, ``scene``, ``request``,
-    ``resolution``, ``motion_performance`` (bool), ``allow_unspherized`` (bool). Both:
+    ``resolution``, ``motion_performance`` (bool), ``allow_unspherized`` (bool),
+    ``goal_as_pose`` (bool). Both:
     ``planner``, ``time``, ``max_iterations``, ``params`` (a dict of planner parameters).
     """
     return _jitstar.plan(**options)
