@@ -20,6 +20,7 @@ add_library(jitstar_core
   planner/jit/JitEdge.cpp
   planner/jit/JitSample.cpp
   planner/jit/LensRegion.cpp
+  planner/refine/ClearanceCertificate.cpp
   planner/refine/PathShortcut.cpp
   planner/refine/SolutionShortcut.cpp
   planner/sampling/Batch.cpp

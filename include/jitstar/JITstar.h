@@ -65,13 +65,15 @@ struct JITstarStatistics {
   std::uint64_t stalledBatches{0};
   std::uint64_t expansionSamples{0};   ///< samples placed next to the stalled reverse tree
   std::uint64_t solutionShortcuts{0};  ///< shortcuts kept on the best solution path
-  std::uint64_t goalStates{0};         ///< goal states in the graph (taken at the start and later)
+  /** Motions of shortcuts certified free by clearance (shortcut_certificate). */
+  std::uint64_t certifiedMotions{0};
+  std::uint64_t goalStates{0};  ///< goal states in the graph (taken at the start and later)
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
 /** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
  *  the planner publishes, resets and reads its progress counters. */
-inline constexpr std::array<std::uint64_t JITstarStatistics::*, 16> kStatisticsCounters{
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 17> kStatisticsCounters{
     &JITstarStatistics::iterations,
     &JITstarStatistics::stateCollisionChecks,
     &JITstarStatistics::edgeCollisionChecks,
@@ -87,6 +89,7 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 16> kStatisticsC
     &JITstarStatistics::stalledBatches,
     &JITstarStatistics::expansionSamples,
     &JITstarStatistics::solutionShortcuts,
+    &JITstarStatistics::certifiedMotions,
     &JITstarStatistics::goalStates};
 
 /** The parameters of JIT*, as set on the planner (defaults here). A problem copies them
@@ -106,6 +109,7 @@ struct JITstarSettings {
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
   unsigned int shortcutAttempts{0};
+  bool shortcutCertificate{true};
   unsigned int goalSamplesPerBatch{1};
   double alpha{1.0};
   bool admissibleStop{true};
@@ -189,11 +193,17 @@ class JITstar : public ompl::base::Planner {
   void setExpansionFraction(double f);
   double getExpansionFraction() const { return settings_.expansionFraction; }
   /** Random shortcuts tried on each new solution and once per batch on the best one
-   *  (0 = off, the default: the shortened paths hug obstacles and can cut a corner
-   *  between two check points at the resolution): two points on the path joined by a straight
-   * motion when that is cheaper and valid (beyond the paper; docs/planner.md). */
+   *  (0 = off, the default): two points on the path joined by a straight motion when that
+   *  is cheaper and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }
+  /** Shortcut motions are certified free by the clearance of their points where the
+   *  validity checker gives exact clearance (OMPL's CLEARANCE_EXACT) in a real vector
+   *  space (true, the default): a shortened path hugs obstacles, and checks at discrete
+   *  points can miss a corner between two of them. Elsewhere, or false: checks at the
+   *  resolution, like every edge. */
+  void setShortcutCertificate(bool b) { settings_.shortcutCertificate = b; }
+  bool getShortcutCertificate() const { return settings_.shortcutCertificate; }
   /** Goal regions that are sampled (an OMPL GoalSampleableRegion that is not a set of
    *  goal states, e.g. the IK solutions of a pose): the solve starts with one goal state
    *  and draws this many more at every batch, up to 100 in all (1; 0 = only the first).

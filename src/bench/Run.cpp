@@ -35,14 +35,36 @@ double threadCpuTime() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-/** Counts every state validity check of the wrapped checker (thread-safe). */
+/** Counts every state validity check and clearance evaluation of the wrapped checker
+ *  (thread-safe), whose specs and clearance it passes on: a planner sees what the checker
+ *  can do (JIT*'s shortcuts use exact clearance). */
 class CountingValidityChecker : public ob::StateValidityChecker {
  public:
   CountingValidityChecker(const ob::SpaceInformationPtr& si, ob::StateValidityCheckerPtr inner)
-      : ob::StateValidityChecker(si), inner_(std::move(inner)) {}
+      : ob::StateValidityChecker(si), inner_(std::move(inner)) {
+    specs_ = inner_->getSpecs();
+  }
   bool isValid(const ob::State* state) const override {
     count_.fetch_add(1, std::memory_order_relaxed);
     return inner_->isValid(state);
+  }
+  bool isValid(const ob::State* state, double& dist) const override {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return inner_->isValid(state, dist);
+  }
+  bool isValid(const ob::State* state, double& dist, ob::State* validState,
+               bool& validStateAvailable) const override {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return inner_->isValid(state, dist, validState, validStateAvailable);
+  }
+  double clearance(const ob::State* state) const override {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return inner_->clearance(state);
+  }
+  double clearance(const ob::State* state, ob::State* validState,
+                   bool& validStateAvailable) const override {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    return inner_->clearance(state, validState, validStateAvailable);
   }
   std::uint64_t count() const { return count_.load(std::memory_order_relaxed); }
 

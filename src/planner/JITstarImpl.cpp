@@ -41,19 +41,13 @@ JITstar::Impl::Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si
   // smallest bound of any queued edge, kept by a second heap.
   forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
   reverseQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
-  if (settings_.shortcutAttempts > 0) {
-    shortcut_ = std::make_unique<refine::PathShortcut>(
-        si_, objective_,
-        [this](const ompl::base::State* a, const ompl::base::State* b) {
-          return validator_.motionValid(a, b);
-        },
-        [this](const ompl::base::State* s) { return validator_.isValid(s); });
-  }
+  makeShortcut();
 }
 
 JITstar::Impl::~Impl() {
   for (auto* s : bestPath_) si_->freeState(s);
   si_->freeState(scratch_);
+  if (certificateScratch_) si_->freeState(certificateScratch_);
 }
 
 bool JITstar::Impl::lengthBounded(const ompl::base::OptimizationObjective& objective) {

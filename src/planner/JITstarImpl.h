@@ -118,6 +118,9 @@ class JITstar::Impl {
   std::vector<ompl::base::State*> bestPath_;
   /** Solution shortcutting (refine/SolutionShortcut.cpp); empty when off. */
   std::unique_ptr<refine::PathShortcut> shortcut_;
+  /** The scratch state of the shortcuts' clearance certificate; null when its motions are
+   *  checked at the resolution instead. */
+  ompl::base::State* certificateScratch_{nullptr};
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};
 
@@ -195,6 +198,10 @@ class JITstar::Impl {
   void handleSolution(VertexId goal);
   /** Reports bestPath_ (cost bestCost_) as the newest solution. */
   void reportSolution();
+  /** Builds shortcut_ (with the clearance certificate where it applies). */
+  void makeShortcut();
+  /** The motion check of shortcuts: the clearance certificate, else the full check. */
+  bool shortcutMotionValid(const ompl::base::State* a, const ompl::base::State* b);
   /** Tries this many shortcuts on the best path; reports an improvement. */
   void shortenSolution(unsigned int attempts);
 

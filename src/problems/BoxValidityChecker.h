@@ -1,5 +1,8 @@
 // A fast state validity checker for box worlds: bounds test plus axis-aligned boxes stored
 // as flat lo/hi arrays (box-major), with early exit on the first separating coordinate.
+// It also gives exact clearance (the Euclidean distance to the nearest invalid state), so
+// that a straight motion can be certified free by the balls of its points' clearances
+// (refine/ClearanceCertificate.h) instead of being checked at discrete points.
 #pragma once
 
 #include <ompl/base/StateValidityChecker.h>
@@ -32,6 +35,14 @@ class BoxValidityChecker : public ompl::base::StateValidityChecker {
     }
     return true;
   }
+
+  /** Exact clearance (specs: CLEARANCE_EXACT): the Euclidean distance from the state to
+   *  the nearest invalid state, that is to the nearest (closed) box or to the boundary of
+   *  the bounds, whichever is closer; 0 for an invalid state (no penetration depth). */
+  double clearance(const ompl::base::State* state) const override;
+
+  /** The same on raw coordinates (dimension() values). */
+  double clearance(const double* x) const;
 
   std::size_t dimension() const { return n_; }
 

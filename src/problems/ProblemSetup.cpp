@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -35,10 +36,37 @@ BoxValidityChecker::BoxValidityChecker(const ob::SpaceInformationPtr& si, const 
       hi_.push_back(b.center[d] + half);
     }
   }
+  specs_.clearanceComputationType = ob::StateValidityCheckerSpecs::EXACT;
 }
 
 bool BoxValidityChecker::isValid(const ob::State* state) const {
   return isValid(state->as<ob::RealVectorStateSpace::StateType>()->values);
+}
+
+double BoxValidityChecker::clearance(const ob::State* state) const {
+  return clearance(state->as<ob::RealVectorStateSpace::StateType>()->values);
+}
+
+double BoxValidityChecker::clearance(const double* x) const {
+  if (!isValid(x)) return 0.0;
+  // Outside the bounds is invalid: the nearest such state is across the nearest face.
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t d = 0; d < n_; ++d)
+    nearest = std::min({nearest, x[d] - boundsLo_[d], boundsHi_[d] - x[d]});
+  // The distance to a closed box: its coordinates' distances to their slabs. Squared, with
+  // an early exit once a box is farther than the nearest so far.
+  double best = nearest * nearest;
+  const double* lo = lo_.data();
+  const double* hi = hi_.data();
+  for (std::size_t k = 0; k < numBoxes_; ++k, lo += n_, hi += n_) {
+    double s = 0.0;
+    for (std::size_t d = 0; d < n_ && s < best; ++d) {
+      const double e = x[d] < lo[d] ? lo[d] - x[d] : (x[d] > hi[d] ? x[d] - hi[d] : 0.0);
+      s += e * e;
+    }
+    best = std::min(best, s);
+  }
+  return std::sqrt(best);
 }
 
 ProblemSetup makeSetup(const Problem& p) {

@@ -12,6 +12,8 @@
 #include <memory>
 #include <vector>
 
+#include "refine/ClearanceCertificate.h"
+
 namespace ob = ompl::base;
 
 namespace {
@@ -177,6 +179,73 @@ TEST_F(PathShortcutTest, LeavesAStraightOrBlockedPathAlone) {
   ASSERT_EQ(path.size(), 3u);
   EXPECT_EQ(point(path[1]), (Point{5, 11}));
   freePath(path);
+}
+
+/** The Euclidean distance from a point to the closed box (0 inside it). */
+double boxDistance(const Point& x, const Box& box) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double e = std::max({box.lo[i] - x[i], 0.0, x[i] - box.hi[i]});
+    s += e * e;
+  }
+  return std::sqrt(s);
+}
+
+TEST_F(PathShortcutTest, CertifiedShortcutsNeverCutACornerThatDiscreteChecksMiss) {
+  // Checks at discrete points (OMPL's motion validator at a coarse resolution) let a taut
+  // shortcut cut the box's corner between two points; the clearance certificate does not.
+  const Box box{{4.0, -1.0}, {6.0, 1.0}};
+  si_->setStateValidityChecker([this, box](const ob::State* s) {
+    const Point x = point(s);
+    return !(x[0] >= box.lo[0] && x[0] <= box.hi[0] && x[1] >= box.lo[1] && x[1] <= box.hi[1]);
+  });
+  si_->setStateValidityCheckingResolution(0.01);
+  si_->setup();
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
+  const auto stateValid = [this](const ob::State* s) { return si_->isValid(s); };
+  jitstar::refine::PathShortcut discrete(
+      si_, objective,
+      [this](const ob::State* a, const ob::State* b) { return si_->checkMotion(a, b); },
+      stateValid);
+  ob::State* scratch = si_->allocState();
+  jitstar::refine::CertificateLimits limits;
+  limits.minClearance = 1e-9;
+  limits.maxEvaluations = 100000;
+  jitstar::refine::PathShortcut certified(
+      si_, objective,
+      [&](const ob::State* a, const ob::State* b) {
+        return jitstar::refine::certifyMotion(
+                   *si_, [&](const ob::State* s) { return boxDistance(point(s), box); }, a, b,
+                   limits, scratch)
+            .free;
+      },
+      stateValid);
+  const std::vector<Point> zigzag = {{0, 0},   {1, 2},   {2, -0.5}, {3, 3}, {5, 1.5},
+                                     {5.5, 4}, {7, 1.2}, {8, -1},   {9, 2}, {10, 0}};
+  const double optimum = 2.0 * std::sqrt(17.0) + 2.0;  // over the box's upper corners
+  const auto cutsTheBox = [&](const std::vector<ob::State*>& path) {
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (segmentHitsBox(point(path[i - 1]), point(path[i]), box)) return true;
+    return false;
+  };
+  int cutByDiscrete = 0, cutByCertified = 0;
+  for (unsigned int seed = 1; seed <= 5; ++seed) {
+    auto a = makePath(zigzag), b = makePath(zigzag);
+    ompl::RNG rngA(seed), rngB(seed);
+    discrete.shorten(a, 3000, rngA);
+    certified.shorten(b, 3000, rngB);
+    if (cutsTheBox(a)) ++cutByDiscrete;
+    if (cutsTheBox(b)) ++cutByCertified;
+    // Valid paths: at least the optimum, and close to it.
+    const double cost = certified.cost(b);
+    EXPECT_GE(cost, optimum - 1e-9) << "seed " << seed;
+    EXPECT_LT(cost, optimum * 1.01) << "seed " << seed;
+    freePath(a);
+    freePath(b);
+  }
+  si_->freeState(scratch);
+  EXPECT_GT(cutByDiscrete, 0) << "the discrete checks no longer miss a corner: a weak test";
+  EXPECT_EQ(cutByCertified, 0);
 }
 
 }  // namespace

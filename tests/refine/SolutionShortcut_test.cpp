@@ -1,5 +1,6 @@
 // Solution shortcutting inside JIT*: deterministic runs by iteration budget, paths
-// re-validated independently (exact segment-box tests).
+// re-validated independently (exact segment-box tests), with the clearance certificate of
+// the shortcuts and without it.
 #include <gtest/gtest.h>
 
 #include "jitstar/Problem.h"
@@ -11,6 +12,9 @@ namespace {
 
 using testing::solve;
 
+/** Iterations of the runs that compare the certificate with discrete checks. */
+constexpr unsigned int kIterations = 4000;
+
 TEST(SolutionShortcut, LowersTheFinalCostOnTheSameIterationBudget) {
   // RR R^8 instance 2: without shortcuts JIT* keeps one any-angle path (cost 1.599) from
   // 10^4 to 10^6 iterations.
@@ -19,21 +23,45 @@ TEST(SolutionShortcut, LowersTheFinalCostOnTheSameIterationBudget) {
   const auto with = solve(problem, 10000, 2, [](JITstar& p) { p.setShortcutAttempts(10); });
   ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
   ASSERT_EQ(without.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_TRUE(testing::validAtResolution(problem, with.path));
+  EXPECT_TRUE(testing::pathIsValid(problem, with.path));
   EXPECT_TRUE(testing::pathIsValid(problem, without.path));
   EXPECT_GT(with.stats.solutionShortcuts, 0u);
   EXPECT_EQ(without.stats.solutionShortcuts, 0u);
   EXPECT_LT(with.cost, 0.97 * without.cost) << "with " << with.cost << ", without " << without.cost;
 }
 
-TEST(SolutionShortcut, KeepsNarrowPassagePathsValidAtTheResolutionInSixteenDimensions) {
-  const Problem problem = makeNarrowPassage(16);
-  for (std::uint32_t seed : {1u, 2u, 3u}) {
-    const auto run = solve(problem, 4000, seed, [](JITstar& p) { p.setShortcutAttempts(30); });
-    ASSERT_EQ(run.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
-    EXPECT_TRUE(testing::validAtResolution(problem, run.path)) << "seed " << seed;
-    EXPECT_GT(run.stats.solutionShortcuts, 0u) << "seed " << seed;
+TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecksFail) {
+  // The shortened paths hug the boxes. Checked at the resolution, a taut segment cuts a
+  // corner between two check points and the exact re-validation (segment against box)
+  // rejects the path; certified by clearance (the box checker's is exact), every path
+  // passes it.
+  struct Case {
+    Problem problem;
+    std::vector<std::uint32_t> seeds;
+  };
+  const std::vector<Case> cases = {{makeNarrowPassage(16), {1, 2, 3}},
+                                   {makeRandomRectangles(16, 1), {1, 2, 3}}};
+  int rejectedWithout = 0;
+  for (const auto& [problem, seeds] : cases) {
+    for (std::uint32_t seed : seeds) {
+      const auto with =
+          solve(problem, kIterations, seed, [](JITstar& p) { p.setShortcutAttempts(10); });
+      const auto without = solve(problem, kIterations, seed, [](JITstar& p) {
+        p.setShortcutAttempts(10);
+        p.setShortcutCertificate(false);
+      });
+      ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+      ASSERT_EQ(without.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
+      EXPECT_TRUE(testing::pathIsValid(problem, with.path)) << problem.type << " seed " << seed;
+      EXPECT_GT(with.stats.solutionShortcuts, 0u);
+      EXPECT_GT(with.stats.certifiedMotions, 0u);
+      EXPECT_EQ(without.stats.certifiedMotions, 0u);
+      // Without the certificate the paths still pass the checks at the resolution.
+      EXPECT_TRUE(testing::validAtResolution(problem, without.path));
+      if (!validatePath(problem, without.path).valid) ++rejectedWithout;
+    }
   }
+  EXPECT_GT(rejectedWithout, 0) << "no discretely checked path cuts a corner: a weak test";
 }
 
 TEST(SolutionShortcut, ParameterIsDeclaredAndDefaultsOff) {
@@ -42,6 +70,9 @@ TEST(SolutionShortcut, ParameterIsDeclaredAndDefaultsOff) {
   EXPECT_EQ(planner.getShortcutAttempts(), 0u);
   EXPECT_TRUE(planner.params().setParam("shortcut_attempts", "10"));
   EXPECT_EQ(planner.getShortcutAttempts(), 10u);
+  EXPECT_TRUE(planner.getShortcutCertificate());
+  EXPECT_TRUE(planner.params().setParam("shortcut_certificate", "0"));
+  EXPECT_FALSE(planner.getShortcutCertificate());
 }
 
 }  // namespace

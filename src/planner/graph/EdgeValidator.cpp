@@ -20,6 +20,11 @@ bool EdgeValidator::isValid(const ompl::base::State* s) {
   return si_->isValid(s);
 }
 
+double EdgeValidator::clearance(const ompl::base::State* s) {
+  ++counters_.stateChecks;
+  return si_->getStateValidityChecker()->clearance(s);
+}
+
 unsigned int EdgeValidator::segments(const ompl::base::State* a, const ompl::base::State* b) const {
   return std::max(1u, si_->getStateSpace()->validSegmentCount(a, b));
 }

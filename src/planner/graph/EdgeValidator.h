@@ -31,6 +31,10 @@ class EdgeValidator {
 
   /** Checks a single state (counted). */
   bool isValid(const ompl::base::State* s);
+  /** The validity checker's clearance of a state (counted as a state check). */
+  double clearance(const ompl::base::State* s);
+  /** Counts a motion checked another way (a clearance certificate) as an edge check. */
+  void countEdgeCheck() { ++counters_.edgeChecks; }
   /** Lazy check at sparse level L (reverse search). */
   bool sparseValid(VertexId a, VertexId b, std::uint32_t level);
   /** Full check at the space's resolution (forward search); reuses sparse checks. */

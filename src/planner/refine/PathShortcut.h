@@ -12,9 +12,11 @@
 // Works on OMPL states through the space information (interpolation) and the objective
 // (motion costs); collision checks go through the caller's checks so that they are
 // counted with the planner's other checks. Every segment a kept shortcut creates is
-// checked as a whole at the resolution, with its end states: the two points split
-// segments of the old path, whose checked points were those of the old segment, and a
-// returned path must pass any checker of the same resolution.
+// checked as a whole by the motion check, with its end states: the two points split
+// segments of the old path, whose checked points were those of the old segment. JIT*'s
+// motion check is the clearance certificate (refine/ClearanceCertificate.h) where the
+// validity checker's clearance is exact, and otherwise the check at the resolution, which
+// can miss an obstacle's corner between two points: shortened paths hug obstacles.
 #pragma once
 
 #include <ompl/base/OptimizationObjective.h>
@@ -26,8 +28,8 @@
 
 namespace jitstar::refine {
 
-/** Check of the straight motion between two states at the space's resolution (interior
- *  points; the end states are checked separately). */
+/** Check of the straight motion between two states (the end states are also checked
+ *  separately). */
 using MotionCheck = std::function<bool(const ompl::base::State*, const ompl::base::State*)>;
 /** Validity of one state. */
 using StateCheck = std::function<bool(const ompl::base::State*)>;
