@@ -2,6 +2,7 @@
 // (type errors name the field, seeds and iteration limits within what OMPL and 32-bit
 // seeds hold, a bounded run list), and a run leaves the space information as it found it.
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
 #include <ompl/base/StateValidityChecker.h>
 
 #include <limits>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "jitstar/Bench.h"
+#include "jitstar/JITstar.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar::bench {
@@ -102,6 +104,38 @@ TEST(RunPlanner, RestoresTheValidityCheckerAfterEachRun) {
   EXPECT_EQ(setup.si->getStateValidityChecker(), original);
   ASSERT_TRUE(first.stateChecks && second.stateChecks);
   EXPECT_GT(*second.stateChecks, 0u);
+}
+
+TEST(RunPlanner, PassesTheCheckersExactClearanceOnSoThatShortcutsAreCertified) {
+  // The run counts checks through a wrapper of the space's validity checker: it must keep
+  // the box checker's exact clearance, or JIT*'s shortcuts fall back to checks at the
+  // resolution and (RR R^16, seed 1, 10^4 iterations) return a path the exact
+  // re-validation rejects.
+  const Problem problem = makeRandomRectangles(16, 1);
+  RunRequest request;
+  request.planner = "JITstar-shortcut";
+  request.seed = 1;
+  request.timeLimit = 1e6;
+  request.maxIterations = 10000;
+  std::uint64_t certified = 0;
+  double clearance = -1.0;
+  request.inspect = [&](const ompl::base::Planner& planner) {
+    certified = dynamic_cast<const JITstar&>(planner).statistics().certifiedMotions;
+    const auto& checker = planner.getSpaceInformation()->getStateValidityChecker();
+    EXPECT_EQ(checker->getSpecs().clearanceComputationType,
+              ompl::base::StateValidityCheckerSpecs::EXACT);
+    ompl::base::ScopedState<> start(planner.getSpaceInformation());
+    for (std::size_t d = 0; d < problem.dimension(); ++d) start[d] = problem.start[d];
+    clearance = checker->clearance(start.get());
+  };
+  const RunRecord r = runPlanner(problem, request);
+  EXPECT_TRUE(r.exact) << r.status;
+  EXPECT_GT(certified, 0u);
+  const ProblemSetup reference = makeSetup(problem);
+  ompl::base::ScopedState<> start(reference.si);
+  for (std::size_t d = 0; d < problem.dimension(); ++d) start[d] = problem.start[d];
+  EXPECT_GT(clearance, 0.0);
+  EXPECT_EQ(clearance, reference.si->getStateValidityChecker()->clearance(start.get()));
 }
 
 TEST(RunPlanner, RefusesAnIterationLimitBeyondOmplsCounter) {

@@ -13,7 +13,7 @@ namespace {
 using testing::solve;
 
 /** Iterations of the runs that compare the certificate with discrete checks. */
-constexpr unsigned int kIterations = 4000;
+constexpr unsigned int kIterations = 10000;
 
 TEST(SolutionShortcut, LowersTheFinalCostOnTheSameIterationBudget) {
   // RR R^8 instance 2: without shortcuts JIT* keeps one any-angle path (cost 1.599) from
@@ -39,8 +39,10 @@ TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecks
     Problem problem;
     std::vector<std::uint32_t> seeds;
   };
-  const std::vector<Case> cases = {{makeNarrowPassage(16), {1, 2, 3}},
-                                   {makeRandomRectangles(16, 1), {1, 2, 3}}};
+  // RR R^8 and R^16 (instance 1), the seeds of two rejected paths each in the
+  // benchmark at this budget (docs/planner.md, "Solution shortcutting").
+  const std::vector<Case> cases = {{makeRandomRectangles(8, 1), {1, 2}},
+                                   {makeRandomRectangles(16, 1), {1, 2}}};
   int rejectedWithout = 0;
   for (const auto& [problem, seeds] : cases) {
     for (std::uint32_t seed : seeds) {
