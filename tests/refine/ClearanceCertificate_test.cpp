@@ -142,7 +142,9 @@ TEST_P(CertificateTest, CertifiesAMotionThatGrazesACornerOnlyOutsideIt) {
     const auto c = certifyMotion(*si_, fn, a_, b_, limits, scratch_);
     EXPECT_EQ(c.free, std::abs(e) >= 1e-9) << "offset " << e;
     // Steps grow geometrically away from the corner: few evaluations even at 1e-9.
-    if (c.free) EXPECT_LT(c.evaluations, 200u) << "offset " << e;
+    if (c.free) {
+      EXPECT_LT(c.evaluations, 200u) << "offset " << e;
+    }
   }
 }
 
