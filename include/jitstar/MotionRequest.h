@@ -36,6 +36,10 @@ MotionRequest requestFromYaml(const std::string& text, const std::string& source
  *  arm tips (or fixed to one), one per arm, in the robot's world frame. Throws
  *  SceneError. */
 struct RobotQuery {
+  RobotQuery() = default;
+  /** A joint-space query. */
+  RobotQuery(Eigen::VectorXd start_, Eigen::VectorXd goal_)
+      : start(std::move(start_)), goal(std::move(goal_)) {}
   Eigen::VectorXd start;
   Eigen::VectorXd goal;  ///< the joint-space goal; empty for a pose goal
   /** A pose goal: its targets resolved to arms (resolvePoseTargets; frames empty or the

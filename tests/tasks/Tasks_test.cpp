@@ -123,7 +123,9 @@ TEST_P(TaskStage, JitStarFindsAPathThatRevalidates) {
   const Eigen::VectorXd end = Eigen::Map<const Eigen::VectorXd>(
       points.back().data(), static_cast<Eigen::Index>(robot.dof()));
   EXPECT_GT(check.length, (end - query.start).norm() + 1e-6);
-  if (query.hasPoseGoal()) EXPECT_TRUE(p.poseGoal->isSatisfied(path->getStates().back()));
+  if (query.hasPoseGoal()) {
+    EXPECT_TRUE(p.poseGoal->isSatisfied(path->getStates().back()));
+  }
   EXPECT_GE(points.size(), 3u);
 }
 
