@@ -2,6 +2,7 @@
 // re-validated independently (exact segment-box tests), with the clearance certificate of
 // the shortcuts and without it.
 #include <gtest/gtest.h>
+#include <ompl/base/StateValidityChecker.h>
 
 #include "jitstar/Problem.h"
 #include "planner/PlannerHarness.h"
@@ -64,6 +65,27 @@ TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecks
     }
   }
   EXPECT_GT(rejectedWithout, 0) << "no discretely checked path cuts a corner: a weak test";
+}
+
+TEST(SolutionShortcut, ChecksAtTheResolutionWhereTheCheckerHasNoExactClearance) {
+  // The same problem through a checker that declares no clearance (as the robots'): the
+  // shortcuts are checked at the resolution, none is certified.
+  const Problem problem = makeRandomRectangles(8, 2);
+  auto setup = makeSetup(problem);
+  const auto boxes = setup.si->getStateValidityChecker();
+  setup.si->setStateValidityChecker(
+      [boxes](const ompl::base::State* s) { return boxes->isValid(s); });
+  ASSERT_NE(setup.si->getStateValidityChecker()->getSpecs().clearanceComputationType,
+            ompl::base::StateValidityCheckerSpecs::EXACT);
+  JITstar planner(setup.si);
+  planner.setSeed(2);
+  planner.setShortcutAttempts(10);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto status = planner.solve(ompl::base::IterationTerminationCondition(2000));
+  ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GT(planner.statistics().solutionShortcuts, 0u);
+  EXPECT_EQ(planner.statistics().certifiedMotions, 0u);
 }
 
 TEST(SolutionShortcut, ParameterIsDeclaredAndDefaultsOff) {
