@@ -39,6 +39,7 @@ class BoxValidityChecker : public ompl::base::StateValidityChecker {
   /** Exact clearance (specs: CLEARANCE_EXACT): the Euclidean distance from the state to
    *  the nearest invalid state, that is to the nearest (closed) box or to the boundary of
    *  the bounds, whichever is closer; 0 for an invalid state (no penetration depth). */
+  using ompl::base::StateValidityChecker::clearance;  // the overload with a valid state
   double clearance(const ompl::base::State* state) const override;
 
   /** The same on raw coordinates (dimension() values). */
