@@ -9,8 +9,7 @@ from conftest import cli_plan
 
 def test_pose_goal_stage_reports_the_goal_error(panda, tasks):
     r = jitstar.plan(robot=panda, scene=tasks / "gpit" / "scene.yaml",
-                     request=tasks / "gpit" / "request.yaml", max_iterations=600, seed=1,
-                     time=30.0)
+                     request=tasks / "gpit" / "request.yaml", max_iterations=600, seed=1)
     assert r["exact"]
     assert r["problem"]["goal"] is None
     assert r["problem"]["goal_pose"][0]["link"] == "panda_hand"
@@ -22,11 +21,11 @@ def test_pose_goal_stage_reports_the_goal_error(panda, tasks):
 def test_goal_as_pose_matches_the_cli(cli, tmp_path, panda, tasks):
     args = dict(robot="two-pandas", scene=tasks / "pwt" / "scene.yaml",
                 request=tasks / "pwt" / "request2.yaml", max_iterations=400, seed=1,
-                time=30.0, motion_performance=False)
+                motion_performance=False)
     r = jitstar.plan(goal_as_pose=True, **args)
     c = cli_plan(cli, tmp_path, "--robot", "two-pandas", "--scene", args["scene"],
                  "--request", args["request"], "--max-iterations", "400", "--seed", "1",
-                 "--time", "30", "--no-motion-performance", "--goal-as-pose")
+                 "--no-motion-performance", "--goal-as-pose")
     assert r["problem"]["goal_as_pose"] is True
     assert len(r["goal_pose_error"]) == 2
     for e in r["goal_pose_error"]:

@@ -28,7 +28,7 @@ bench::RunRequest runOf(const std::string& planner, std::uint64_t iterations) {
   bench::RunRequest r;
   r.planner = planner;
   r.seed = 1;
-  r.timeLimit = 5.0;  // the iteration budget ends the search; refinement stops by itself
+  r.timeLimit = 600.0;  // the iteration budget ends the search; refinement stops by itself
   r.maxIterations = iterations;
   return r;
 }

@@ -118,7 +118,7 @@ TEST(CliRobotPlan, PlansATaskStageWithAPoseGoal) {
   const std::string scene = shellQuote(testing::repoData("tasks/dopot/scene.yaml"));
   const std::string request = shellQuote(testing::repoData("tasks/dopot/request1.yaml"));
   const auto r = runCli("plan --robot two-pandas --scene " + scene + " --request " + request +
-                        " --max-iterations 400 --seed 1 --time 10 --out " + shellQuote(out));
+                        " --max-iterations 400 --seed 1 --out " + shellQuote(out));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(readFile(out));
   ASSERT_TRUE(j["exact"].get<bool>());
