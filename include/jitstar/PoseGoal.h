@@ -103,7 +103,8 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
 
   /** Starts over: forgets the samples, reseeds, switches x*_goal on or off and finds the
    *  first sample again from the seeds given to the constructor (throws like the
-   *  constructor). For a new run on the same region. */
+   *  constructor). For a new run on the same region; a region with the same settings
+   *  that has handed out no sample is left as it is (the result would be the same). */
   void restart(bool optimise, std::uint32_t seed);
   bool optimises() const;
   const std::vector<PoseTarget>& targets() const { return targets_; }

@@ -174,6 +174,11 @@ void PoseGoalRegion::findFirst() {
 
 void PoseGoalRegion::restart(bool optimise, std::uint32_t seed) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // Nothing handed out yet under the same settings: starting over would repeat the same
+  // (deterministic) IK solves and x*_goal.
+  if (!sampledFirst_ && found_.size() == 1 && options_.optimisation.enabled == optimise &&
+      options_.seed == seed)
+    return;
   options_.optimisation.enabled = optimise;
   options_.seed = seed;
   rng_.seed(seed);
