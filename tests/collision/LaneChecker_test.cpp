@@ -17,6 +17,7 @@
 #include "collision/FclWorld.h"
 #include "collision/Lanes.h"
 #include "collision/SphereRobot.h"
+#include "hardening/Sanitizers.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
@@ -220,7 +221,9 @@ TEST(RakeMotionValidator, AgreesWithScalarValidatorAndFclOnTenThousandMotionsPer
     EXPECT_EQ(m.problem.si->getMotionValidator()->getCheckedMotionCount(), 0u);
     std::mt19937 rng(13);
     int valid = 0, outside = 0;
-    const int n = 10000;
+    // 10,000 motions per robot; a fifth of them under the sanitizers, where the FCL
+    // reference makes this the suite's slowest test (the unsanitized builds run them all).
+    const int n = testing::kUnderSanitizer ? 2000 : 10000;
     for (int k = 0; k < n; ++k) {
       Eigen::VectorXd a;
       do a = uniform(m.robot, rng);
@@ -258,7 +261,8 @@ TEST(RakeMotionValidator, FindsContactsBetweenThePointsOfItsFirstRound) {
     const CollisionChecker& checker = *m.problem.checker;
     std::mt19937 rng(14);
     int found = 0, single = 0, tries = 0;
-    while (found < 150 && tries < 100000) {
+    const int wanted = testing::kUnderSanitizer ? 50 : 150;
+    while (found < wanted && tries < 100000) {
       ++tries;
       Eigen::VectorXd free = uniform(m.robot, rng), hit = uniform(m.robot, rng);
       if (checker.inCollision(free) || !checker.inCollision(hit)) continue;
@@ -298,7 +302,7 @@ TEST(RakeMotionValidator, FindsContactsBetweenThePointsOfItsFirstRound) {
       EXPECT_FALSE(m.check(*m.scalar, a, b)) << c.name;
       EXPECT_FALSE(m.check(*m.rake, a, b)) << c.name;
     }
-    EXPECT_EQ(found, 150) << c.name << " after " << tries << " tries";
+    EXPECT_EQ(found, wanted) << c.name << " after " << tries << " tries";
     EXPECT_GT(single, 0) << c.name;
     std::cout << "[ RAKE     ] " << c.name << ": " << found << " grazing motions (" << single
               << " with a single colliding point)\n";
