@@ -55,7 +55,8 @@ struct States {
       Eigen::VectorXd x(n);
       ompl::base::ScopedState<> s(space);
       for (unsigned i = 0; i < n; ++i) {
-        x[i] = std::uniform_real_distribution<>(model.lowerLimits()[i], model.upperLimits()[i])(rng);
+        x[i] =
+            std::uniform_real_distribution<>(model.lowerLimits()[i], model.upperLimits()[i])(rng);
         s[i] = x[i];
       }
       q.push_back(x);

@@ -55,6 +55,7 @@ add_library(jitstar_robot
   motion/PoseGoal.cpp
   motion/RobotManipulability.cpp
   motion/SegmentDistance.cpp
+  robot/ArmKinematics.cpp
   robot/DhLoader.cpp
   robot/InputFile.cpp
   robot/Presets.cpp

@@ -58,6 +58,9 @@ struct DangerFieldParams {
  *  point is skipped. Throws std::invalid_argument for a non-finite point. */
 std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origins,
                                       double minLinkLength);
+/** The same into `links` (cleared first; its capacity is reused). */
+void linksFromOrigins(const Eigen::Vector3d* origins, std::size_t count, double minLinkLength,
+                      std::vector<Segment>& links);
 
 /** Risk between links of one arm: sum over i of kappa / d(link i, link i+2). */
 double withinArmRisk(const std::vector<Segment>& links, double kappa);

@@ -167,6 +167,7 @@ class RobotModel {
     std::vector<std::size_t> path;        ///< links from the root to the tip, ascending
   };
   friend class RobotBuilder;
+  friend class ArmKinematics;
 
   void checkState(const Eigen::VectorXd& q) const;
   const ArmChain& chain(std::size_t arm) const;

@@ -33,9 +33,16 @@ void DangerFieldParams::validate() const {
 std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origins,
                                       double minLinkLength) {
   std::vector<Segment> links;
-  if (origins.empty()) return links;
-  Eigen::Vector3d last = origins.front();
-  for (std::size_t i = 1; i < origins.size(); ++i) {
+  linksFromOrigins(origins.data(), origins.size(), minLinkLength, links);
+  return links;
+}
+
+void linksFromOrigins(const Eigen::Vector3d* origins, std::size_t count, double minLinkLength,
+                      std::vector<Segment>& links) {
+  links.clear();
+  if (count == 0) return;
+  Eigen::Vector3d last = origins[0];
+  for (std::size_t i = 1; i < count; ++i) {
     if (!origins[i].allFinite())
       throw std::invalid_argument("danger field: joint origin " + std::to_string(i) +
                                   " is not finite");
@@ -43,7 +50,6 @@ std::vector<Segment> linksFromOrigins(const std::vector<Eigen::Vector3d>& origin
     links.push_back({last, origins[i]});
     last = origins[i];
   }
-  return links;
 }
 
 double withinArmRisk(const std::vector<Segment>& links, double kappa) {

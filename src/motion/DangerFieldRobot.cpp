@@ -1,7 +1,9 @@
 // The danger field of a robot model's configurations, and the planner's sample filter.
 #include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -10,6 +12,7 @@
 #include "jitstar/DangerField.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
+#include "robot/ArmKinematics.h"
 
 namespace jitstar {
 
@@ -99,8 +102,24 @@ std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(
   if (!model || !space) throw std::invalid_argument("danger field filter: no model or space");
   params.validate();
   detail::requireMatchingSpace(*model, *space, "danger field filter");
-  return [model, space, params](const ompl::base::State* s) {
-    return assessDanger(*model, detail::toConfiguration(*space, s), params).acceptable;
+  // Called for every new collision-free sample: the arms compiled once (ArmKinematics),
+  // the state's values read in place, the links in buffers of the calling thread.
+  auto arms = std::make_shared<const std::vector<ArmKinematics>>(ArmKinematics::ofModel(*model));
+  const bool realVector = space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR;
+  return [space, params, arms, realVector](const ompl::base::State* s) {
+    thread_local std::vector<std::vector<Segment>> links;
+    links.resize(arms->size());
+    const auto assess = [&](const double* q) {
+      Eigen::Vector3d origins[ArmKinematics::kMaxJoints + 2];
+      for (std::size_t a = 0; a < arms->size(); ++a) {
+        const ArmKinematics& arm = (*arms)[a];
+        arm.jointOrigins(q, origins);
+        linksFromOrigins(origins, arm.numJoints() + 2, params.minLinkLength, links[a]);
+      }
+      return assessDanger(links, params).acceptable;
+    };
+    if (realVector) return assess(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return assess(detail::toConfiguration(*space, s).data());
   };
 }
 

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "jitstar/MotionPerformance.h"
 #include "jitstar/Robot.h"
+#include "robot/ArmKinematics.h"
 
 namespace jitstar {
 
@@ -55,8 +57,21 @@ std::function<double(const ompl::base::State*)> makeManipulabilityPenalty(
   if (!model || !space) throw std::invalid_argument("manipulability penalty: no model or space");
   params.validate();
   detail::requireMatchingSpace(*model, *space, "manipulability penalty");
-  return [model, space, params](const ompl::base::State* s) {
-    return manipulabilityPenalty(*model, detail::toConfiguration(*space, s), params);
+  // The planner calls this for vertices its keys need: the arms compiled once
+  // (ArmKinematics: no allocation per call), the state's values read in place.
+  auto arms = std::make_shared<const std::vector<ArmKinematics>>(ArmKinematics::ofModel(*model));
+  const bool realVector = space->getType() == ompl::base::STATE_SPACE_REAL_VECTOR;
+  return [space, params, arms, realVector](const ompl::base::State* s) {
+    const auto penalty = [&](const double* q) {
+      double total = 0.0;
+      for (const ArmKinematics& arm : *arms) {
+        const double d = manipulabilityPenalty(arm.sigmaMin(q), params.eta, params.eps);
+        total = params.aggregate == ArmAggregate::Sum ? total + d : std::max(total, d);
+      }
+      return total;
+    };
+    if (realVector) return penalty(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
+    return penalty(detail::toConfiguration(*space, s).data());
   };
 }
 

@@ -82,7 +82,9 @@ TEST(PandaDangerField, FilterAndPenaltyOnStates) {
     for (unsigned int j = 0; j < 7; ++j)
       s->as<ompl::base::RealVectorStateSpace::StateType>()->values[j] = q[j];
     EXPECT_EQ(filter(s), assessDanger(*model, q, DangerFieldParams{}).acceptable);
-    EXPECT_DOUBLE_EQ(penalty(s), manipulabilityPenalty(model->sigmaMin(0, q), 0.1, 0.01));
+    // The hook's compiled kinematics (ArmKinematics) agree with the model's to rounding.
+    const double reference = manipulabilityPenalty(model->sigmaMin(0, q), 0.1, 0.01);
+    EXPECT_NEAR(penalty(s), reference, 1e-9 * reference);
   }
   space->freeState(s);
   EXPECT_THROW(makeDangerFieldFilter(model, std::make_shared<ompl::base::RealVectorStateSpace>(6)),
