@@ -2,14 +2,17 @@
 // bookshelf_tall scene 0001 (15 primitives), random and collision-free states, motion
 // checks of short segments, and Baxter (14 DOF). Run on one core:
 //   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter='Panda|Baxter'
-// Scalar against SIMD lanes, per state and per 0.3 rad motion, for the Panda, two Pandas
-// and Baxter in one run (read the CPU time; items are states or motions):
+// Scalar against SIMD lanes (lanes 1: 4 double lanes; lanes 2: the AVX2 float filter with
+// the scalar checker deciding what it cannot clear, where the CPU has AVX2), per state and
+// per 0.3 rad motion, for the Panda, two Pandas and Baxter in one run (read the CPU time;
+// items are states or motions):
 //   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter='Lanes|Rake'
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>
 
 #include <random>
 
+#include "collision/FloatLanes.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
@@ -126,11 +129,30 @@ const Setup& robotSetup(std::int64_t index) {
 }
 const char* kRobotNames[] = {"panda", "two-pandas", "baxter"};
 
+/** Selects the lanes of a variant (1: 4 double lanes, 2: AVX2) for one benchmark; skips
+ *  the AVX2 variant where the CPU lacks it. Restores the setting before it at the end. */
+struct LaneVariant {
+  explicit LaneVariant(benchmark::State& state, std::int64_t variant) {
+    if (variant == 2 && !jitstar::collision::avx2Supported()) {
+      state.SkipWithError("this CPU has no AVX2 and FMA");
+      skipped = true;
+    }
+    jitstar::collision::setAvx2Lanes(variant == 2);
+  }
+  ~LaneVariant() { jitstar::collision::setAvx2Lanes(was); }
+  bool was{jitstar::collision::avx2LanesActive()};
+  bool skipped{false};
+};
+const char* kLaneNames[] = {" scalar", " lanes4", " avx2"};
+
 /** Per-state cost: inCollision one state at a time (lanes 0) or anyInCollision on groups
- *  of laneWidth() states (lanes 1); free states only, so that no group stops early. */
+ *  of laneWidth() states (lanes 1: 4 double lanes, 2: AVX2, 8 lanes); free states only,
+ *  so that no group stops early. */
 void BM_StateCheckLanes(benchmark::State& state) {
   const Setup& s = robotSetup(state.range(0));
   const bool lanes = state.range(1) != 0;
+  const LaneVariant variant(state, state.range(1));
+  if (variant.skipped) return;
   const auto qs = states(s, true);
   const std::size_t n = s.robot.dof(), w = jitstar::CollisionChecker::laneWidth();
   std::vector<double> packed;
@@ -149,14 +171,16 @@ void BM_StateCheckLanes(benchmark::State& state) {
     }
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w));
-  state.SetLabel(std::string(kRobotNames[state.range(0)]) + (lanes ? " lanes" : " scalar"));
+  state.SetLabel(std::string(kRobotNames[state.range(0)]) + kLaneNames[state.range(1)]);
 }
-BENCHMARK(BM_StateCheckLanes)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1}});
+BENCHMARK(BM_StateCheckLanes)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 
-/** 0.3 rad motions (10 steps at 0.03 rad) from free states, the scalar validator (order 0)
- *  against the rake (order 1) on the same 1024 motions. */
+/** 0.3 rad motions (10 steps at 0.03 rad) from free states, the scalar validator (rake 0)
+ *  against the rake (rake 1: 4 double lanes, 2: AVX2, 8 lanes) on the same 1024 motions. */
 void BM_MotionCheckRake(benchmark::State& state) {
   const Setup& s = robotSetup(state.range(0));
+  const LaneVariant variant(state, state.range(1));
+  if (variant.skipped) return;
   const auto order =
       state.range(1) != 0 ? jitstar::MotionCheckOrder::Rake : jitstar::MotionCheckOrder::Scalar;
   const auto free = states(s, true);
@@ -188,10 +212,11 @@ void BM_MotionCheckRake(benchmark::State& state) {
     benchmark::DoNotOptimize(ok);
   }
   state.SetItemsProcessed(state.iterations());
-  state.SetLabel(std::string(kRobotNames[state.range(0)]) + (state.range(1) ? " rake" : " scalar"));
+  state.SetLabel(std::string(kRobotNames[state.range(0)]) +
+                 (state.range(1) ? std::string(" rake") + kLaneNames[state.range(1)] : " scalar"));
   state.counters["valid_fraction"] =
       static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
-BENCHMARK(BM_MotionCheckRake)->ArgNames({"robot", "rake"})->ArgsProduct({{0, 1, 2}, {0, 1}});
+BENCHMARK(BM_MotionCheckRake)->ArgNames({"robot", "rake"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 
 }  // namespace

@@ -41,7 +41,9 @@ add_library(jitstar_planners planners/Planners.cpp)
 target_link_libraries(jitstar_planners PUBLIC jitstar_core)
 
 add_library(jitstar_robot
+  collision/Avx2Lanes.cpp
   collision/CollisionChecker.cpp
+  collision/FloatLanes.cpp
   collision/LaneChecker.cpp
   collision/OmplCheckers.cpp
   collision/SphereRobot.cpp
@@ -136,6 +138,12 @@ set_source_files_properties(view/Page.cpp PROPERTIES COMPILE_DEFINITIONS
 set_source_files_properties(bench/Version.cpp PROPERTIES
   COMPILE_DEFINITIONS JITSTAR_VERSION="${PROJECT_VERSION}"
   INCLUDE_DIRECTORIES ${JITSTAR_GENERATED_DIR})
+
+# The AVX2 collision filter: the only file built for AVX2 and FMA (called after a runtime
+# check of the CPU). It includes no Eigen (whose layout depends on the target flags) and so
+# no precompiled header either (built without those flags).
+set_source_files_properties(collision/Avx2Lanes.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma"
+                                                               SKIP_PRECOMPILE_HEADERS ON)
 
 # OMPL (with Boost), Eigen and nlohmann-json headers dominate compile time: parse them
 # once, in the core, and reuse that in the other libraries.

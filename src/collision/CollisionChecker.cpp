@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "collision/Culling.h"
+#include "collision/FloatLanes.h"
 #include "collision/LaneChecker.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
@@ -107,6 +108,8 @@ struct CollisionChecker::Impl {
       }
       candidateBegin.push_back(static_cast<std::uint32_t>(candidates.size()));
     }
+    floats =
+        std::make_unique<collision::FloatLanes>(robot, spheres, prims, candidates, candidateBegin);
   }
 
   RobotModel robot;
@@ -118,6 +121,42 @@ struct CollisionChecker::Impl {
   std::vector<Candidate> candidates;
   std::vector<std::uint32_t> candidateBegin;
   collision::LaneChecker lanes;
+  /** The AVX2 filter's data (used where collision::avx2LanesActive()). */
+  std::unique_ptr<collision::FloatLanes> floats;
+
+  /** anyInCollision on the AVX2 path: groups of 8 states through the float filter; the
+   *  states it cannot clear are decided by the scalar check, so every verdict is the
+   *  scalar one. */
+  bool anyInCollisionAvx2(const double* states, std::size_t count) const {
+    constexpr std::size_t W = collision::kAvx2Lanes;
+    const std::size_t n = robot.dof();
+    thread_local std::vector<double> q;
+    q.resize(n * W);
+    collision::FloatLaneCounts& counts = collision::floatLaneCounts();
+    for (std::size_t first = 0; first < count; first += W) {
+      // Coordinate-major; lanes beyond a short last group repeat its last state and are
+      // left out of the test.
+      const std::size_t lanes = std::min(W, count - first);
+      for (std::size_t l = 0; l < W; ++l) {
+        const double* state = states + (first + std::min(l, lanes - 1)) * n;
+        for (std::size_t i = 0; i < n; ++i) q[i * W + l] = state[i];
+      }
+      ++counts.groups;
+      counts.states += lanes;
+      unsigned active = (1u << lanes) - 1u;
+      while (active != 0) {
+        const unsigned uncertain = floats->uncertainLanes(q.data(), active);
+        if (uncertain == 0) break;
+        for (std::size_t l = 0; l < lanes; ++l) {
+          if (!(uncertain & (1u << l))) continue;
+          ++counts.rechecked;
+          if (check(states + (first + l) * n, kScene | kSelf).found) return true;
+        }
+        active &= ~uncertain;
+      }
+    }
+    return false;
+  }
 
   void place(std::size_t slot, Scratch& s) const {
     if (s.placed[slot]) return;
@@ -268,9 +307,12 @@ bool CollisionChecker::selfCollision(const Eigen::VectorXd& q) const {
   return impl_->check(q.data(), kSelf).found;
 }
 
-std::size_t CollisionChecker::laneWidth() { return collision::kLanes; }
+std::size_t CollisionChecker::laneWidth() {
+  return collision::avx2LanesActive() ? collision::kAvx2Lanes : collision::kLanes;
+}
 
 bool CollisionChecker::anyInCollision(const double* states, std::size_t count) const {
+  if (collision::avx2LanesActive()) return impl_->anyInCollisionAvx2(states, count);
   constexpr std::size_t W = collision::kLanes;
   const std::size_t n = impl_->robot.dof();
   thread_local std::vector<double> q;

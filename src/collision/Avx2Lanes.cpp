@@ -1,0 +1,343 @@
+// The AVX2 + FMA float filter of 8 robot states (Avx2Lanes.h). Compiled with -mavx2 -mfma
+// (src/CMakeLists.txt); includes nothing but its own header and the intrinsics, and all
+// its helpers have internal linkage, so no code built for AVX2 can be picked by the
+// linker for a caller on a CPU without it.
+#include "collision/Avx2Lanes.h"
+
+#include <immintrin.h>
+
+namespace jitstar::collision {
+
+namespace {
+
+using V = __m256;
+
+inline V set1(float x) { return _mm256_set1_ps(x); }
+inline V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+inline V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+/** a * b + c. */
+inline V fma(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
+inline V absv(V a) { return _mm256_andnot_ps(set1(-0.0f), a); }
+/** max(0, a), NaN kept (maxps returns its second operand when either is NaN). */
+inline V positive(V a) { return _mm256_max_ps(_mm256_setzero_ps(), a); }
+/** All bits set in the lanes where !(a > b): not certainly beyond (NaN counts as not). */
+inline V notAbove(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NGT_UQ); }
+inline V andv(V a, V b) { return _mm256_and_ps(a, b); }
+inline V orv(V a, V b) { return _mm256_or_ps(a, b); }
+inline unsigned bits(V mask) { return static_cast<unsigned>(_mm256_movemask_ps(mask)); }
+
+/** The lanes of a bit set as a mask. */
+inline V laneMask(unsigned lanes) {
+  const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256i set = _mm256_and_si256(_mm256_set1_epi32(static_cast<int>(lanes)), bit);
+  return _mm256_castsi256_ps(_mm256_cmpeq_epi32(set, bit));
+}
+
+struct Frame {
+  V R[9];  ///< row-major
+  V t[3];
+};
+
+/** The scratch, aligned: frames, bounding sphere centres, sphere centres, the masks of
+ *  the self check's sphere filter, and per slot whether its spheres are placed. */
+struct Scratch {
+  Frame* frames;
+  V* bound;   ///< 3 per slot
+  V* sphere;  ///< 3 per sphere
+  V* mask;    ///< 1 per sphere
+  float* placed;
+};
+
+Scratch layout(const FloatModel& m, float* raw) {
+  auto base = reinterpret_cast<unsigned long long>(raw);
+  base = (base + 31u) & ~static_cast<unsigned long long>(31u);
+  V* v = reinterpret_cast<V*>(base);
+  Scratch s;
+  s.frames = reinterpret_cast<Frame*>(v);
+  v += 12 * (m.numSteps + 1);
+  s.bound = v;
+  v += 3 * m.numSlots;
+  s.sphere = v;
+  v += 3 * m.numSpheres;
+  s.mask = v;
+  v += m.numSpheres;
+  s.placed = reinterpret_cast<float*>(v);
+  return s;
+}
+
+/** 8 doubles' sines and cosines in float: the reduction by pi/2 in double (as SinCos.h
+ *  does it: three-part pi/2, so |r| <= pi/4 with an error far below float's), then float
+ *  Taylor polynomials on [-pi/4, pi/4] (degree 9 and 10: truncation below 2e-9). Sets the
+ *  bits of lanes beyond 1e5 in magnitude or NaN in `bad`. */
+inline void sinCos(const double* q, V& s, V& c, unsigned& bad) {
+  const __m256d q0 = _mm256_loadu_pd(q), q1 = _mm256_loadu_pd(q + 4);
+  const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+  const __m256d limit = _mm256_set1_pd(1e5);
+  bad |= static_cast<unsigned>(
+      _mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(q0, absMask), limit, _CMP_NLT_UQ)));
+  bad |= static_cast<unsigned>(
+             _mm256_movemask_pd(_mm256_cmp_pd(_mm256_and_pd(q1, absMask), limit, _CMP_NLT_UQ)))
+         << 4;
+  const __m256d twoOverPi = _mm256_set1_pd(6.36619772367581382433e-01);
+  const __m256d pa = _mm256_set1_pd(1.57079632673412561417e+00);
+  const __m256d pb = _mm256_set1_pd(6.07710050630396597660e-11);
+  const __m256d pc = _mm256_set1_pd(2.02226624879595063154e-21);
+  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const __m256d k0 = _mm256_round_pd(_mm256_mul_pd(q0, twoOverPi), kNearest);
+  const __m256d k1 = _mm256_round_pd(_mm256_mul_pd(q1, twoOverPi), kNearest);
+  const auto reduce = [&](__m256d x, __m256d k) {
+    x = _mm256_sub_pd(x, _mm256_mul_pd(k, pa));
+    x = _mm256_sub_pd(x, _mm256_mul_pd(k, pb));
+    return _mm256_sub_pd(x, _mm256_mul_pd(k, pc));
+  };
+  const V r = _mm256_set_m128(_mm256_cvtpd_ps(reduce(q1, k1)), _mm256_cvtpd_ps(reduce(q0, k0)));
+  const __m256i k = _mm256_set_m128i(_mm256_cvtpd_epi32(k1), _mm256_cvtpd_epi32(k0));
+  const V r2 = mul(r, r);
+  V ps = fma(r2, set1(1.0f / 362880), set1(-1.0f / 5040));
+  ps = fma(ps, r2, set1(1.0f / 120));
+  ps = fma(ps, r2, set1(-1.0f / 6));
+  const V sr = fma(mul(ps, r2), r, r);
+  V pcos = fma(r2, set1(-1.0f / 3628800), set1(1.0f / 40320));
+  pcos = fma(pcos, r2, set1(-1.0f / 720));
+  pcos = fma(pcos, r2, set1(1.0f / 24));
+  pcos = fma(pcos, r2, set1(-0.5f));
+  const V cr = fma(pcos, r2, set1(1.0f));
+  // Quadrant k mod 4: 1 and 3 swap the functions, 2 and 3 negate the sine, 1 and 2 the
+  // cosine.
+  const __m256i one = _mm256_set1_epi32(1), two = _mm256_set1_epi32(2);
+  const V swap = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(k, one), one));
+  const V negS = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(k, two), two));
+  const V negC =
+      _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_add_epi32(k, one), two), two));
+  const V s0 = _mm256_blendv_ps(sr, cr, swap);
+  const V c0 = _mm256_blendv_ps(cr, sr, swap);
+  s = _mm256_xor_ps(s0, andv(negS, set1(-0.0f)));
+  c = _mm256_xor_ps(c0, andv(negC, set1(-0.0f)));
+}
+
+inline V toFloat(const double* q) {
+  return _mm256_set_m128(_mm256_cvtpd_ps(_mm256_loadu_pd(q + 4)),
+                         _mm256_cvtpd_ps(_mm256_loadu_pd(q)));
+}
+
+/** Forward kinematics of all frames; returns the lanes with a coordinate that is not
+ *  finite or beyond 1e5 in magnitude. */
+unsigned forward(const FloatModel& m, const double* q, Frame* frames) {
+  Frame& world = frames[0];
+  for (int i = 0; i < 9; ++i) world.R[i] = set1(i % 4 == 0 ? 1.0f : 0.0f);
+  for (int i = 0; i < 3; ++i) world.t[i] = _mm256_setzero_ps();
+  unsigned bad = 0;
+  for (std::uint32_t k = 0; k < m.numSteps; ++k) {
+    const FloatStep& st = m.steps[k];
+    const Frame& p = frames[st.parent];
+    Frame& f = frames[k + 1];
+    for (int i = 0; i < 3; ++i) {
+      const V p0 = p.R[3 * i], p1 = p.R[3 * i + 1], p2 = p.R[3 * i + 2];
+      for (int j = 0; j < 3; ++j) {
+        f.R[3 * i + j] =
+            fma(p0, set1(st.R0[j]), fma(p1, set1(st.R0[3 + j]), mul(p2, set1(st.R0[6 + j]))));
+      }
+      f.t[i] = fma(p0, set1(st.t0[0]), fma(p1, set1(st.t0[1]), fma(p2, set1(st.t0[2]), p.t[i])));
+    }
+    const double* qk = q + static_cast<std::size_t>(st.coordinate) * kAvx2Lanes;
+    if (st.prismatic) {
+      const V v = toFloat(qk);
+      const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+      const __m256d limit = _mm256_set1_pd(1e5);
+      bad |= static_cast<unsigned>(_mm256_movemask_pd(
+          _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(qk), absMask), limit, _CMP_NLT_UQ)));
+      bad |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(
+                 _mm256_and_pd(_mm256_loadu_pd(qk + 4), absMask), limit, _CMP_NLT_UQ)))
+             << 4;
+      const V ax = mul(v, set1(st.axis[0])), ay = mul(v, set1(st.axis[1])),
+              az = mul(v, set1(st.axis[2]));
+      for (int i = 0; i < 3; ++i) {
+        f.t[i] = fma(f.R[3 * i], ax, fma(f.R[3 * i + 1], ay, fma(f.R[3 * i + 2], az, f.t[i])));
+      }
+    } else {  // rotation about the frame's z: mix the first two columns
+      V s, c;
+      sinCos(qk, s, c, bad);
+      for (int i = 0; i < 3; ++i) {
+        const V c0 = f.R[3 * i], c1 = f.R[3 * i + 1];
+        f.R[3 * i] = fma(c, c0, mul(s, c1));
+        f.R[3 * i + 1] = _mm256_fmsub_ps(c, c1, mul(s, c0));
+      }
+    }
+  }
+  return bad;
+}
+
+inline void transform(const Frame& f, float lx, float ly, float lz, V* out) {
+  const V x = set1(lx), y = set1(ly), z = set1(lz);
+  for (int i = 0; i < 3; ++i) {
+    out[i] = fma(f.R[3 * i], x, fma(f.R[3 * i + 1], y, fma(f.R[3 * i + 2], z, f.t[i])));
+  }
+}
+
+void place(const FloatModel& m, std::uint32_t slot, Scratch& s) {
+  if (s.placed[slot] != 0.0f) return;
+  const Frame& f = s.frames[m.slotFrame[slot]];
+  for (std::uint32_t i = m.slotBegin[slot]; i < m.slotEnd[slot]; ++i) {
+    transform(f, m.cx[i], m.cy[i], m.cz[i], s.sphere + 3 * i);
+  }
+  s.placed[slot] = 1.0f;
+}
+
+/** Squared distance of points (x, y, z) to primitive k of a set, by type (Primitives.h). */
+template <std::uint32_t Type>
+inline V distanceSq(const FloatPrimitives& p, std::uint32_t k, V x, V y, V z) {
+  const V dx = sub(x, set1(p.px[k])), dy = sub(y, set1(p.py[k])), dz = sub(z, set1(p.pz[k]));
+  if (Type == 2) return fma(dx, dx, fma(dy, dy, mul(dz, dz)));
+  const V lx = fma(set1(p.r00[k]), dx, fma(set1(p.r01[k]), dy, mul(set1(p.r02[k]), dz)));
+  const V ly = fma(set1(p.r10[k]), dx, fma(set1(p.r11[k]), dy, mul(set1(p.r12[k]), dz)));
+  const V lz = fma(set1(p.r20[k]), dx, fma(set1(p.r21[k]), dy, mul(set1(p.r22[k]), dz)));
+  if (Type == 0) {
+    const V ex = positive(sub(absv(lx), set1(p.a[k])));
+    const V ey = positive(sub(absv(ly), set1(p.b[k])));
+    const V ez = positive(sub(absv(lz), set1(p.c[k])));
+    return fma(ex, ex, fma(ey, ey, mul(ez, ez)));
+  }
+  const V radial = positive(sub(_mm256_sqrt_ps(fma(lx, lx, mul(ly, ly))), set1(p.b[k])));
+  const V axial = positive(sub(absv(lz), set1(p.a[k])));
+  return fma(radial, radial, mul(axial, axial));
+}
+
+/** Slot against one primitive in the lanes `lanes`: its bounding sphere first, then its
+ *  spheres; the lanes that are not certainly free. */
+template <std::uint32_t Type>
+unsigned slotNear(const FloatModel& m, std::uint32_t slot, std::uint32_t k, Scratch& s,
+                  unsigned lanes) {
+  const FloatPrimitives& p = m.sets[Type];
+  const float extra = Type == 2 ? p.a[k] : 0.0f;
+  const V* b = s.bound + 3 * slot;
+  const V br = set1(m.slotSceneRadius[slot] + extra);
+  lanes &= bits(notAbove(distanceSq<Type>(p, k, b[0], b[1], b[2]), mul(br, br)));
+  if (lanes == 0) return 0;
+  place(m, slot, s);
+  V near = _mm256_setzero_ps();
+  for (std::uint32_t i = m.slotBegin[slot]; i < m.slotEnd[slot]; ++i) {
+    const V* c = s.sphere + 3 * i;
+    const V r = set1(m.sceneRadius[i] + extra);
+    near = orv(near, notAbove(distanceSq<Type>(p, k, c[0], c[1], c[2]), mul(r, r)));
+  }
+  return bits(near) & lanes;
+}
+
+unsigned sceneUncertain(const FloatModel& m, std::uint32_t slot, Scratch& s, unsigned active) {
+  const V* b = s.bound + 3 * slot;
+  const FloatCandidate* c = m.candidates + m.candidateBegin[slot];
+  const FloatCandidate* end = m.candidates + m.candidateBegin[slot + 1];
+  for (; c != end; ++c) {
+    // Outside the bounding box grown by the bounding radius on some axis: certainly free.
+    const V outside = orv(orv(_mm256_cmp_ps(absv(sub(b[0], set1(c->px))), set1(c->ex), _CMP_GT_OQ),
+                              _mm256_cmp_ps(absv(sub(b[1], set1(c->py))), set1(c->ey), _CMP_GT_OQ)),
+                          _mm256_cmp_ps(absv(sub(b[2], set1(c->pz))), set1(c->ez), _CMP_GT_OQ));
+    const unsigned lanes = ~bits(outside) & active;
+    if (lanes == 0) continue;
+    unsigned u = 0;
+    switch (c->type) {
+      case 0:
+        u = slotNear<0>(m, slot, c->k, s, lanes);
+        break;
+      case 1:
+        u = slotNear<1>(m, slot, c->k, s, lanes);
+        break;
+      default:
+        u = slotNear<2>(m, slot, c->k, s, lanes);
+        break;
+    }
+    if (u != 0) return u;
+  }
+  return 0;
+}
+
+/** Spheres of `slot` not certainly clear of the bounding sphere of `other` (masks into
+ *  s.mask, restricted to `lanes`); whether any are. */
+bool nearOther(const FloatModel& m, std::uint32_t slot, std::uint32_t other, Scratch& s, V lanes) {
+  const V* b = s.bound + 3 * other;
+  const float rb = m.slotSelfRadius[other];
+  V any = _mm256_setzero_ps();
+  for (std::uint32_t i = m.slotBegin[slot]; i < m.slotEnd[slot]; ++i) {
+    const V* c = s.sphere + 3 * i;
+    const V dx = sub(c[0], b[0]), dy = sub(c[1], b[1]), dz = sub(c[2], b[2]);
+    const V r = set1(m.selfRadius[i] + rb);
+    s.mask[i] = andv(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(r, r)), lanes);
+    any = orv(any, s.mask[i]);
+  }
+  return bits(any) != 0;
+}
+
+unsigned selfUncertain(const FloatModel& m, std::uint32_t a, std::uint32_t b, Scratch& s,
+                       unsigned active) {
+  const V* ba = s.bound + 3 * a;
+  const V* bb = s.bound + 3 * b;
+  const V dx = sub(ba[0], bb[0]), dy = sub(ba[1], bb[1]), dz = sub(ba[2], bb[2]);
+  const V rr = set1(m.slotSelfRadius[a] + m.slotSelfRadius[b]);
+  const unsigned lanes =
+      bits(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(rr, rr))) & active;
+  if (lanes == 0) return 0;
+  place(m, a, s);
+  place(m, b, s);
+  const V lanesV = laneMask(lanes);
+  if (!nearOther(m, a, b, s, lanesV) || !nearOther(m, b, a, s, lanesV)) return 0;
+  V hit = _mm256_setzero_ps();
+  for (std::uint32_t i = m.slotBegin[a]; i < m.slotEnd[a]; ++i) {
+    const V mi = s.mask[i];
+    if (bits(mi) == 0) continue;
+    const V* ci = s.sphere + 3 * i;
+    const float ri = m.selfRadius[i];
+    for (std::uint32_t j = m.slotBegin[b]; j < m.slotEnd[b]; ++j) {
+      const V* cj = s.sphere + 3 * j;
+      const V ex = sub(ci[0], cj[0]), ey = sub(ci[1], cj[1]), ez = sub(ci[2], cj[2]);
+      const V r = set1(ri + m.selfRadius[j]);
+      hit = orv(hit, andv(andv(notAbove(fma(ex, ex, fma(ey, ey, mul(ez, ez))), mul(r, r)), mi),
+                          s.mask[j]));
+    }
+  }
+  return bits(hit);
+}
+
+/** Forward kinematics and the bounding sphere centres; the lanes with bad coordinates. */
+unsigned prepare(const FloatModel& m, const double* q, Scratch& s) {
+  const unsigned bad = forward(m, q, s.frames);
+  for (std::uint32_t k = 0; k < m.numSlots; ++k) {
+    transform(s.frames[m.slotFrame[k]], m.slotCx[k], m.slotCy[k], m.slotCz[k], s.bound + 3 * k);
+    s.placed[k] = 0.0f;
+  }
+  return bad;
+}
+
+}  // namespace
+
+std::size_t avx2ScratchFloats(const FloatModel& m) {
+  return 8 * (12 * (m.numSteps + 1) + 3 * m.numSlots + 4 * m.numSpheres) + m.numSlots + 8;
+}
+
+unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned active, float* scratch) {
+  Scratch s = layout(m, scratch);
+  const unsigned bad = prepare(m, q, s) & active;
+  if (bad != 0) return bad;
+  for (std::uint32_t k = 0; k < m.numSlots; ++k) {
+    const unsigned u = sceneUncertain(m, k, s, active);
+    if (u != 0) return u;
+  }
+  for (std::uint32_t p = 0; p < m.numSelfPairs; ++p) {
+    const unsigned u = selfUncertain(m, m.selfPairs[2 * p], m.selfPairs[2 * p + 1], s, active);
+    if (u != 0) return u;
+  }
+  return 0;
+}
+
+void avx2SphereCentres(const FloatModel& m, const double* q, float* scratch, float* x, float* y,
+                       float* z) {
+  Scratch s = layout(m, scratch);
+  prepare(m, q, s);
+  for (std::uint32_t k = 0; k < m.numSlots; ++k) place(m, k, s);
+  for (std::uint32_t i = 0; i < m.numSpheres; ++i) {
+    _mm256_storeu_ps(x + kAvx2Lanes * i, s.sphere[3 * i]);
+    _mm256_storeu_ps(y + kAvx2Lanes * i, s.sphere[3 * i + 1]);
+    _mm256_storeu_ps(z + kAvx2Lanes * i, s.sphere[3 * i + 2]);
+  }
+}
+
+}  // namespace jitstar::collision
