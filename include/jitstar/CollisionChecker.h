@@ -28,9 +28,12 @@ class CollisionChecker {
   bool inCollision(const Eigen::VectorXd& q) const;
   /** True when any of `count` states (count * robot().dof() values, state after state)
    *  is in collision: inCollision of each, checked laneWidth() states at a time in SIMD
-   *  lanes, in the given order, stopping at the first group with a contact. */
+   *  lanes, in the given order, stopping at the first group with a contact. Where the CPU
+   *  has AVX2 and FMA: 8 float lanes as a conservative filter, every state it cannot
+   *  clear decided by inCollision (JITSTAR_AVX2_LANES=0 turns this off); otherwise 4
+   *  double lanes. Either way each state's verdict is inCollision's. */
   bool anyInCollision(const double* states, std::size_t count) const;
-  /** The states anyInCollision checks together. */
+  /** The states anyInCollision checks together (8 on the AVX2 path, else 4). */
   static std::size_t laneWidth();
   bool sceneCollision(const Eigen::VectorXd& q) const;
   bool selfCollision(const Eigen::VectorXd& q) const;

@@ -32,11 +32,16 @@ enum class MotionCheckOrder {
   Scalar,
   /** CollisionChecker::laneWidth() states at a time in SIMD lanes, as a rake: the segment
    *  cut into one block per lane, first the block ends (evenly spaced, q2 among them),
-   *  then each block refined coarse to fine, all blocks together. Not the default: with
-   *  the library's SSE2 baseline it measures slower than Scalar (see
-   *  docs/results/manipulation.md, "SIMD-lane motion validation"). */
+   *  then each block refined coarse to fine, all blocks together. The default where
+   *  CollisionChecker::anyInCollision uses its AVX2 lanes (3-4x faster than Scalar per
+   *  motion there); with the 4 double lanes of the SSE2 baseline it is slower than Scalar
+   *  (docs/results/manipulation.md, "SIMD-lane motion validation"). */
   Rake,
 };
+
+/** The faster order on this machine: Rake where the collision checker's AVX2 lanes are in
+ *  use (the CPU has AVX2 and FMA and JITSTAR_AVX2_LANES is not 0), Scalar otherwise. */
+MotionCheckOrder defaultMotionCheckOrder();
 
 /** OMPL motion validation of straight joint-space segments: ceil(|q2 - q1| / resolution)
  *  steps (like OMPL's discretisation); q2 and the interior points are checked coarse to
@@ -46,7 +51,7 @@ class RobotMotionValidator : public ompl::base::MotionValidator {
  public:
   RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
                        std::shared_ptr<const CollisionChecker> checker, double resolution,
-                       MotionCheckOrder order = MotionCheckOrder::Scalar);
+                       MotionCheckOrder order = defaultMotionCheckOrder());
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <queue>
 
+#include "collision/FloatLanes.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/Scene.h"
 
@@ -58,6 +59,10 @@ void coarseToFine(std::size_t length, std::vector<std::size_t>& out) {
 }
 
 }  // namespace
+
+MotionCheckOrder defaultMotionCheckOrder() {
+  return collision::avx2LanesActive() ? MotionCheckOrder::Rake : MotionCheckOrder::Scalar;
+}
 
 std::size_t segmentSteps(double distance, double resolution) {
   const double steps = std::ceil(distance / resolution);

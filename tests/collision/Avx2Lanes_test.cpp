@@ -18,7 +18,10 @@
 #include "collision/SphereRobot.h"
 #include "hardening/Sanitizers.h"
 #include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/OmplCheckers.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 
@@ -250,6 +253,24 @@ TEST(Avx2Lanes, TheForcedBaselineLanesAgreeWithTheScalarChecker) {
   }
   collision::setAvx2Lanes(true);
   EXPECT_EQ(collision::avx2LanesActive(), collision::avx2Supported());
+}
+
+TEST(Avx2Lanes, TheRakeIsTheDefaultMotionOrderWhereTheLanesAreAvx2) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  RestoreLanes restore;
+  const RobotModel robot = RobotModel::panda();
+  const RobotQuery q{0.5 * (robot.lowerLimits() + robot.upperLimits()),
+                     0.4 * robot.lowerLimits() + 0.6 * robot.upperLimits()};
+  for (const bool on : {true, false}) {
+    collision::setAvx2Lanes(on);
+    const MotionCheckOrder expected =
+        on && collision::avx2Supported() ? MotionCheckOrder::Rake : MotionCheckOrder::Scalar;
+    EXPECT_EQ(defaultMotionCheckOrder(), expected);
+    const RobotProblem p = makeRobotProblem(robot, Scene{}, q);
+    const auto* v = dynamic_cast<const RobotMotionValidator*>(p.si->getMotionValidator().get());
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v->order(), expected);
+  }
 }
 
 }  // namespace
