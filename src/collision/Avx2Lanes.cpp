@@ -49,8 +49,8 @@ struct Scratch {
 };
 
 Scratch layout(const FloatModel& m, float* raw) {
-  auto base = reinterpret_cast<unsigned long long>(raw);
-  base = (base + 31u) & ~static_cast<unsigned long long>(31u);
+  auto base = reinterpret_cast<std::uintptr_t>(raw);
+  base = (base + 31u) & ~static_cast<std::uintptr_t>(31u);
   V* v = reinterpret_cast<V*>(base);
   Scratch s;
   s.frames = reinterpret_cast<Frame*>(v);

@@ -19,19 +19,20 @@ float roundUp(double x) {
   return f;
 }
 
-bool environmentAllows() {
-  const char* v = std::getenv("JITSTAR_AVX2_LANES");
-  if (v == nullptr || std::string(v) == "1") return true;
-  if (std::string(v) == "0") return false;
-  throw std::invalid_argument("JITSTAR_AVX2_LANES must be 0 or 1, not '" + std::string(v) + "'");
-}
-
 std::atomic<bool>& avx2Flag() {
-  static std::atomic<bool> on{avx2Supported() && environmentAllows()};
+  static std::atomic<bool> on{avx2Supported() &&
+                              avx2LanesAllowedBy(std::getenv("JITSTAR_AVX2_LANES"))};
   return on;
 }
 
 }  // namespace
+
+bool avx2LanesAllowedBy(const char* value) {
+  if (value == nullptr || std::string(value) == "1") return true;
+  if (std::string(value) == "0") return false;
+  throw std::invalid_argument("JITSTAR_AVX2_LANES must be 0 or 1, not '" + std::string(value) +
+                              "'");
+}
 
 bool avx2Supported() {
   static const bool supported = [] {

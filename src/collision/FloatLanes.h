@@ -20,6 +20,9 @@ bool avx2Supported();
  *  "1" or unset: use it where supported; any other value throws std::invalid_argument)
  *  or setAvx2Lanes(false) was called. */
 bool avx2LanesActive();
+/** What a value of JITSTAR_AVX2_LANES (nullptr: unset) says: "0" false, "1" or unset true;
+ *  anything else throws std::invalid_argument. */
+bool avx2LanesAllowedBy(const char* value);
 /** Turn the filter on (only where supported) or off, for every thread (for tests and
  *  benchmarks that compare the paths). */
 void setAvx2Lanes(bool on);

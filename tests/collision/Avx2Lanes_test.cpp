@@ -11,6 +11,7 @@
 #include <iostream>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "collision/FloatLanes.h"
@@ -253,6 +254,20 @@ TEST(Avx2Lanes, TheForcedBaselineLanesAgreeWithTheScalarChecker) {
   }
   collision::setAvx2Lanes(true);
   EXPECT_EQ(collision::avx2LanesActive(), collision::avx2Supported());
+}
+
+TEST(Avx2Lanes, TheEnvironmentVariableTakesOnlyZeroOrOne) {
+  EXPECT_TRUE(collision::avx2LanesAllowedBy(nullptr));
+  EXPECT_TRUE(collision::avx2LanesAllowedBy("1"));
+  EXPECT_FALSE(collision::avx2LanesAllowedBy("0"));
+  for (const char* bad : {"", "yes", "00", "2", " 1"}) {
+    try {
+      collision::avx2LanesAllowedBy(bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("JITSTAR_AVX2_LANES must be 0 or 1"), std::string::npos);
+    }
+  }
 }
 
 TEST(Avx2Lanes, TheRakeIsTheDefaultMotionOrderWhereTheLanesAreAvx2) {
