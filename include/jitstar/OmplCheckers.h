@@ -10,19 +10,25 @@
 #include <memory>
 #include <utility>
 
+#include "jitstar/BatchValidity.h"
 #include "jitstar/CollisionChecker.h"
 
 namespace jitstar {
 
-/** OMPL state validity: joint limits and collision. */
-class RobotValidityChecker : public ompl::base::StateValidityChecker {
+/** OMPL state validity: joint limits and collision. As a BatchValidityChecker it checks
+ *  groups of states in the collision checker's SIMD lanes (anyInCollision) where they pay,
+ *  i.e. where defaultMotionCheckOrder() is Rake; its batch width is 1 elsewhere. */
+class RobotValidityChecker : public ompl::base::StateValidityChecker, public BatchValidityChecker {
  public:
   RobotValidityChecker(const ompl::base::SpaceInformationPtr& si,
                        std::shared_ptr<const CollisionChecker> checker);
   bool isValid(const ompl::base::State* state) const override;
+  std::size_t batchWidth() const override { return batchWidth_; }
+  bool allValid(const ompl::base::State* const* states, std::size_t count) const override;
 
  private:
   std::shared_ptr<const CollisionChecker> checker_;
+  std::size_t batchWidth_;
 };
 
 /** How RobotMotionValidator orders and batches the points of a segment. Both check the

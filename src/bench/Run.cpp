@@ -18,6 +18,7 @@
 #include <string>
 
 #include "bench/CostLogger.h"
+#include "jitstar/BatchValidity.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Planners.h"
@@ -38,11 +39,22 @@ double threadCpuTime() {
 /** Counts every state validity check and clearance evaluation of the wrapped checker
  *  (thread-safe), whose specs and clearance it passes on: a planner sees what the checker
  *  can do (JIT*'s shortcuts use exact clearance). */
-class CountingValidityChecker : public ob::StateValidityChecker {
+class CountingValidityChecker : public ob::StateValidityChecker, public BatchValidityChecker {
  public:
   CountingValidityChecker(const ob::SpaceInformationPtr& si, ob::StateValidityCheckerPtr inner)
-      : ob::StateValidityChecker(si), inner_(std::move(inner)) {
+      : ob::StateValidityChecker(si),
+        inner_(std::move(inner)),
+        batch_(dynamic_cast<const BatchValidityChecker*>(inner_.get())) {
     specs_ = inner_->getSpecs();
+  }
+  // Groups pass through when the wrapped checker takes them; each state counts once.
+  std::size_t batchWidth() const override { return batch_ != nullptr ? batch_->batchWidth() : 1; }
+  bool allValid(const ob::State* const* states, std::size_t count) const override {
+    count_.fetch_add(count, std::memory_order_relaxed);
+    if (batch_ != nullptr) return batch_->allValid(states, count);
+    for (std::size_t i = 0; i < count; ++i)
+      if (!inner_->isValid(states[i])) return false;
+    return true;
   }
   bool isValid(const ob::State* state) const override {
     count_.fetch_add(1, std::memory_order_relaxed);
@@ -70,6 +82,7 @@ class CountingValidityChecker : public ob::StateValidityChecker {
 
  private:
   ob::StateValidityCheckerPtr inner_;
+  const BatchValidityChecker* batch_;  ///< inner_ as a batch checker, or null
   mutable std::atomic<std::uint64_t> count_{0};
 };
 

@@ -71,10 +71,27 @@ std::size_t segmentSteps(double distance, double resolution) {
 
 RobotValidityChecker::RobotValidityChecker(const ob::SpaceInformationPtr& si,
                                            std::shared_ptr<const CollisionChecker> checker)
-    : ob::StateValidityChecker(si), checker_(std::move(checker)) {}
+    : ob::StateValidityChecker(si),
+      checker_(std::move(checker)),
+      batchWidth_(
+          defaultMotionCheckOrder() == MotionCheckOrder::Rake ? CollisionChecker::laneWidth() : 1) {
+}
 
 bool RobotValidityChecker::isValid(const ob::State* state) const {
   return checker_->isValid(values(state));
+}
+
+bool RobotValidityChecker::allValid(const ob::State* const* states, std::size_t count) const {
+  const RobotModel& robot = checker_->robot();
+  const std::size_t n = robot.dof();
+  thread_local std::vector<double> q;  // the checker may be shared by threads
+  q.resize(count * n);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double* v = values(states[i]);
+    if (!withinLimits(robot, v)) return false;
+    std::copy(v, v + n, q.begin() + static_cast<std::ptrdiff_t>(i * n));
+  }
+  return !checker_->anyInCollision(q.data(), count);
 }
 
 RobotMotionValidator::RobotMotionValidator(const ob::SpaceInformationPtr& si,

@@ -6,6 +6,8 @@
 // anyInCollision and the rake with the scalar checker and FCL on 10,000 states and motions
 // per robot, on whichever path is active.)
 #include <gtest/gtest.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
 #include <iostream>
@@ -18,7 +20,9 @@
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
 #include "hardening/Sanitizers.h"
+#include "jitstar/BatchValidity.h"
 #include "jitstar/CollisionChecker.h"
+#include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
 #include "jitstar/Robot.h"
@@ -285,6 +289,60 @@ TEST(Avx2Lanes, TheRakeIsTheDefaultMotionOrderWhereTheLanesAreAvx2) {
     const auto* v = dynamic_cast<const RobotMotionValidator*>(p.si->getMotionValidator().get());
     ASSERT_NE(v, nullptr);
     EXPECT_EQ(v->order(), expected);
+  }
+}
+
+TEST(Avx2Lanes, JitStarChecksEdgesInTheLanesAndFindsTheSamePaths) {
+  // JIT*'s edge checks hand their points to the validity checker in groups of 8 on the
+  // AVX2 path, one at a time off it: the verdicts are the scalar ones, so the seeded runs
+  // find the same path point by point (Panda and Baxter problems of MotionBenchMaker).
+  REQUIRE_DATA();
+  REQUIRE_AVX2();
+  RestoreLanes restore;
+  struct Problem {
+    RobotModel (*robot)();
+    std::string dir;
+    std::string number;
+    unsigned int iterations;
+  };
+  // Problems (and budgets) that RobotPlanning_test solves with JIT* alone.
+  const std::vector<Problem> problems = {
+      {[] { return RobotModel::panda(); }, "mbm/panda/box/", "0001", 20000},
+      {[] { return RobotModel::panda(); }, "mbm/panda/table_pick/", "0003", 20000},
+      {[] { return RobotModel::baxter(); }, "mbm/baxter/bookshelf_tall_both_arms_easy/", "0003",
+       30000}};
+  for (const Problem& pr : problems) {
+    std::vector<std::vector<double>> paths[2];
+    std::uint64_t checks[2] = {0, 0};
+    for (const bool on : {false, true}) {
+      collision::setAvx2Lanes(on);
+      RobotModel robot = pr.robot();
+      const Scene scene = loadScene(testing::sharedData(pr.dir + "scene" + pr.number + ".yaml"));
+      const RobotQuery query = resolveRequest(
+          robot, loadRequest(testing::sharedData(pr.dir + "request" + pr.number + ".yaml")));
+      const RobotProblem p = makeRobotProblem(robot, scene, query);
+      const auto* batch =
+          dynamic_cast<const BatchValidityChecker*>(p.si->getStateValidityChecker().get());
+      ASSERT_NE(batch, nullptr);
+      EXPECT_EQ(batch->batchWidth(), on ? 8u : 1u);
+      JITstar planner(p.si);
+      planner.setSeed(5);
+      planner.setProblemDefinition(p.pdef);
+      planner.setup();
+      const auto status = planner.solve(ompl::base::IterationTerminationCondition(pr.iterations));
+      ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << pr.dir;
+      auto* path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+      for (const auto* st : path->getStates()) {
+        const double* v = st->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+        paths[on].emplace_back(v, v + robot.dof());
+      }
+      const RobotPathCheck check = validateRobotPath(*p.checker, query, paths[on], p.resolution);
+      EXPECT_TRUE(check.valid) << pr.dir << ": " << check.reason;
+      checks[on] = planner.statistics().stateCollisionChecks;
+    }
+    EXPECT_EQ(paths[1], paths[0]) << pr.dir;
+    // A group counts all its states, also those after the first contact.
+    EXPECT_GE(checks[1], checks[0]) << pr.dir;
   }
 }
 

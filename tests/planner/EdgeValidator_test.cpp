@@ -6,8 +6,11 @@
 #include <ompl/base/ScopedState.h>
 
 #include <numeric>
+#include <random>
 
+#include "PlannerHarness.h"
 #include "graph/Graph.h"
+#include "jitstar/BatchValidity.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -107,6 +110,96 @@ TEST(EdgeValidator, VeryHighSparseLevelsFallBackToFullChecks) {
   const auto c = f.add(-0.5, 0.6), d = f.add(0.5, 0.6);
   EXPECT_TRUE(f.validator->sparseValid(c, d, std::numeric_limits<std::uint32_t>::max()));
   EXPECT_TRUE(f.validator->knownValid(c, d));
+}
+
+/** The box checker as a BatchValidityChecker of a given width: each group's verdict from
+ *  isValid of its states, every group and every state recorded. */
+class RecordingBatchChecker : public ompl::base::StateValidityChecker, public BatchValidityChecker {
+ public:
+  RecordingBatchChecker(const ompl::base::SpaceInformationPtr& si,
+                        ompl::base::StateValidityCheckerPtr inner, std::size_t width)
+      : ompl::base::StateValidityChecker(si), inner_(std::move(inner)), width_(width) {}
+  bool isValid(const ompl::base::State* s) const override {
+    ++singles;
+    return inner_->isValid(s);
+  }
+  std::size_t batchWidth() const override { return width_; }
+  bool allValid(const ompl::base::State* const* states, std::size_t count) const override {
+    EXPECT_GE(count, 1u);
+    EXPECT_LE(count, width_);
+    ++groups;
+    grouped += count;
+    bool all = true;
+    for (std::size_t i = 0; i < count; ++i) all = all && inner_->isValid(states[i]);
+    return all;
+  }
+  mutable std::uint64_t singles{0}, groups{0}, grouped{0};
+
+ private:
+  ompl::base::StateValidityCheckerPtr inner_;
+  std::size_t width_;
+};
+
+TEST(EdgeValidator, ChecksEdgesInGroupsOfTheCheckersBatchWidthWithTheSameVerdicts) {
+  // The same edges through the box checker one state at a time and through a batch
+  // checker of width 8: the same verdicts, the same points counted, and the batch
+  // checker saw only groups.
+  const std::vector<Box> boxes = {{{0.0, -0.35}, {0.2, 1.3}}, {{0.31, 0.49}, {0.02, 1.02}}};
+  Fixture plain(boxes), batched(boxes);
+  auto recorder = std::make_shared<RecordingBatchChecker>(
+      batched.setup.si, batched.setup.si->getStateValidityChecker(), 8);
+  batched.setup.si->setStateValidityChecker(recorder);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<> u(-0.95, 0.95);
+  int valid = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double x0 = u(rng), y0 = u(rng), x1 = u(rng), y1 = u(rng);
+    const auto a = plain.add(x0, y0), b = plain.add(x1, y1);
+    const auto c = batched.add(x0, y0), d = batched.add(x1, y1);
+    const std::uint32_t level = static_cast<std::uint32_t>(k % 4) * 5;
+    if (level > 0) {
+      ASSERT_EQ(plain.validator->sparseValid(a, b, level),
+                batched.validator->sparseValid(c, d, level))
+          << k;
+    }
+    const bool full = plain.validator->fullValid(a, b);
+    ASSERT_EQ(batched.validator->fullValid(c, d), full) << k;
+    valid += full ? 1 : 0;
+    const auto* sa = plain.graph->operator[](a).state;
+    const auto* sb = plain.graph->operator[](b).state;
+    ASSERT_EQ(batched.validator->motionValid(sa, sb), plain.validator->motionValid(sa, sb)) << k;
+  }
+  EXPECT_GT(valid, 30);
+  EXPECT_LT(valid, 270);
+  EXPECT_EQ(recorder->singles, 0u);
+  EXPECT_GT(recorder->groups, 300u);
+  EXPECT_EQ(recorder->grouped, batched.states());
+  // Groups stop at the first invalid one: never more points than one at a time checks,
+  // plus at most a group's width less one per edge check.
+  EXPECT_GE(batched.states(), plain.states());
+  EXPECT_LE(batched.states(), plain.states() + 7 * batched.validator->counters().edgeChecks);
+}
+
+TEST(EdgeValidator, APlannerWithABatchCheckerFindsTheSamePaths) {
+  // JIT* on RR R^8 through a width-4 batch checker and through the plain box checker:
+  // the same path, point by point, after the same iterations.
+  const Problem problem = makeRandomRectangles(8, 1);
+  const auto plain = testing::solve(problem, 3000, 3);
+  auto setup = makeSetup(problem);
+  auto recorder =
+      std::make_shared<RecordingBatchChecker>(setup.si, setup.si->getStateValidityChecker(), 4);
+  setup.si->setStateValidityChecker(recorder);
+  JITstar planner(setup.si);
+  planner.setSeed(3);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto status = planner.solve(ompl::base::IterationTerminationCondition(3000));
+  const auto batched = testing::collect(planner, setup, status, problem.dimension());
+  ASSERT_EQ(plain.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(batched.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_EQ(batched.path, plain.path);
+  EXPECT_EQ(batched.cost, plain.cost);
+  EXPECT_GT(recorder->groups, 0u);
 }
 
 }  // namespace

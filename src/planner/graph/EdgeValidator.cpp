@@ -3,12 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "jitstar/BatchValidity.h"
+
 namespace jitstar::planner {
 
 EdgeValidator::EdgeValidator(ompl::base::SpaceInformationPtr si, Graph& graph)
     : si_(std::move(si)), graph_(graph), scratch_(si_->allocState()) {}
 
-EdgeValidator::~EdgeValidator() { si_->freeState(scratch_); }
+EdgeValidator::~EdgeValidator() {
+  si_->freeState(scratch_);
+  for (ompl::base::State* s : group_) si_->freeState(s);
+}
 
 void EdgeValidator::clear() {
   records_.clear();
@@ -38,6 +43,26 @@ bool EdgeValidator::checkPoint(const ompl::base::State* a, const ompl::base::Sta
   return isValid(scratch_);
 }
 
+bool EdgeValidator::checkPoints(const ompl::base::State* a, const ompl::base::State* b) {
+  const auto* batch =
+      dynamic_cast<const BatchValidityChecker*>(si_->getStateValidityChecker().get());
+  const std::size_t width = batch != nullptr ? batch->batchWidth() : 1;
+  if (width <= 1) {
+    for (const double t : ts_)
+      if (!checkPoint(a, b, t)) return false;
+    return true;
+  }
+  while (group_.size() < width) group_.push_back(si_->allocState());
+  for (std::size_t i = 0; i < ts_.size(); i += width) {
+    const std::size_t n = std::min(width, ts_.size() - i);
+    for (std::size_t j = 0; j < n; ++j)
+      si_->getStateSpace()->interpolate(a, b, ts_[i + j], group_[j]);
+    counters_.stateChecks += n;
+    if (!batch->allValid(group_.data(), n)) return false;
+  }
+  return true;
+}
+
 bool EdgeValidator::sparseValid(VertexId a, VertexId b, std::uint32_t level) {
   Record& r = records_[undirectedKey(a, b)];
   if (r.invalid) return false;
@@ -49,12 +74,14 @@ bool EdgeValidator::sparseValid(VertexId a, VertexId b, std::uint32_t level) {
   if (m >= n) return fullValid(a, b);
   ++counters_.edgeChecks;
   const std::uint64_t previous = r.level + 1;
+  ts_.clear();
   for (std::uint64_t i = 1; i < m; ++i) {
     if (r.level > 0 && (i * previous) % m == 0) continue;  // checked at the lower level
-    if (!checkPoint(sa, sb, static_cast<double>(i) / static_cast<double>(m))) {
-      r.invalid = true;
-      return false;
-    }
+    ts_.push_back(static_cast<double>(i) / static_cast<double>(m));
+  }
+  if (!checkPoints(sa, sb)) {
+    r.invalid = true;
+    return false;
   }
   r.level = level;
   return true;
@@ -76,14 +103,16 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
   while (top < n) top <<= 1;
   // Every index in (0, n) has one lowest set bit: visiting strides from coarse to fine
   // visits each interior point once, in bisection order.
+  ts_.clear();
   for (std::uint64_t stride = top; stride >= 1; stride >>= 1) {
     for (std::uint64_t i = stride; i < n; i += 2 * stride) {
       if (r.level > 0 && (i * m) % n == 0) continue;
-      if (!checkPoint(sa, sb, static_cast<double>(i) / static_cast<double>(n))) {
-        r.invalid = true;
-        return false;
-      }
+      ts_.push_back(static_cast<double>(i) / static_cast<double>(n));
     }
+  }
+  if (!checkPoints(sa, sb)) {
+    r.invalid = true;
+    return false;
   }
   r.valid = true;
   return true;
@@ -94,10 +123,11 @@ bool EdgeValidator::motionValid(const ompl::base::State* a, const ompl::base::St
   const std::uint64_t n = segments(a, b);
   std::uint64_t top = 1;
   while (top < n) top <<= 1;
+  ts_.clear();
   for (std::uint64_t stride = top; stride >= 1; stride >>= 1)
     for (std::uint64_t i = stride; i < n; i += 2 * stride)
-      if (!checkPoint(a, b, static_cast<double>(i) / static_cast<double>(n))) return false;
-  return true;
+      ts_.push_back(static_cast<double>(i) / static_cast<double>(n));
+  return checkPoints(a, b);
 }
 
 bool EdgeValidator::sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,
@@ -106,9 +136,10 @@ bool EdgeValidator::sparseMotionValid(const ompl::base::State* a, const ompl::ba
   const std::uint64_t m = static_cast<std::uint64_t>(level) + 1;
   if (m >= n) return motionValid(a, b);
   ++counters_.edgeChecks;
+  ts_.clear();
   for (std::uint64_t i = 1; i < m; ++i)
-    if (!checkPoint(a, b, static_cast<double>(i) / static_cast<double>(m))) return false;
-  return true;
+    ts_.push_back(static_cast<double>(i) / static_cast<double>(m));
+  return checkPoints(a, b);
 }
 
 void EdgeValidator::markSparse(VertexId a, VertexId b, std::uint32_t level) {

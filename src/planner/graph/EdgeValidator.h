@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
 
 #include "graph/Graph.h"
 
@@ -76,11 +77,17 @@ class EdgeValidator {
   };
   unsigned int segments(const ompl::base::State* a, const ompl::base::State* b) const;
   bool checkPoint(const ompl::base::State* a, const ompl::base::State* b, double t);
+  /** The points a + t (b - a) for t in ts_, in that order: one at a time, or in groups of
+   *  the checker's batch width where it is a BatchValidityChecker (BatchValidity.h) with
+   *  a width above 1 (the same verdict; a group's states are counted as checked). */
+  bool checkPoints(const ompl::base::State* a, const ompl::base::State* b);
 
   ompl::base::SpaceInformationPtr si_;
   Graph& graph_;
   std::unordered_map<std::uint64_t, Record> records_;
   ompl::base::State* scratch_{nullptr};
+  std::vector<double> ts_;                 ///< the points of the check under way
+  std::vector<ompl::base::State*> group_;  ///< states of a batch (grown on demand)
   Counters counters_;
 };
 
