@@ -79,23 +79,28 @@ void BM_ModuleSigmaMin(benchmark::State& state) {
 }
 BENCHMARK(BM_ModuleSigmaMin)->ArgName("robot")->DenseRange(0, 2);
 
-void BM_ModulePenaltyHook(benchmark::State& state) {
+/** One of the planner's hooks, built by make(model, space), on the uniform states. */
+template <typename Make>
+void runHook(benchmark::State& state, Make make) {
   const auto model = robot(state.range(0));
   const States s(*model);
-  const auto penalty = jitstar::makeManipulabilityPenalty(model, s.space, {});
+  const auto hook = make(model, s.space);
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(penalty(s.states[k++ & 1023].get()));
+  for (auto _ : state) benchmark::DoNotOptimize(hook(s.states[k++ & 1023].get()));
   state.SetLabel(robotName(state.range(0)));
+}
+
+void BM_ModulePenaltyHook(benchmark::State& state) {
+  runHook(state, [](const auto& model, const auto& space) {
+    return jitstar::makeManipulabilityPenalty(model, space, {});
+  });
 }
 BENCHMARK(BM_ModulePenaltyHook)->ArgName("robot")->DenseRange(0, 2);
 
 void BM_ModuleDangerFilterHook(benchmark::State& state) {
-  const auto model = robot(state.range(0));
-  const States s(*model);
-  const auto filter = jitstar::makeDangerFieldFilter(model, s.space, {});
-  std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(filter(s.states[k++ & 1023].get()));
-  state.SetLabel(robotName(state.range(0)));
+  runHook(state, [](const auto& model, const auto& space) {
+    return jitstar::makeDangerFieldFilter(model, space, {});
+  });
 }
 BENCHMARK(BM_ModuleDangerFilterHook)->ArgName("robot")->DenseRange(0, 2);
 
