@@ -17,6 +17,7 @@
 #include <string>
 
 #include "collision/FloatLanes.h"
+#include "collision/LaneCases.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
 #include "hardening/Sanitizers.h"
@@ -33,28 +34,11 @@
 namespace jitstar {
 namespace {
 
-struct Case {
-  const char* name;
-  RobotModel (*robot)();
-  std::string scene;  ///< absolute path
-};
+using Case = testing::LaneCase;
 
-std::vector<Case> cases() {
-  return {
-      {"panda", [] { return RobotModel::panda(); },
-       testing::sharedData("mbm/panda/cage/scene0001.yaml")},
-      {"two-pandas", [] { return RobotModel::twoPandas(0.8); },
-       testing::repoData("tasks/pwt/scene.yaml")},
-      {"baxter", [] { return RobotModel::baxter(); },
-       testing::sharedData("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml")},
-  };
-}
+std::vector<Case> cases() { return testing::laneCases(); }
 
-#define REQUIRE_DATA()                                                                   \
-  do {                                                                                   \
-    JITSTAR_REQUIRE_SHARED("mbm/panda/cage/scene0001.yaml");                             \
-    JITSTAR_REQUIRE_SHARED("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml"); \
-  } while (0)
+#define REQUIRE_DATA() REQUIRE_LANE_DATA()
 
 #define REQUIRE_AVX2()                                                               \
   do {                                                                               \
@@ -65,11 +49,7 @@ std::vector<Case> cases() {
   } while (0)
 
 Eigen::VectorXd uniform(const RobotModel& robot, std::mt19937& rng) {
-  Eigen::VectorXd q(static_cast<Eigen::Index>(robot.dof()));
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    q[i] = std::uniform_real_distribution<>(robot.lowerLimits()[i], robot.upperLimits()[i])(rng);
-  }
-  return q;
+  return testing::uniformState(robot, rng);
 }
 
 /** Restores the AVX2 lanes at the end of a test that turns them off. */
