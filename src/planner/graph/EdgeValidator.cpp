@@ -44,8 +44,14 @@ bool EdgeValidator::checkPoint(const ompl::base::State* a, const ompl::base::Sta
 }
 
 bool EdgeValidator::checkPoints(const ompl::base::State* a, const ompl::base::State* b) {
-  const auto* batch =
-      dynamic_cast<const BatchValidityChecker*>(si_->getStateValidityChecker().get());
+  // The checker may be replaced between solves: look it up again only when it changed (a
+  // cross-cast per edge check would cost the box problems' cheap checks a few percent).
+  const ompl::base::StateValidityCheckerPtr& checker = si_->getStateValidityChecker();
+  if (checker != checkerSeen_) {
+    checkerSeen_ = checker;
+    batch_ = dynamic_cast<const BatchValidityChecker*>(checker.get());
+  }
+  const BatchValidityChecker* batch = batch_;
   const std::size_t width = batch != nullptr ? batch->batchWidth() : 1;
   if (width <= 1) {
     for (const double t : ts_)

@@ -14,6 +14,10 @@
 
 #include "graph/Graph.h"
 
+namespace jitstar {
+class BatchValidityChecker;
+}
+
 namespace jitstar::planner {
 
 class EdgeValidator {
@@ -88,6 +92,10 @@ class EdgeValidator {
   ompl::base::State* scratch_{nullptr};
   std::vector<double> ts_;                 ///< the points of the check under way
   std::vector<ompl::base::State*> group_;  ///< states of a batch (grown on demand)
+  /** The validity checker last seen (held, so that a new one cannot reuse its address),
+   *  and it as a BatchValidityChecker (or null). */
+  ompl::base::StateValidityCheckerPtr checkerSeen_;
+  const BatchValidityChecker* batch_{nullptr};
   Counters counters_;
 };
 
