@@ -67,13 +67,16 @@ struct JITstarStatistics {
   std::uint64_t solutionShortcuts{0};  ///< shortcuts kept on the best solution path
   /** Motions of shortcuts certified free by clearance (shortcut_certificate). */
   std::uint64_t certifiedMotions{0};
+  /** Paths of the graph dearer than the shortened best path, shortened to compete with
+   *  it (shortcut_candidates). */
+  std::uint64_t candidatePaths{0};
   std::uint64_t goalStates{0};  ///< goal states in the graph (taken at the start and later)
   double bestCost{std::numeric_limits<double>::infinity()};
 };
 
 /** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
  *  the planner publishes, resets and reads its progress counters. */
-inline constexpr std::array<std::uint64_t JITstarStatistics::*, 17> kStatisticsCounters{
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 18> kStatisticsCounters{
     &JITstarStatistics::iterations,
     &JITstarStatistics::stateCollisionChecks,
     &JITstarStatistics::edgeCollisionChecks,
@@ -90,6 +93,7 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 17> kStatisticsC
     &JITstarStatistics::expansionSamples,
     &JITstarStatistics::solutionShortcuts,
     &JITstarStatistics::certifiedMotions,
+    &JITstarStatistics::candidatePaths,
     &JITstarStatistics::goalStates};
 
 /** The parameters of JIT*, as set on the planner (defaults here). A problem copies them
@@ -110,6 +114,7 @@ struct JITstarSettings {
   double expansionFraction{0.5};
   unsigned int shortcutAttempts{0};
   bool shortcutCertificate{true};
+  bool shortcutCandidates{true};
   unsigned int goalSamplesPerBatch{1};
   double alpha{1.0};
   bool admissibleStop{true};
@@ -204,6 +209,13 @@ class JITstar : public ompl::base::Planner {
    *  resolution, like every edge. */
   void setShortcutCertificate(bool b) { settings_.shortcutCertificate = b; }
   bool getShortcutCertificate() const { return settings_.shortcutCertificate; }
+  /** With shortcutting: every new path of the graph since the last pruning is shortened
+   *  and compared with the best path, also when it is dearer than the (shortened) best
+   *  path, so that the searches go on finding paths of other homotopy classes (default
+   *  on; off: only paths cheaper than the best path count, the bound of both searches is
+   *  the shortened cost). */
+  void setShortcutCandidates(bool b) { settings_.shortcutCandidates = b; }
+  bool getShortcutCandidates() const { return settings_.shortcutCandidates; }
   /** Goal regions that are sampled (an OMPL GoalSampleableRegion that is not a set of
    *  goal states, e.g. the IK solutions of a pose): the solve starts with one goal state
    *  and draws this many more at every batch, up to 100 in all (1; 0 = only the first).

@@ -57,6 +57,8 @@ void JITstar::declareParameters() {
                              &JITstar::getShortcutAttempts, "0:1:100000");
   declareParam<bool>("shortcut_certificate", this, &JITstar::setShortcutCertificate,
                      &JITstar::getShortcutCertificate, "0,1");
+  declareParam<bool>("shortcut_candidates", this, &JITstar::setShortcutCandidates,
+                     &JITstar::getShortcutCandidates, "0,1");
   declareParam<unsigned int>("goal_samples_per_batch", this, &JITstar::setGoalSamplesPerBatch,
                              &JITstar::getGoalSamplesPerBatch, "0:1:100");
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");

@@ -115,6 +115,11 @@ class JITstar::Impl {
 
   // ---- Solution ----
   double bestCost_{planner::kInf};
+  /** The cost a path of the graph must beat for the searches: the graph's best path
+   *  since the last pruning. Without shortcutting it is bestCost_; with it, it can be
+   *  above: the best path is a shortened one, and a dearer graph path of another homotopy
+   *  class can shorten to below it. */
+  double searchBound_{planner::kInf};
   std::vector<ompl::base::State*> bestPath_;
   /** Solution shortcutting (refine/SolutionShortcut.cpp); empty when off. */
   std::unique_ptr<refine::PathShortcut> shortcut_;
@@ -202,6 +207,9 @@ class JITstar::Impl {
   void makeShortcut();
   /** The motion check of shortcuts: the clearance certificate, else the full check. */
   bool shortcutMotionValid(const ompl::base::State* a, const ompl::base::State* b);
+  /** Shortens a path of the graph that is dearer than the best path; returns its cost
+   *  after. */
+  double shortenCandidate(std::vector<ompl::base::State*>& path);
   /** Tries this many shortcuts on the best path; reports an improvement. */
   void shortenSolution(unsigned int attempts);
 

@@ -40,17 +40,17 @@ TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecks
     Problem problem;
     std::vector<std::uint32_t> seeds;
   };
-  // RR R^8 and R^16 (instance 1), the seeds of two rejected paths each in the
-  // benchmark at this budget (docs/planner.md, "Solution shortcutting").
-  const std::vector<Case> cases = {{makeRandomRectangles(8, 1), {1, 2}},
-                                   {makeRandomRectangles(16, 1), {1, 2}}};
+  // RR R^8 and R^16 (instance 1) with 100 attempts: seeds whose discretely checked path
+  // was rejected at this budget (6 of 16 seeds 1-8 were).
+  const std::vector<Case> cases = {{makeRandomRectangles(8, 1), {1, 5}},
+                                   {makeRandomRectangles(16, 1), {5}}};
   int rejectedWithout = 0;
   for (const auto& [problem, seeds] : cases) {
     for (std::uint32_t seed : seeds) {
       const auto with =
-          solve(problem, kIterations, seed, [](JITstar& p) { p.setShortcutAttempts(10); });
+          solve(problem, kIterations, seed, [](JITstar& p) { p.setShortcutAttempts(100); });
       const auto without = solve(problem, kIterations, seed, [](JITstar& p) {
-        p.setShortcutAttempts(10);
+        p.setShortcutAttempts(100);
         p.setShortcutCertificate(false);
       });
       ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
@@ -65,6 +65,29 @@ TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecks
     }
   }
   EXPECT_GT(rejectedWithout, 0) << "no discretely checked path cuts a corner: a weak test";
+}
+
+TEST(SolutionShortcut, DearerGraphPathsAreShortenedAsCandidates) {
+  // NP R^16: once the best path is a shortened one, no path of the graph is cheaper than
+  // it. Without candidates the searches stop at that bound and only the shortcuts on the
+  // best path go on (0.79 after 10^4 iterations); with them, each new graph path since
+  // the last pruning is shortened too, and one through the passage ends far lower.
+  const Problem problem = makeNarrowPassage(16);
+  const auto with = solve(problem, kIterations, 1, [](JITstar& p) { p.setShortcutAttempts(30); });
+  const auto without = solve(problem, kIterations, 1, [](JITstar& p) {
+    p.setShortcutAttempts(30);
+    p.setShortcutCandidates(false);
+  });
+  ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(without.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(testing::pathIsValid(problem, with.path));
+  EXPECT_TRUE(testing::pathIsValid(problem, without.path));
+  EXPECT_GT(with.stats.candidatePaths, 0u);
+  EXPECT_EQ(without.stats.candidatePaths, 0u);
+  EXPECT_LT(with.cost, 0.8 * without.cost) << "with " << with.cost << ", without " << without.cost;
+  // Without shortcutting there are no candidates either.
+  const auto plain = solve(problem, 2000, 1);
+  EXPECT_EQ(plain.stats.candidatePaths, 0u);
 }
 
 TEST(SolutionShortcut, ChecksAtTheResolutionWhereTheCheckerHasNoExactClearance) {
@@ -97,6 +120,9 @@ TEST(SolutionShortcut, ParameterIsDeclaredAndDefaultsOff) {
   EXPECT_TRUE(planner.getShortcutCertificate());
   EXPECT_TRUE(planner.params().setParam("shortcut_certificate", "0"));
   EXPECT_FALSE(planner.getShortcutCertificate());
+  EXPECT_TRUE(planner.getShortcutCandidates());
+  EXPECT_TRUE(planner.params().setParam("shortcut_candidates", "0"));
+  EXPECT_FALSE(planner.getShortcutCandidates());
 }
 
 }  // namespace

@@ -49,6 +49,12 @@ bool JITstar::Impl::shortcutMotionValid(const ompl::base::State* a, const ompl::
   return c.free;
 }
 
+double JITstar::Impl::shortenCandidate(std::vector<ompl::base::State*>& path) {
+  ++counters_.candidatePaths;
+  counters_.solutionShortcuts += shortcut_->shorten(path, settings_.shortcutAttempts, rng_);
+  return shortcut_->cost(path);
+}
+
 void JITstar::Impl::shortenSolution(unsigned int attempts) {
   if (!shortcut_ || bestPath_.size() < 3 || attempts == 0) return;
   const unsigned int kept = shortcut_->shorten(bestPath_, attempts, rng_);
@@ -59,6 +65,7 @@ void JITstar::Impl::shortenSolution(unsigned int attempts) {
   // accumulated cost by rounding only.
   if (cost < bestCost_) {
     bestCost_ = cost;
+    if (!settings_.shortcutCandidates) searchBound_ = bestCost_;
     reportSolution();
   }
 }

@@ -50,6 +50,9 @@ void JITstar::Impl::prune() {
     return !v.isStart && !v.isGoal && v.costToComeHeuristic + v.costToGoHeuristic >= bestCost_;
   });
   if (removed == 0) return;
+  // The searches start over: with shortcutting, any path of the pruned graph is a
+  // candidate again (its shortened cost can beat the best one's).
+  if (shortcut_ && settings_.shortcutCandidates) searchBound_ = planner::kInf;
   validator_.forgetIf([this](VertexId id) { return !graph_[id].alive; });
   // Both trees may point at removed vertices: they are invalid from here on.
   ++forwardTag_;

@@ -90,7 +90,7 @@ bool JITstar::Impl::continueForwardSearch() const {
   // After the first solution: while some queued edge can still improve it. With mixed
   // keys that edge need not be the top (alpha C + (1 - alpha) D orders a cheap edge into a
   // badly conditioned state behind dearer ones), so the bound is the queue's smallest.
-  if (costOrdered_) return forwardQueue_.minCostBound() < bestCost_;
+  if (costOrdered_) return forwardQueue_.minCostBound() < searchBound_;
   return forwardQueue_.top().key.primary < kInf;
 }
 
@@ -134,16 +134,32 @@ void JITstar::Impl::connectForward(VertexId child, VertexId parent, double edgeC
 
 void JITstar::Impl::handleSolution(VertexId goal) {
   const double cost = graph_[goal].costToCome;
-  if (!(cost < bestCost_)) return;
-  bestCost_ = cost;
-  for (auto* s : bestPath_) si_->freeState(s);
-  bestPath_.clear();
+  if (!(cost < searchBound_)) return;
+  searchBound_ = cost;
+  std::vector<ompl::base::State*> path;
   for (VertexId v = goal; v != kNoVertex; v = graph_[v].forwardParent)
-    bestPath_.push_back(si_->cloneState(graph_[v].state));
-  std::reverse(bestPath_.begin(), bestPath_.end());
-  reportSolution();
-  setCostOrdered(true);
-  shortenSolution(settings_.shortcutAttempts);
+    path.push_back(si_->cloneState(graph_[v].state));
+  std::reverse(path.begin(), path.end());
+  if (cost < bestCost_) {
+    // A better solution: reported at once, then shortened.
+    bestCost_ = cost;
+    for (auto* s : bestPath_) si_->freeState(s);
+    bestPath_ = std::move(path);
+    reportSolution();
+    setCostOrdered(true);
+    shortenSolution(settings_.shortcutAttempts);
+    return;
+  }
+  // Only with shortcutting (the bound is bestCost_ otherwise): a dearer path of the graph
+  // than the shortened best one, which may shorten to below it.
+  if (shortenCandidate(path) < bestCost_) {
+    for (auto* s : bestPath_) si_->freeState(s);
+    bestPath_ = std::move(path);
+    bestCost_ = shortcut_->cost(bestPath_);
+    reportSolution();
+  } else {
+    for (auto* s : path) si_->freeState(s);
+  }
 }
 
 void JITstar::Impl::reportSolution() {
@@ -157,7 +173,7 @@ void JITstar::Impl::iterateForwardSearch() {
   // stops before them) are dropped unchecked, in the same iteration: one iteration is one
   // edge that can improve it (continueForwardSearch says one is queued).
   if (costOrdered_)
-    while (!forwardQueue_.empty() && forwardQueue_.top().key.costBound >= bestCost_)
+    while (!forwardQueue_.empty() && forwardQueue_.top().key.costBound >= searchBound_)
       forwardQueue_.pop();
   if (forwardQueue_.empty()) return;
   const auto edge = forwardQueue_.pop();
@@ -171,7 +187,7 @@ void JITstar::Impl::iterateForwardSearch() {
   if (graph_[s].forwardParent == t || (forwardValid(t) && graph_[t].forwardParent == s)) return;
   const double gs = g(s);
   const double lower = gs + costHeuristic(s, t);
-  if (lower + targetCostToGoHeuristic >= bestCost_ || lower >= g(t)) return;
+  if (lower + targetCostToGoHeuristic >= searchBound_ || lower >= g(t)) return;
 
   if (!validator_.fullValid(s, t)) {
     // An edge of the reverse tree is blocked: the reverse search was too optimistic here.
@@ -185,7 +201,7 @@ void JITstar::Impl::iterateForwardSearch() {
     return;
   }
   const double c = cost(s, t);
-  if (gs + c + targetCostToGoHeuristic >= bestCost_ || gs + c >= g(t)) return;
+  if (gs + c + targetCostToGoHeuristic >= searchBound_ || gs + c >= g(t)) return;
   connectForward(t, s, c);
   expandForward(t);
   if (settings_.useJitEdge) jitEdgeForward(s, t);

@@ -77,7 +77,7 @@ bool JITstar::Impl::continueReverseSearch() const {
   // No queued edge can lead to a better solution: the smallest cost bound of the queue,
   // which is the top's only when the queue is ordered by cost (with mixed keys a cheap
   // edge into a badly conditioned state waits behind dearer ones).
-  if (reverseQueue_.minCostBound() >= bestCost_) return false;
+  if (reverseQueue_.minCostBound() >= searchBound_) return false;
   if (forwardQueue_.empty()) return true;
   // Continue until the target of the best forward edge is settled in the order the queue
   // uses: no queued edge comes before the target's own key (its cost bound, or the mixed
@@ -92,7 +92,7 @@ bool JITstar::Impl::continueReverseSearch() const {
 void JITstar::Impl::iterateReverseSearch() {
   // As in the forward search: edges that cannot lead to a better solution go unchecked in
   // the same iteration.
-  while (!reverseQueue_.empty() && reverseQueue_.top().key.costBound >= bestCost_)
+  while (!reverseQueue_.empty() && reverseQueue_.top().key.costBound >= searchBound_)
     reverseQueue_.pop();
   if (reverseQueue_.empty()) return;
   const auto edge = reverseQueue_.pop();
