@@ -24,7 +24,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 STYLE = {
     "JITstar": ("#d62728", "-", 2.2),
     "JITstar-noJIT": ("#1f77b4", "-", 1.6),
-    "JITstar-shortcut": ("#c49c94", "--", 1.4),
+    "JITstar-paper": ("#c49c94", "--", 1.4),
+    "JITstar-noShortcut": ("#8c564b", ":", 1.4),
     "JITstar-noMP": ("#ff7f0e", "--", 1.6),
     "JITstar-edge": ("#ff9896", "--", 1.4),
     "JITstar-sample": ("#9467bd", "--", 1.4),

@@ -108,11 +108,12 @@ struct JITstarSettings {
   unsigned int initialSparseChecks{1};
   bool useJitEdge{true};
   unsigned int ancestorThreshold{4};
+  bool jitEdgeForwardBeforeSolution{false};
   bool useJitSample{true};
   double jitSampleDensity{2.0};
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
-  unsigned int shortcutAttempts{0};
+  unsigned int shortcutAttempts{100};
   bool shortcutCertificate{true};
   bool shortcutCandidates{true};
   unsigned int goalSamplesPerBatch{1};
@@ -182,6 +183,14 @@ class JITstar : public ompl::base::Planner {
   /** tau: at most this many ancestors (edge checks) per JIT Edge walk. */
   void setAncestorThreshold(unsigned int tau) { settings_.ancestorThreshold = tau; }
   unsigned int getAncestorThreshold() const { return settings_.ancestorThreshold; }
+  /** JIT Edge's walk in the forward search also before the first solution (false, the
+   *  default: from the first solution on; the reverse search's walk runs from the start
+   *  either way). Before a solution the forward search is greedy, and its walks pay full
+   *  edge checks for a cheaper first path that shortcutting then shortens anyway: without
+   *  them first solutions come sooner on the random-rectangle problems (docs/planner.md).
+   *  true is the paper's JIT Edge. */
+  void setJitEdgeForwardBeforeSolution(bool b) { settings_.jitEdgeForwardBeforeSolution = b; }
+  bool getJitEdgeForwardBeforeSolution() const { return settings_.jitEdgeForwardBeforeSolution; }
   /** JIT Sample: densify the lens around forward-blocked reverse-tree edges. */
   void setUseJitSample(bool b) { settings_.useJitSample = b; }
   bool getUseJitSample() const { return settings_.useJitSample; }
@@ -198,8 +207,9 @@ class JITstar : public ompl::base::Planner {
   void setExpansionFraction(double f);
   double getExpansionFraction() const { return settings_.expansionFraction; }
   /** Random shortcuts tried on each new solution and once per batch on the best one
-   *  (0 = off, the default): two points on the path joined by a straight motion when that
-   *  is cheaper and valid (beyond the paper; docs/planner.md). */
+   *  (100, the default; 0 = off, as in the paper): two points on the path joined by a
+   *  straight motion, or one waypoint pulled toward its neighbours, when that is cheaper
+   *  and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }
   /** Shortcut motions are certified free by the clearance of their points where the

@@ -63,7 +63,8 @@ bool looksLikeFile(const std::string& name) {
 
 const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
 
-/** Abstract problems: our four variants, then every baseline the OMPL in use has
+/** Abstract problems: our variants (JITstar, JITstar-paper, JITstar-noShortcut and the
+ *  paper's three ablations), then every baseline the OMPL in use has
  *  (JITstar-noMP and JITstar-noGoalOpt are JITstar there). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;

@@ -79,9 +79,9 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
       target["position_tolerance"] = t.positionTolerance;
       target["orientation_tolerance"] = {t.orientationTolerance.x(), t.orientationTolerance.y(),
                                          t.orientationTolerance.z()};
-      target["parameterization"] =
-          t.parameterization == OrientationParameterization::RotationVector ? "rotation_vector"
-                                                                            : "xyz_euler_angles";
+      target["parameterization"] = t.parameterization == OrientationParameterization::RotationVector
+                                       ? "rotation_vector"
+                                       : "xyz_euler_angles";
       targets.push_back(target);
     }
     p["goal_pose"] = targets;

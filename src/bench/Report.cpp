@@ -52,7 +52,8 @@ Spread spreadOf(std::vector<double> values) {
 }
 
 bool isJitAblation(const std::string& planner) {
-  return planner == "JITstar-edge" || planner == "JITstar-sample" || planner == "JITstar-shortcut";
+  return planner == "JITstar-edge" || planner == "JITstar-sample" || planner == "JITstar-paper" ||
+         planner == "JITstar-noShortcut";
 }
 
 std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
@@ -179,7 +180,8 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
   if (!summaries.empty()) {
     os << "\n## JIT* against the best other planner\n\n"
        << "Improvement of JITstar's median over the best median of the other planners "
-          "(JIT*'s own ablations JITstar-edge, JITstar-sample and JITstar-shortcut excluded; "
+          "(JIT*'s own variants JITstar-paper, JITstar-noShortcut, JITstar-edge and JITstar-sample "
+          "excluded; "
           "JITstar-noJIT, our "
           "EIT*, included), in percent; negative: JIT* is worse. The planner compared with is "
           "named.\n\n| problem | t_init | c_init | c_final |\n|---|---|---|---|\n";

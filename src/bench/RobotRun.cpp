@@ -47,8 +47,8 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 }  // namespace
 
 bool usesMotionPerformance(const std::string& planner) {
-  return planner == "JITstar" || planner == "JITstar-shortcut" || planner == "JITstar-edge" ||
-         planner == "JITstar-sample" || planner == "JITstar-noGoalOpt";
+  return planner == "JITstar" || planner == "JITstar-paper" || planner == "JITstar-noShortcut" ||
+         planner == "JITstar-edge" || planner == "JITstar-sample" || planner == "JITstar-noGoalOpt";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

@@ -45,6 +45,9 @@ void JITstar::declareParameters() {
   declareParam<bool>("use_jit_edge", this, &JITstar::setUseJitEdge, &JITstar::getUseJitEdge, "0,1");
   declareParam<unsigned int>("ancestor_threshold", this, &JITstar::setAncestorThreshold,
                              &JITstar::getAncestorThreshold, "0:1:100");
+  declareParam<bool>("jit_edge_forward_before_solution", this,
+                     &JITstar::setJitEdgeForwardBeforeSolution,
+                     &JITstar::getJitEdgeForwardBeforeSolution, "0,1");
   declareParam<bool>("use_jit_sample", this, &JITstar::setUseJitSample, &JITstar::getUseJitSample,
                      "0,1");
   declareParam<double>("jit_sample_density", this, &JITstar::setJitSampleDensity,

@@ -63,23 +63,31 @@ double maxEdgeLength(const ob::SpaceInformationPtr& si) {
   return std::min(length, si->getMaximumExtent());
 }
 
-/** Shortcut attempts of JITstar-shortcut (the best of 10 and 30 on the paper's problems). */
-constexpr unsigned int kShortcutAttempts = 10;
+/** What a JIT* variant of the registry turns off of the default planner. */
+struct JitVariant {
+  bool edge{true};       ///< JIT Edge
+  bool sample{true};     ///< JIT Sample (and expansion sampling)
+  bool shortcuts{true};  ///< solution shortcutting (beyond the paper)
+  /** JIT Edge's forward walk before the first solution too (the paper's JIT Edge). */
+  bool paperEdge{false};
+};
 
-ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name, bool edge,
-                       bool sample, std::uint32_t seed, bool shortcuts = false) {
+ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
+                       std::uint32_t seed, JitVariant v = {}) {
   auto p = std::make_shared<JITstar>(si, name);
-  p->setUseJitEdge(edge);
-  p->setUseJitSample(sample);
-  // Solution shortcutting is beyond the paper and off by default (docs/planner.md):
-  // only JITstar-shortcut uses it.
-  p->setShortcutAttempts(shortcuts ? kShortcutAttempts : 0);
+  p->setUseJitEdge(v.edge);
+  p->setUseJitSample(v.sample);
+  if (!v.shortcuts) p->setShortcutAttempts(0);
+  p->setJitEdgeForwardBeforeSolution(v.paperEdge);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
   // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
-  if (!sample) p->setExpansionFraction(0.0);
+  if (!v.sample) p->setExpansionFraction(0.0);
   if (seed != 0) p->setSeed(seed);
   return p;
 }
+
+/** The paper's JIT* with only some of its modules: no additions beyond the paper. */
+JitVariant paperModules(bool edge, bool sample) { return {edge, sample, false, true}; }
 
 void setBitParameters(og::BITstar& p) {
   p.setUseKNearest(true);
@@ -105,35 +113,40 @@ using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> kRegistry = {
       {"JITstar", [](const ob::SpaceInformationPtr& si,
-                     std::uint32_t seed) { return makeJit(si, "JITstar", true, true, seed); }},
-      // JITstar with solution shortcutting (experimental, beyond the paper).
-      {"JITstar-shortcut",
+                     std::uint32_t seed) { return makeJit(si, "JITstar", seed); }},
+      // The paper's JIT*: no solution shortcutting, JIT Edge in both searches from the
+      // start.
+      {"JITstar-paper",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-shortcut", true, true, seed, true);
+         return makeJit(si, "JITstar-paper", seed, paperModules(true, true));
        }},
+      // The default JIT* without solution shortcutting (an ablation).
+      {"JITstar-noShortcut",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-noShortcut", seed, {true, true, false, false});
+       }},
+      // The paper's ablations: our EIT* (no JIT module), JIT Edge only, JIT Sample only.
       {"JITstar-noJIT",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-noJIT", false, false, seed);
+         return makeJit(si, "JITstar-noJIT", seed, paperModules(false, false));
        }},
       {"JITstar-edge",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-edge", true, false, seed);
+         return makeJit(si, "JITstar-edge", seed, paperModules(true, false));
        }},
       {"JITstar-sample",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-sample", false, true, seed);
+         return makeJit(si, "JITstar-sample", seed, paperModules(false, true));
        }},
       // JIT* without the motion-performance module: the same planner, which a robot
       // problem leaves unconfigured (on abstract problems identical to JITstar).
-      {"JITstar-noMP",
-       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-noMP", true, true, seed);
-       }},
+      {"JITstar-noMP", [](const ob::SpaceInformationPtr& si,
+                          std::uint32_t seed) { return makeJit(si, "JITstar-noMP", seed); }},
       // JIT* with the motion-performance module but without x*_goal on pose-goal
       // samples (an ablation; on abstract problems identical to JITstar).
       {"JITstar-noGoalOpt",
        [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         return makeJit(si, "JITstar-noGoalOpt", true, true, seed);
+         return makeJit(si, "JITstar-noGoalOpt", seed);
        }},
       {"RRTConnect",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {

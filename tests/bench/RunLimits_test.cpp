@@ -113,7 +113,7 @@ TEST(RunPlanner, PassesTheCheckersExactClearanceOnSoThatShortcutsAreCertified) {
   // re-validation rejects.
   const Problem problem = makeRandomRectangles(16, 1);
   RunRequest request;
-  request.planner = "JITstar-shortcut";
+  request.planner = "JITstar";
   request.seed = 1;
   request.timeLimit = 1e6;
   request.maxIterations = 10000;

@@ -184,13 +184,16 @@ TEST(EdgeValidator, APlannerWithABatchCheckerFindsTheSamePaths) {
   // JIT* on RR R^8 through a width-4 batch checker and through the plain box checker:
   // the same path, point by point, after the same iterations.
   const Problem problem = makeRandomRectangles(8, 1);
-  const auto plain = testing::solve(problem, 3000, 3);
+  // Without shortcutting: its motions are certified by the box checker's clearance, which
+  // the recording checker does not pass on.
+  const auto plain = testing::solve(problem, 3000, 3, [](JITstar& p) { p.setShortcutAttempts(0); });
   auto setup = makeSetup(problem);
   auto recorder =
       std::make_shared<RecordingBatchChecker>(setup.si, setup.si->getStateValidityChecker(), 4);
   setup.si->setStateValidityChecker(recorder);
   JITstar planner(setup.si);
   planner.setSeed(3);
+  planner.setShortcutAttempts(0);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
   const auto status = planner.solve(ompl::base::IterationTerminationCondition(3000));

@@ -104,9 +104,11 @@ class MixedKeysTest : public ::testing::Test {
     setup_ = makeSetup(problem_);
     planner_ = std::make_unique<JITstar>(setup_.si);
     planner_->setAlpha(0.5);
-    // The stop rules alone: no JIT Edge shortcuts or surrogates, no JIT samples.
+    // The stop rules alone: no JIT Edge shortcuts or surrogates, no JIT samples, no
+    // solution shortcuts.
     planner_->setUseJitEdge(false);
     planner_->setUseJitSample(false);
+    planner_->setShortcutAttempts(0);
     planner_->setAdmissibleStop(admissibleStop);
     planner_->setStatePenalty([](const ompl::base::State* s) {
       const auto* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;

@@ -34,7 +34,8 @@ class JITstar::Impl::TestAccess {
   VertexId goal() const { return impl_->goals_.front(); }
   double bestCost() const { return impl_->bestCost_; }
   /** Pretends a solution of this cost is known (the informed set shrinks to it). */
-  void setBestCost(double c) { impl_->bestCost_ = c; }
+  /** A solution of cost c is known (and no dearer graph path is a candidate). */
+  void setBestCost(double c) { impl_->bestCost_ = impl_->searchBound_ = c; }
   bool usesHyperspheroid() const { return impl_->phs_ != nullptr; }
   double informedMeasure() const { return impl_->informedMeasure(); }
   std::uint32_t sparseLevel() const { return impl_->sparseLevel_; }

@@ -20,7 +20,7 @@ TEST(SolutionShortcut, LowersTheFinalCostOnTheSameIterationBudget) {
   // RR R^8 instance 2: without shortcuts JIT* keeps one any-angle path (cost 1.599) from
   // 10^4 to 10^6 iterations.
   const Problem problem = makeRandomRectangles(8, 2);
-  const auto without = solve(problem, 10000, 2);
+  const auto without = solve(problem, 10000, 2, [](JITstar& p) { p.setShortcutAttempts(0); });
   const auto with = solve(problem, 10000, 2, [](JITstar& p) { p.setShortcutAttempts(10); });
   ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
   ASSERT_EQ(without.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -86,7 +86,7 @@ TEST(SolutionShortcut, DearerGraphPathsAreShortenedAsCandidates) {
   EXPECT_EQ(without.stats.candidatePaths, 0u);
   EXPECT_LT(with.cost, 0.8 * without.cost) << "with " << with.cost << ", without " << without.cost;
   // Without shortcutting there are no candidates either.
-  const auto plain = solve(problem, 2000, 1);
+  const auto plain = solve(problem, 2000, 1, [](JITstar& p) { p.setShortcutAttempts(0); });
   EXPECT_EQ(plain.stats.candidatePaths, 0u);
 }
 
@@ -111,10 +111,10 @@ TEST(SolutionShortcut, ChecksAtTheResolutionWhereTheCheckerHasNoExactClearance) 
   EXPECT_EQ(planner.statistics().certifiedMotions, 0u);
 }
 
-TEST(SolutionShortcut, ParameterIsDeclaredAndDefaultsOff) {
+TEST(SolutionShortcut, ParametersAreDeclaredWithTheirDefaults) {
   const auto setup = makeSetup(makeNarrowPassage(4));
   JITstar planner(setup.si);
-  EXPECT_EQ(planner.getShortcutAttempts(), 0u);
+  EXPECT_EQ(planner.getShortcutAttempts(), 100u);
   EXPECT_TRUE(planner.params().setParam("shortcut_attempts", "10"));
   EXPECT_EQ(planner.getShortcutAttempts(), 10u);
   EXPECT_TRUE(planner.getShortcutCertificate());

@@ -44,6 +44,9 @@ void jitstarData(const ProblemSetup& setup, unsigned iterations, ob::PlannerData
                  bool untilSolved = false) {
   JITstar planner(setup.si);
   planner.setSeed(3);
+  // Without shortcutting: its small improvements prune the graph, and restart both
+  // searches, at almost every batch, so that the trees at one moment can be empty.
+  planner.setShortcutAttempts(0);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
   ob::IterationTerminationCondition cap(iterations);

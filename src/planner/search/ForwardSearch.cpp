@@ -204,7 +204,8 @@ void JITstar::Impl::iterateForwardSearch() {
   if (gs + c + targetCostToGoHeuristic >= searchBound_ || gs + c >= g(t)) return;
   connectForward(t, s, c);
   expandForward(t);
-  if (settings_.useJitEdge) jitEdgeForward(s, t);
+  if (settings_.useJitEdge && (settings_.jitEdgeForwardBeforeSolution || hasExactSolution()))
+    jitEdgeForward(s, t);
 }
 
 }  // namespace jitstar
