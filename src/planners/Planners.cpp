@@ -106,6 +106,38 @@ class SafeAorrtc : public og::AORRTC {
     aox_planner = std::make_shared<og::AOXRRTConnect>(si);
   }
 };
+
+/** AORRTC without its path simplification, an ablation baseline: the same loop of
+ *  cost-bounded AOX RRT-Connect searches (each restarted after a solution, or when the
+ *  inner planner asks for it), every path kept as found. It measures how much of
+ *  AORRTC's convergence comes from OMPL's PathSimplifier. */
+class AorrtcWithoutSimplification : public SafeAorrtc {
+ public:
+  using SafeAorrtc::SafeAorrtc;
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    do {
+      if (pdef_->hasExactSolution()) aox_planner->setPathCost(bestCost_.value());
+      const ob::PlannerStatus status = aox_planner->solve(ptc);
+      if (status == ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE ||
+          status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL)
+        return status;
+      if (status == ob::PlannerStatus::EXACT_SOLUTION) {
+        ob::PathPtr path = aox_planner->getFoundPath();
+        if (!path) path = pdef_->getSolutionPath();
+        if (path && path->length() < bestCost_.value()) {
+          bestPath_ = path;
+          bestCost_ = ob::Cost(path->length());
+          pdef_->addSolutionPath(bestPath_, false, 0.0, getName());
+        }
+        reset(true);
+      } else if (aox_planner->internalResetCondition()) {
+        reset(false);
+      }
+    } while (!ptc);
+    return pdef_->hasExactSolution() ? ob::PlannerStatus::EXACT_SOLUTION
+                                     : ob::PlannerStatus::TIMEOUT;
+  }
+};
 #endif
 
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
@@ -223,6 +255,13 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"AORRTC",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
          auto p = std::make_shared<SafeAorrtc>(si);
+         p->setRange(maxEdgeLength(si));
+         return p;
+       }},
+      {"AORRTC-noSimplify",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<AorrtcWithoutSimplification>(si);
+         p->setName("AORRTC-noSimplify");
          p->setRange(maxEdgeLength(si));
          return p;
        }},
