@@ -152,7 +152,7 @@ void JITstar::Impl::handleSolution(VertexId goal) {
   }
   // Only with shortcutting (the bound is bestCost_ otherwise): a dearer path of the graph
   // than the shortened best one, which may shorten to below it.
-  if (shortenCandidate(path) < bestCost_) {
+  if (shortcut_ && shortenCandidate(path) < bestCost_) {
     for (auto* s : bestPath_) si_->freeState(s);
     bestPath_ = std::move(path);
     bestCost_ = shortcut_->cost(bestPath_);
