@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ompl/base/StateValidityChecker.h>
 
+#include "hardening/Sanitizers.h"
 #include "jitstar/Problem.h"
 #include "planner/PlannerHarness.h"
 #include "support/PathAssertions.h"
@@ -42,8 +43,12 @@ TEST(SolutionShortcut, CertifiedPathsPassTheExactRevalidationWhereDiscreteChecks
   };
   // RR R^8 and R^16 (instance 1) with 100 attempts: seeds whose discretely checked path
   // was rejected at this budget (6 of 16 seeds 1-8 were).
-  const std::vector<Case> cases = {{makeRandomRectangles(8, 1), {1, 5}},
-                                   {makeRandomRectangles(16, 1), {5}}};
+  // Under the sanitizers one of them (the discrete checks of 25,000 points per shortcut
+  // dominate there).
+  const std::vector<Case> cases = testing::kUnderSanitizer
+                                      ? std::vector<Case>{{makeRandomRectangles(8, 1), {1}}}
+                                      : std::vector<Case>{{makeRandomRectangles(8, 1), {1, 5}},
+                                                          {makeRandomRectangles(16, 1), {5}}};
   int rejectedWithout = 0;
   for (const auto& [problem, seeds] : cases) {
     for (std::uint32_t seed : seeds) {
