@@ -105,7 +105,7 @@ struct JITstarSettings {
   double rewireFactor{1.001};
   bool useKNearest{true};
   bool useGraphPruning{true};
-  unsigned int initialSparseChecks{1};
+  unsigned int initialSparseChecks{31};
   bool useJitEdge{true};
   unsigned int ancestorThreshold{4};
   bool jitEdgeForwardBeforeSolution{false};
@@ -174,7 +174,11 @@ class JITstar : public ompl::base::Planner {
   /** Prune states that cannot improve the solution before each new batch. */
   void setUseGraphPruning(bool b) { settings_.useGraphPruning = b; }
   bool getUseGraphPruning() const { return settings_.useGraphPruning; }
-  /** Initial number of sparse checks per reverse-search edge (1 = the midpoint). */
+  /** Initial number of sparse checks per reverse-search edge: evenly spaced points, at
+   *  every batch (31, the default; 1 = the midpoint, as in EIT* and the paper). The level
+   *  grows to 2L + 1 on each blocked reverse-tree edge, and an edge with no more points
+   *  than that is checked in full. More points up front find blocked edges in the reverse
+   *  search, before the forward search pays full checks for them (docs/planner.md). */
   void setInitialSparseChecks(unsigned int n);
   unsigned int getInitialSparseChecks() const { return settings_.initialSparseChecks; }
   /** JIT Edge: adaptive ancestor shortcuts. */

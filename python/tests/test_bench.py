@@ -13,7 +13,7 @@ import jitstar
 from conftest import run_cli
 
 CAMPAIGN = dict(problems="np4,rr4@2", planners="JITstar,RRTConnect", runs=2,
-                max_iterations=300, time=30.0, warmup=0.0, figures=False)
+                max_iterations=3000, time=30.0, warmup=0.0, figures=False)
 
 
 def test_bench_rows_equal_the_clis(cli, tmp_path):
@@ -28,7 +28,7 @@ def test_bench_rows_equal_the_clis(cli, tmp_path):
 
     cli_out = tmp_path / "cli"
     run_cli(cli, "bench", "--problems", CAMPAIGN["problems"], "--planners",
-            CAMPAIGN["planners"], "--runs", 2, "--max-iterations", 300, "--time", 30,
+            CAMPAIGN["planners"], "--runs", 2, "--max-iterations", 3000, "--time", 30,
             "--warmup", 0, "--no-figures", "--out", cli_out)
     with open(cli_out / "kpi.csv", newline="") as f:
         expected = list(csv.DictReader(f))

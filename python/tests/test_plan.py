@@ -73,13 +73,13 @@ def test_problem_equals_cli(cli):
 
 
 def test_plan_problem_dict_and_file_equal_cli(cli, tmp_path):
-    problem = jitstar.problem(type="rr", dim=2, seed=9)
+    problem = jitstar.problem(type="rr", dim=3, seed=7)
     path = tmp_path / "problem.json"
     path.write_text(json.dumps(problem))
-    expected = cli_plan(cli, tmp_path, "--problem", path, "--max-iterations", 250)
-    assert_same_result(jitstar.plan(problem=problem, max_iterations=250), expected)
-    assert_same_result(jitstar.plan(problem=str(path), max_iterations=250), expected)
-    assert_same_result(jitstar.plan(problem=path, max_iterations=250), expected)
+    expected = cli_plan(cli, tmp_path, "--problem", path, "--max-iterations", 2500)
+    assert_same_result(jitstar.plan(problem=problem, max_iterations=2500), expected)
+    assert_same_result(jitstar.plan(problem=str(path), max_iterations=2500), expected)
+    assert_same_result(jitstar.plan(problem=path, max_iterations=2500), expected)
 
 
 def test_repeated_plans_are_repeatable():

@@ -68,7 +68,8 @@ struct JitVariant {
   bool edge{true};       ///< JIT Edge
   bool sample{true};     ///< JIT Sample (and expansion sampling)
   bool shortcuts{true};  ///< solution shortcutting (beyond the paper)
-  /** JIT Edge's forward walk before the first solution too (the paper's JIT Edge). */
+  /** The paper's rules where the default goes beyond them: JIT Edge's forward walk
+   *  before the first solution too, one initial sparse check per reverse-search edge. */
   bool paperEdge{false};
 };
 
@@ -79,6 +80,8 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   p->setUseJitSample(v.sample);
   if (!v.shortcuts) p->setShortcutAttempts(0);
   p->setJitEdgeForwardBeforeSolution(v.paperEdge);
+  // The paper's planner (and EIT*) check one point of each reverse-search edge first.
+  if (v.paperEdge) p->setInitialSparseChecks(1);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
   // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
   if (!v.sample) p->setExpansionFraction(0.0);

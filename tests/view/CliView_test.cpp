@@ -45,8 +45,11 @@ TEST(CliView, AbstractPlanInR2WritesTheObstaclesPathAndBothTrees) {
   JITSTAR_REQUIRE_THREE();
   TempDir dir;
   const std::string view = dir.file("np2.html"), out = dir.file("np2.json");
-  const auto r = runCli("plan --type np --dim 2 --max-iterations 2000 --seed 2 --out " +
-                        shellQuote(out) + " --view " + shellQuote(view));
+  // The paper's JIT*: the default's shortcuts prune and restart both searches at almost
+  // every batch, so that its trees at the last iteration can be empty.
+  const auto r = runCli(
+      "plan --type np --dim 2 --planner JITstar-paper --max-iterations 2000 --seed 2 --out " +
+      shellQuote(out) + " --view " + shellQuote(view));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   const auto data = testing::viewData(readFile(view));
   ASSERT_TRUE(data.is_object());

@@ -44,9 +44,12 @@ void jitstarData(const ProblemSetup& setup, unsigned iterations, ob::PlannerData
                  bool untilSolved = false) {
   JITstar planner(setup.si);
   planner.setSeed(3);
-  // Without shortcutting: its small improvements prune the graph, and restart both
-  // searches, at almost every batch, so that the trees at one moment can be empty.
+  // The paper's JIT*: the default's shortcuts prune the graph, and restart both searches,
+  // at almost every batch, and its 31 initial sparse checks make the reverse search take
+  // more iterations to reach the start again, so that the trees at one moment can be empty.
   planner.setShortcutAttempts(0);
+  planner.setInitialSparseChecks(1);
+  planner.setJitEdgeForwardBeforeSolution(true);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
   ob::IterationTerminationCondition cap(iterations);
