@@ -9,10 +9,10 @@
 
 namespace jitstar {
 
-/** Planner names: JITstar, JITstar-shortcut, JITstar-noJIT, JITstar-edge, JITstar-sample,
- * JITstar-noMP, JITstar-noGoalOpt, and
- * OMPL's RRTConnect, RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar when the
- * OMPL in use has it). */
+/** Planner names: JITstar, JITstar-paper, JITstar-noShortcut, JITstar-noJIT, JITstar-edge,
+ * JITstar-sample, JITstar-noMP, JITstar-noGoalOpt, and OMPL's RRTConnect, RRTsharp,
+ * InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar, BLITstar, AORRTC and the
+ * ablation AORRTC-noSimplify when the OMPL in use has them). */
 std::vector<std::string> plannerNames();
 
 /** Allocates a planner by name, with PDT's benchmark parameters (maxEdgeLength: the
