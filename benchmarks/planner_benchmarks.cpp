@@ -68,9 +68,15 @@ void BM_NeighbourQuery(benchmark::State& state) {
     graph.add(s.get());
   }
   graph.setNeighbourhood(true, 1.001, setup.si->getSpaceMeasure());
+  const auto search = state.range(2) == 0 ? jitstar::planner::Graph::Search::Gnat
+                                          : jitstar::planner::Graph::Search::Scan;
   jitstar::planner::VertexId id = 0;
   for (auto _ : state) {
-    graph.startBatch(setup.si->getSpaceMeasure());  // drop the cache: a real query each time
+    // Drop the cache: a real query each time. After startBatch alone a scanned vertex's k
+    // nearest would be updated from its cached ones, not found again; setSearch (cheap for
+    // the scan, which keeps no index) forgets those too.
+    if (search == jitstar::planner::Graph::Search::Scan) graph.setSearch(search);
+    graph.startBatch(setup.si->getSpaceMeasure());
     benchmark::DoNotOptimize(graph.neighbours(id));
     id = static_cast<jitstar::planner::VertexId>((id + 1) % n);
   }

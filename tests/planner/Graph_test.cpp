@@ -85,5 +85,44 @@ TEST(Graph, UpdatedNeighbourhoodsEqualExactOnesAcrossBatches) {
   EXPECT_GT(checked, 3000u);
 }
 
+TEST(Graph, GrowingKIsServedByTheReserveWithoutRescans) {
+  // k grows with the graph (k = ceil(eta (e + e/n) ln q)); the nearest kept beyond k at a
+  // scan let the k nearest be updated after it grows instead of scanning every vertex.
+  Space space(8);
+  Graph g(space.si);
+  g.setNeighbourhood(true, 1.001, 1.0);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::vector<double>> coords;
+  const auto add = [&](int count) {
+    for (int i = 0; i < count; ++i) {
+      ompl::base::ScopedState<> s(space.si);
+      std::vector<double> x(space.dim);
+      for (unsigned d = 0; d < space.dim; ++d) s[d] = x[d] = u(rng);
+      const VertexId id = g.add(s.get());
+      if (coords.size() <= id) coords.resize(id + 1);
+      coords[id] = x;
+    }
+  };
+  add(200);
+  g.startBatch(1.0);
+  const std::size_t k0 = g.k();
+  for (VertexId id : g.ids()) g.neighbours(id);
+  EXPECT_EQ(g.neighbourScans(), 200u);
+  std::vector<VertexId> old = g.ids();
+  // Grow by about 3.5x: k rises by a few, fewer than the reserve holds.
+  for (int batch = 0; batch < 5; ++batch) {
+    add(100);
+    g.startBatch(1.0);
+    for (VertexId id : g.ids()) {
+      EXPECT_EQ(g.neighbours(id), exactNearest(g, coords, id)) << "vertex " << id;
+    }
+  }
+  ASSERT_GT(g.k(), k0);
+  ASSERT_LE(g.k() - k0, Graph::kNeighbourReserve);
+  // Only the new vertices were scanned.
+  EXPECT_EQ(g.neighbourScans(), 700u);
+}
+
 }  // namespace
 }  // namespace jitstar

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <boost/math/constants/constants.hpp>
 #include <cmath>
+#include <limits>
 
 namespace jitstar::planner {
 
@@ -117,22 +118,21 @@ void Graph::computeNeighbourhoodSize(double informedMeasure) {
 const std::vector<VertexId>& Graph::neighbours(VertexId id) {
   Vertex& v = vertices_[id];
   if (v.neighboursVersion == version_) return v.neighbours;
-  auto& out = v.neighbours;  // updateNeighbours reads the previous list before replacing it
+  auto& out = v.neighbours;
   if (scanning()) {
     const bool update =
         useKNearest_ && v.neighboursEpoch == epoch_ && v.neighboursK >= k_ && v.neighboursK > 0;
     if (update) {
-      updateNeighbours(id, out);
+      updateNeighbours(id);
     } else {
-      out.clear();
-      scanNeighbours(id, out);
+      scanNeighbours(id);
     }
     v.neighboursVersion = version_;
     v.neighboursEpoch = epoch_;
     v.neighboursSerial = added_.size();
-    v.neighboursK = useKNearest_ ? k_ : 0;
     return out;
   }
+  v.neighbourReserve.clear();
   v.neighboursK = 0;
   out.clear();
   if (useKNearest_) {
@@ -172,56 +172,86 @@ bool Graph::scanning() const {
   return search_ == Search::Scan || dimension_ >= kScanFromDimension || alive_ <= kScanUpToVertices;
 }
 
-void Graph::scanNeighbours(VertexId id, std::vector<VertexId>& out) {
-  // Squared distances to every other vertex, then the k smallest (or those within r),
-  // ordered by (distance, id): exact and independent of any randomness.
-  const double* x = coords_.data() + id * dimension_;
-  ranked_.clear();
-  const double r2 = useKNearest_ ? kInf : radius_ * radius_;
-  for (VertexId other : ids()) {
-    if (other == id) continue;
-    const double* y = coords_.data() + other * dimension_;
-    double d2 = 0.0;
-    for (std::size_t i = 0; i < dimension_; ++i) {
-      const double d = x[i] - y[i];
-      d2 += d * d;
-    }
-    if (d2 <= r2) ranked_.emplace_back(d2, other);
-  }
-  if (useKNearest_ && ranked_.size() > k_) {
-    std::nth_element(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(k_),
-                     ranked_.end());
-    ranked_.resize(k_);
-  }
-  std::sort(ranked_.begin(), ranked_.end());
-  for (const auto& r : ranked_) out.push_back(r.second);
-}
-
-void Graph::updateNeighbours(VertexId id, std::vector<VertexId>& out) {
-  // Candidates: the previous neighbours (a superset of the k' nearest of the vertices then,
-  // addNow may have appended some) and every vertex added since; the k smallest by
-  // (squared distance, id) are what a full scan would return.
+void Graph::scanNeighbours(VertexId id) {
+  // Squared distances to every other vertex, then the k + kNeighbourReserve smallest (or
+  // those within r), ordered by (distance, id): exact and independent of any randomness.
+  // (Measured with BM_NeighbourQuery: a partial-distance search, stopping each sum at the
+  // k-th best so far, was 1.5-1.7x slower in R^8 and R^16; its branches cost more than
+  // the additions they save.)
+  ++scans_;
   Vertex& v = vertices_[id];
   const double* x = coords_.data() + id * dimension_;
-  const auto d2 = [&](VertexId other) {
-    const double* y = coords_.data() + other * dimension_;
-    double s = 0.0;
-    for (std::size_t i = 0; i < dimension_; ++i) {
-      const double d = x[i] - y[i];
-      s += d * d;
-    }
-    return s;
-  };
   ranked_.clear();
-  for (VertexId n : v.neighbours) ranked_.emplace_back(d2(n), n);
+  const bool kNearest = useKNearest_;
+  const double r2 = kNearest ? kInf : radius_ * radius_;
+  for (VertexId other : ids()) {
+    if (other == id) continue;
+    const double d2 = squaredDistance(x, other);
+    if (d2 <= r2) ranked_.emplace_back(d2, other);
+  }
+  const std::size_t wanted = k_ + kNeighbourReserve;
+  if (kNearest) {
+    if (ranked_.size() > wanted) {
+      std::nth_element(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(wanted),
+                       ranked_.end());
+      ranked_.resize(wanted);
+      v.neighboursK = wanted;
+    } else {
+      v.neighboursK = std::numeric_limits<std::size_t>::max();  // every other vertex
+    }
+  } else {
+    v.neighboursK = 0;
+  }
+  std::sort(ranked_.begin(), ranked_.end());
+  keepNearest(v, kNearest ? k_ : ranked_.size());
+}
+
+void Graph::keepNearest(Vertex& v, std::size_t k) {
+  // ranked_ is sorted: its first k are the neighbours, the rest the reserve.
+  const std::size_t split = std::min(k, ranked_.size());
+  v.neighbours.clear();
+  v.neighbourReserve.clear();
+  for (std::size_t i = 0; i < split; ++i) v.neighbours.push_back(ranked_[i].second);
+  for (std::size_t i = split; i < ranked_.size(); ++i)
+    v.neighbourReserve.push_back(ranked_[i].second);
+}
+
+void Graph::updateNeighbours(VertexId id) {
+  // The previous neighbours and reserve hold the exact `known` nearest of the vertices
+  // then (addNow may have appended more to the neighbours); with every vertex added since
+  // they hold the `known` nearest of all: a vertex beyond the known-th nearest then stays
+  // beyond it. An added vertex farther than the known-th candidate cannot be among them.
+  Vertex& v = vertices_[id];
+  const double* x = coords_.data() + id * dimension_;
+  ranked_.clear();
+  for (VertexId n : v.neighbours) ranked_.emplace_back(squaredDistance(x, n), n);
+  for (VertexId n : v.neighbourReserve) ranked_.emplace_back(squaredDistance(x, n), n);
+  const std::size_t known = v.neighboursK;
+  double bound = kInf;
+  if (known != std::numeric_limits<std::size_t>::max() && ranked_.size() >= known) {
+    std::nth_element(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(known - 1),
+                     ranked_.end());
+    bound = ranked_[known - 1].first;
+  }
   for (std::size_t i = v.neighboursSerial; i < added_.size(); ++i) {
-    if (added_[i] != id) ranked_.emplace_back(d2(added_[i]), added_[i]);
+    const VertexId other = added_[i];
+    if (other == id) continue;
+    const double d2 = squaredDistance(x, other);
+    if (d2 <= bound) ranked_.emplace_back(d2, other);
   }
   std::sort(ranked_.begin(), ranked_.end());
   ranked_.erase(std::unique(ranked_.begin(), ranked_.end()), ranked_.end());
-  if (ranked_.size() > k_) ranked_.resize(k_);
-  out.clear();
-  for (const auto& r : ranked_) out.push_back(r.second);
+  if (known == std::numeric_limits<std::size_t>::max()) {
+    // Every vertex is a candidate: keep k + kNeighbourReserve as a scan would.
+    const std::size_t wanted = k_ + kNeighbourReserve;
+    if (ranked_.size() > wanted) {
+      ranked_.resize(wanted);
+      v.neighboursK = wanted;
+    }
+  } else if (ranked_.size() > known) {
+    ranked_.resize(known);
+  }
+  keepNearest(v, k_);
 }
 
 void Graph::rebuildIndex() {

@@ -48,7 +48,27 @@ class Graph {
     return si_->distance(vertices_[a].state, vertices_[b].state);
   }
   std::size_t k() const { return k_; }
+  /** Neighbourhoods found by a scan of every vertex (not updated from a previous one). */
+  std::size_t neighbourScans() const { return scans_; }
   double radius() const { return radius_; }
+
+  /** Squared Euclidean distance from coordinates x (R^n spaces only: packedCoordinates()) to a
+   * vertex's, summed in coordinate order (as RealVectorStateSpace::distance sums before its square
+   * root). */
+  double squaredDistance(const double* x, VertexId other) const {
+    const double* y = coords_.data() + static_cast<std::size_t>(other) * dimension_;
+    double s = 0.0;
+    for (std::size_t i = 0; i < dimension_; ++i) {
+      const double d = x[i] - y[i];
+      s += d * d;
+    }
+    return s;
+  }
+  /** Whether the graph keeps packed coordinates (real vector state spaces). */
+  bool packedCoordinates() const { return realVector_; }
+
+  /** Nearest vertices found beyond k by a scan and kept for updates (Vertex::neighbourReserve). */
+  static constexpr std::size_t kNeighbourReserve = 8;
 
   /** How neighbours are found: GNAT, or a scan of packed coordinates (R^n only). */
   enum class Search { Auto, Gnat, Scan };
@@ -57,10 +77,14 @@ class Graph {
  private:
   bool scanning() const;
   bool usesGnat() const;
-  void scanNeighbours(VertexId id, std::vector<VertexId>& out);
-  /** The k nearest from the vertex's previous k' >= k nearest and the vertices added
-   *  since (exact: nothing was removed in between). */
-  void updateNeighbours(VertexId id, std::vector<VertexId>& out);
+  /** The k nearest into v.neighbours and the next kNeighbourReserve into
+   *  v.neighbourReserve (k-nearest; r-disc: all within r into v.neighbours). */
+  void scanNeighbours(VertexId id);
+  /** The k nearest from the vertex's previous exact nearest (neighbours and reserve, at
+   *  least k of them) and the vertices added since (exact: nothing was removed between). */
+  void updateNeighbours(VertexId id);
+  /** Splits the sorted ranked_ into v.neighbours (its first k) and v.neighbourReserve. */
+  void keepNearest(Vertex& v, std::size_t k);
   void rebuildIndex();
   void computeNeighbourhoodSize(double informedMeasure);
 
@@ -76,6 +100,7 @@ class Graph {
   std::size_t dimension_{0};
   std::vector<double> coords_;
   std::vector<std::pair<double, VertexId>> ranked_;
+  std::size_t scans_{0};
   Search search_{Search::Auto};
   std::uint64_t version_{1};
   // Vertices added since the last removal (epoch), in order: a batch only adds vertices,

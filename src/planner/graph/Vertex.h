@@ -59,7 +59,12 @@ struct Vertex {
   // How the cached k nearest were found, for updating them after a batch (Graph::neighbours).
   std::uint64_t neighboursEpoch{0};  ///< the graph's epoch (no removal since) at the scan
   std::size_t neighboursSerial{0};   ///< vertices added before it (Graph's addition log)
-  std::size_t neighboursK{0};        ///< k then (0: not a k-nearest scan)
+  /** How many nearest vertices neighbours and then neighbourReserve hold exactly, at the
+   *  scan or update (0: not a k-nearest scan; SIZE_MAX: every other vertex). */
+  std::size_t neighboursK{0};
+  /** The next nearest after the k of neighbours (Graph::kNeighbourReserve of them at a
+   *  scan): k grows with the graph, and they let the k nearest be updated, not rescanned. */
+  std::vector<VertexId> neighbourReserve;
 };
 
 }  // namespace jitstar::planner

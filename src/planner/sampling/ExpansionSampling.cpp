@@ -14,6 +14,7 @@
 // connectivity, and a goal between shelf boards is often a risky state itself. JIT Edge
 // rests in the reverse search of a stalled batch (ReverseSearch.cpp).
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
 #include <cmath>
@@ -84,10 +85,15 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     // that the tree grows toward the space it has not reached (RRT's Voronoi bias); now
     // and then the start, for a start in a pocket (in the tree's competition the start
     // would win most draws: it usually lies amid the space, the goal at its edge).
+    // By squared distance from the graph's packed coordinates where it has them (R^n).
     VertexId centre = planner::kNoVertex;
     double best = planner::kInf;
+    const double* x = graph_.packedCoordinates()
+                          ? target->as<ompl::base::RealVectorStateSpace::StateType>()->values
+                          : nullptr;
     const auto consider = [&](VertexId id) {
-      const double d = si_->distance(graph_[id].state, target);
+      const double d =
+          x != nullptr ? graph_.squaredDistance(x, id) : si_->distance(graph_[id].state, target);
       if (d < best) {
         best = d;
         centre = id;
@@ -102,6 +108,7 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
         consider(tree[static_cast<std::size_t>(rng_.uniformInt(0, last))]);
     }
     if (centre == planner::kNoVertex || !(best > 0.0)) continue;
+    if (x != nullptr) best = std::sqrt(best);
     si_->getStateSpace()->interpolate(graph_[centre].state, target,
                                       std::min(1.0, expansionStep_ / best), scratch_);
     if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
