@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "jitstar/BatchValidity.h"
 
@@ -43,7 +44,7 @@ bool EdgeValidator::checkPoint(const ompl::base::State* a, const ompl::base::Sta
   return isValid(scratch_);
 }
 
-bool EdgeValidator::checkPoints(const ompl::base::State* a, const ompl::base::State* b) {
+const BatchValidityChecker* EdgeValidator::batchChecker() {
   // The checker may be replaced between solves: look it up again only when it changed (a
   // cross-cast per edge check would cost the box problems' cheap checks a few percent).
   const ompl::base::StateValidityCheckerPtr& checker = si_->getStateValidityChecker();
@@ -51,23 +52,65 @@ bool EdgeValidator::checkPoints(const ompl::base::State* a, const ompl::base::St
     checkerSeen_ = checker;
     batch_ = dynamic_cast<const BatchValidityChecker*>(checker.get());
   }
-  const BatchValidityChecker* batch = batch_;
+  return batch_;
+}
+
+template <typename Generate>
+bool EdgeValidator::checkGenerated(const ompl::base::State* a, const ompl::base::State* b,
+                                   Generate&& generate) {
+  const BatchValidityChecker* batch = batchChecker();
   const std::size_t width = batch != nullptr ? batch->batchWidth() : 1;
-  if (width <= 1) {
-    for (const double t : ts_)
-      if (!checkPoint(a, b, t)) return false;
-    return true;
-  }
+  if (width <= 1) return generate([&](double t) { return checkPoint(a, b, t); });
   while (group_.size() < width) group_.push_back(si_->allocState());
-  for (std::size_t i = 0; i < ts_.size(); i += width) {
-    const std::size_t n = std::min(width, ts_.size() - i);
-    for (std::size_t j = 0; j < n; ++j)
-      si_->getStateSpace()->interpolate(a, b, ts_[i + j], group_[j]);
-    counters_.stateChecks += n;
-    if (!batch->allValid(group_.data(), n)) return false;
+  std::size_t filled = 0;
+  const auto flush = [&] {
+    counters_.stateChecks += filled;
+    const bool valid = batch->allValid(group_.data(), filled);
+    filled = 0;
+    return valid;
+  };
+  const bool complete = generate([&](double t) {
+    si_->getStateSpace()->interpolate(a, b, t, group_[filled++]);
+    return filled < width || flush();
+  });
+  if (!complete) return false;
+  return filled == 0 || flush();
+}
+
+bool EdgeValidator::checkPoints(const ompl::base::State* a, const ompl::base::State* b) {
+  return checkGenerated(a, b, [this](auto&& emit) {
+    for (const double t : ts_)
+      if (!emit(t)) return false;
+    return true;
+  });
+}
+
+namespace {
+/** The interior points i / n, 0 < i < n, in bisection order (every index has one lowest
+ *  set bit: strides from coarse to fine visit each once), except the multiples of skip
+ *  (0: none). */
+template <typename Emit>
+bool bisectionPoints(std::uint64_t n, std::uint64_t skip, Emit&& emit) {
+  std::uint64_t top = 1;
+  while (top < n) top <<= 1;
+  for (std::uint64_t stride = top; stride >= 1; stride >>= 1) {
+    const std::uint64_t step = 2 * stride;
+    // i mod skip, kept by addition: no division per point.
+    std::uint64_t rest = skip > 0 ? stride % skip : 1;
+    const std::uint64_t stepRest = skip > 0 ? step % skip : 0;
+    for (std::uint64_t i = stride; i < n; i += step) {
+      if (skip == 0 || rest != 0) {
+        if (!emit(static_cast<double>(i) / static_cast<double>(n))) return false;
+      }
+      if (skip > 0) {
+        rest += stepRest;
+        if (rest >= skip) rest -= skip;
+      }
+    }
   }
   return true;
 }
+}  // namespace
 
 bool EdgeValidator::sparseValid(VertexId a, VertexId b, std::uint32_t level) {
   Record& r = records_[undirectedKey(a, b)];
@@ -105,18 +148,10 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
   // that coincides with one of the sparse check's points was checked already.
   const std::uint64_t m = r.level + 1;
   const std::uint64_t n = segments(sa, sb);
-  std::uint64_t top = 1;
-  while (top < n) top <<= 1;
-  // Every index in (0, n) has one lowest set bit: visiting strides from coarse to fine
-  // visits each interior point once, in bisection order.
-  ts_.clear();
-  for (std::uint64_t stride = top; stride >= 1; stride >>= 1) {
-    for (std::uint64_t i = stride; i < n; i += 2 * stride) {
-      if (r.level > 0 && (i * m) % n == 0) continue;
-      ts_.push_back(static_cast<double>(i) / static_cast<double>(n));
-    }
-  }
-  if (!checkPoints(sa, sb)) {
+  // A point i / n coincides with a sparse one (a multiple of 1 / m) iff n | i m, i.e. iff
+  // i is a multiple of n / gcd(n, m).
+  const std::uint64_t skip = r.level > 0 ? n / std::gcd(n, m) : 0;
+  if (!checkGenerated(sa, sb, [n, skip](auto&& emit) { return bisectionPoints(n, skip, emit); })) {
     r.invalid = true;
     return false;
   }
@@ -127,13 +162,7 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
 bool EdgeValidator::motionValid(const ompl::base::State* a, const ompl::base::State* b) {
   ++counters_.edgeChecks;
   const std::uint64_t n = segments(a, b);
-  std::uint64_t top = 1;
-  while (top < n) top <<= 1;
-  ts_.clear();
-  for (std::uint64_t stride = top; stride >= 1; stride >>= 1)
-    for (std::uint64_t i = stride; i < n; i += 2 * stride)
-      ts_.push_back(static_cast<double>(i) / static_cast<double>(n));
-  return checkPoints(a, b);
+  return checkGenerated(a, b, [n](auto&& emit) { return bisectionPoints(n, 0, emit); });
 }
 
 bool EdgeValidator::sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,

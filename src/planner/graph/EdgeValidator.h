@@ -85,6 +85,14 @@ class EdgeValidator {
    *  the checker's batch width where it is a BatchValidityChecker (BatchValidity.h) with
    *  a width above 1 (the same verdict; a group's states are counted as checked). */
   bool checkPoints(const ompl::base::State* a, const ompl::base::State* b);
+  /** The same for the points that generate(emit) passes to emit, in that order, without
+   *  a list: emit(t) returns false once the motion is invalid, and generate returns false
+   *  if it stopped so. A full check visits hundreds of points and usually fails on one
+   *  of the first: building the list cost more than checking those. */
+  template <typename Generate>
+  bool checkGenerated(const ompl::base::State* a, const ompl::base::State* b, Generate&& generate);
+  /** The batch checker of the current validity checker (null if it is none). */
+  const BatchValidityChecker* batchChecker();
 
   ompl::base::SpaceInformationPtr si_;
   Graph& graph_;
