@@ -135,6 +135,46 @@ void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
     if (!planners.count(planner)) continue;
     RunRequest r = requestFor(c, *problem, {problem->name, planner, 0});
     r.timeLimit = std::min(r.timeLimit, c.warmupTime);
+    // The warm-up runs in this process (the runs' children inherit what it warmed), where
+    // no deadline can stop a planner that overruns its termination condition (OMPL
+    // 2.0.2's BLIT* can hang): a child tries it first, under the runs' deadline, and the
+    // planner is warmed up here only if that child came back.
+    std::fflush(nullptr);
+    const pid_t pid = fork();
+    if (pid < 0) throw BenchError("cannot start a warm-up: fork failed");
+    if (pid == 0) {
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+      try {
+        runPlanner(problem->make(0), r);
+      } catch (const std::exception&) {
+      }
+      std::fflush(nullptr);
+      _exit(0);
+    }
+    const double deadline = 2.0 * r.timeLimit + 30.0;
+    const auto started = Clock::now();
+    bool returned = false;
+    while (true) {
+      int status = 0;
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        returned = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        break;
+      }
+      if (std::chrono::duration<double>(Clock::now() - started).count() > deadline) {
+        kill(pid, SIGKILL);
+        waitpid(pid, nullptr, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (!returned) {
+      std::cerr << "note: the warm-up of " << printable(planner) << " on "
+                << printable(problem->name) << " did not come back within "
+                << formatDuration(deadline)
+                << " (or failed): it is not warmed up; its timed runs keep their deadline\n";
+      continue;
+    }
     runPlanner(problem->make(0), r);
   }
 }
