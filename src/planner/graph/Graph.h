@@ -52,9 +52,9 @@ class Graph {
   std::size_t neighbourScans() const { return scans_; }
   double radius() const { return radius_; }
 
-  /** Squared Euclidean distance from coordinates x (R^n spaces only: packedCoordinates()) to a
-   * vertex's, summed in coordinate order (as RealVectorStateSpace::distance sums before its square
-   * root). */
+  /** Squared Euclidean distance from coordinates x to a vertex's (R^n spaces only:
+   *  packedCoordinates()), summed in coordinate order as RealVectorStateSpace::distance
+   *  sums before its square root. */
   double squaredDistance(const double* x, VertexId other) const {
     const double* y = coords_.data() + static_cast<std::size_t>(other) * dimension_;
     double s = 0.0;
