@@ -119,6 +119,7 @@ struct JITstarSettings {
   unsigned int goalSamplesPerBatch{1};
   double alpha{1.0};
   bool admissibleStop{true};
+  bool motionPerformanceAfterSolution{true};
   std::uint32_t seed{0};
   StatePenaltyFn statePenalty;  ///< empty: none (alpha has no effect)
   SampleFilterFn sampleFilter;  ///< empty: every valid sample passes
@@ -247,6 +248,14 @@ class JITstar : public ompl::base::Planner {
    *  conditioned states). No effect without mixed keys. */
   void setAdmissibleStop(bool b) { settings_.admissibleStop = b; }
   bool getAdmissibleStop() const { return settings_.admissibleStop; }
+  /** Whether the motion-performance hooks (the penalty in the keys and the sample filter)
+   *  start only with the first batch after the first solution (true, the default) or with
+   *  the first batch (false: the paper's module). Before a solution the search then looks
+   *  for any path at the cost of the plain search; the hooks shape every improvement. */
+  void setMotionPerformanceAfterSolution(bool b) { settings_.motionPerformanceAfterSolution = b; }
+  bool getMotionPerformanceAfterSolution() const {
+    return settings_.motionPerformanceAfterSolution;
+  }
   /** Seed of the planner's own random numbers; 0 = draw one from OMPL's RNG. A set seed
    *  is re-applied at every clear(), so repeated solves are identical. */
   void setSeed(std::uint32_t seed) { settings_.seed = seed; }

@@ -10,8 +10,8 @@
 namespace jitstar {
 
 /** Planner names: JITstar, JITstar-paper, JITstar-noShortcut, JITstar-noJIT, JITstar-edge,
- * JITstar-sample, JITstar-noMP, JITstar-noGoalOpt, and OMPL's RRTConnect, RRTsharp,
- * InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar, BLITstar, AORRTC and the
+ * JITstar-sample, JITstar-noMP, JITstar-noGoalOpt, JITstar-mpFromStart, and OMPL's RRTConnect,
+ * RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar, BLITstar, AORRTC and the
  * ablation AORRTC-noSimplify when the OMPL in use has them). */
 std::vector<std::string> plannerNames();
 

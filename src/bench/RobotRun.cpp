@@ -48,7 +48,8 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 
 bool usesMotionPerformance(const std::string& planner) {
   return planner == "JITstar" || planner == "JITstar-paper" || planner == "JITstar-noShortcut" ||
-         planner == "JITstar-edge" || planner == "JITstar-sample" || planner == "JITstar-noGoalOpt";
+         planner == "JITstar-edge" || planner == "JITstar-sample" ||
+         planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

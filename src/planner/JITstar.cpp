@@ -67,6 +67,9 @@ void JITstar::declareParameters() {
   declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
   declareParam<bool>("admissible_stop", this, &JITstar::setAdmissibleStop,
                      &JITstar::getAdmissibleStop, "0,1");
+  declareParam<bool>("motion_performance_after_solution", this,
+                     &JITstar::setMotionPerformanceAfterSolution,
+                     &JITstar::getMotionPerformanceAfterSolution, "0,1");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
 

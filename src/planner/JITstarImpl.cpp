@@ -37,6 +37,7 @@ JITstar::Impl::Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si
   scratch_ = si_->allocState();
   point_.assign(dimension_, 0.0);
   sparseLevel_ = settings_.initialSparseChecks;
+  hooksActive_ = !settings_.motionPerformanceAfterSolution;
   // Mixed keys do not order the queues by cost bound: their stop rules then need the
   // smallest bound of any queued edge, kept by a second heap.
   forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);

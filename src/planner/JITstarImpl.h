@@ -147,7 +147,13 @@ class JITstar::Impl {
   }
   /** Whether the penalty enters the keys (alpha < 1 with a penalty): the queues are then
    *  not ordered by cost bound, and their stop rules use EdgeQueue::minCostBound(). */
-  bool mixedKeys() const { return settings_.alpha < 1.0 && settings_.statePenalty != nullptr; }
+  bool mixedKeys() const {
+    return hooksActive_ && settings_.alpha < 1.0 && settings_.statePenalty != nullptr;
+  }
+  /** Whether the motion-performance hooks act in this batch (see
+   *  JITstar::setMotionPerformanceAfterSolution): they switch on at a batch's start only,
+   *  when both queues start over, so that no queue mixes two kinds of keys. */
+  bool hooksActive_{true};
   /** The vertex's penalty, computed on first use. */
   double penalty(VertexId v) const {
     const auto& x = graph_[v];
@@ -157,7 +163,7 @@ class JITstar::Impl {
   }
   /** The sample filter's verdict (counts rejections). */
   bool passesSampleFilter(const ompl::base::State* s) {
-    if (!settings_.sampleFilter || settings_.sampleFilter(s)) return true;
+    if (!hooksActive_ || !settings_.sampleFilter || settings_.sampleFilter(s)) return true;
     ++counters_.filteredSamples;
     return false;
   }

@@ -71,6 +71,9 @@ struct JitVariant {
   /** The paper's rules where the default goes beyond them: JIT Edge's forward walk
    *  before the first solution too, one initial sparse check per reverse-search edge. */
   bool paperEdge{false};
+  /** The motion-performance hooks from the first batch after the first solution (beyond
+   *  the paper) rather than from the first batch. */
+  bool motionPerformanceAfterSolution{true};
 };
 
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
@@ -80,6 +83,7 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   p->setUseJitSample(v.sample);
   if (!v.shortcuts) p->setShortcutAttempts(0);
   p->setJitEdgeForwardBeforeSolution(v.paperEdge);
+  p->setMotionPerformanceAfterSolution(v.motionPerformanceAfterSolution);
   // The paper's planner (and EIT*) check one point of each reverse-search edge first.
   if (v.paperEdge) p->setInitialSparseChecks(1);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
@@ -90,7 +94,7 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
 }
 
 /** The paper's JIT* with only some of its modules: no additions beyond the paper. */
-JitVariant paperModules(bool edge, bool sample) { return {edge, sample, false, true}; }
+JitVariant paperModules(bool edge, bool sample) { return {edge, sample, false, true, false}; }
 
 void setBitParameters(og::BITstar& p) {
   p.setUseKNearest(true);
@@ -177,6 +181,14 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // problem leaves unconfigured (on abstract problems identical to JITstar).
       {"JITstar-noMP", [](const ob::SpaceInformationPtr& si,
                           std::uint32_t seed) { return makeJit(si, "JITstar-noMP", seed); }},
+      // The default JIT* with the motion-performance module from the first batch, as in the
+      // paper (an ablation; on abstract problems identical to JITstar).
+      {"JITstar-mpFromStart",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         JitVariant v;
+         v.motionPerformanceAfterSolution = false;
+         return makeJit(si, "JITstar-mpFromStart", seed, v);
+       }},
       // JIT* with the motion-performance module but without x*_goal on pose-goal
       // samples (an ablation; on abstract problems identical to JITstar).
       {"JITstar-noGoalOpt",

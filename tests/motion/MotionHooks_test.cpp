@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include "jitstar/JITstar.h"
@@ -78,6 +79,7 @@ JITstarStatistics solveInTwoParts(unsigned int first, unsigned int second,
   auto setup = makeSetup(makeNarrowPassage(4));
   JITstar planner(setup.si);
   planner.setSeed(7);
+  planner.setMotionPerformanceAfterSolution(false);
   planner.setStatePenalty([](const ob::State* s) { return 10.0 * std::abs(coords(s)[1]); });
   planner.setAlpha(0.3);
   planner.setProblemDefinition(setup.pdef);
@@ -106,6 +108,7 @@ TEST(JITstarMotionHook, AlphaChangedBetweenSolvesWaitsForTheNextProblem) {
   auto setup = makeSetup(makeNarrowPassage(4));
   JITstar fresh(setup.si);
   fresh.setSeed(7);
+  fresh.setMotionPerformanceAfterSolution(false);
   fresh.setStatePenalty([](const ob::State* s) { return 10.0 * std::abs(coords(s)[1]); });
   fresh.setAlpha(0.9);
   fresh.setProblemDefinition(setup.pdef);
@@ -121,6 +124,7 @@ TEST(JITstarMotionHook, FilteredSamplesNeverEnterTheGraph) {
   auto setup = makeSetup(problem);
   JITstar planner(setup.si);
   planner.setSeed(5);
+  planner.setMotionPerformanceAfterSolution(false);
   // Reject the band |y| > 0.5: no vertex there but start and goal.
   planner.setSampleFilter([](const ob::State* s) { return std::abs(coords(s)[1]) <= 0.5; });
   planner.setProblemDefinition(setup.pdef);
@@ -142,6 +146,7 @@ TEST(JITstarMotionHook, AFilterThatRejectsEverythingDoesNotStopTheSearch) {
   auto setup = makeSetup(openSquare());
   JITstar planner(setup.si);
   planner.setSeed(5);
+  planner.setMotionPerformanceAfterSolution(false);
   planner.setSampleFilter([](const ob::State*) { return false; });
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
@@ -157,11 +162,63 @@ TEST(JITstarMotionHook, AFilterThatRejectsEverythingDoesNotStopTheSearch) {
   auto other = makeSetup(openSquare());
   JITstar half(other.si);
   half.setSeed(5);
+  half.setMotionPerformanceAfterSolution(false);
   half.setSampleFilter([](const ob::State* s) { return std::abs(coords(s)[1]) <= 0.5; });
   half.setProblemDefinition(other.pdef);
   half.setup();
   half.solve(ob::IterationTerminationCondition(2000));
   EXPECT_EQ(half.statistics().unfilteredBatches, 0u);
+}
+
+/** The narrow passage in R^4 solved with a |y| penalty (alpha 0.3) and a filter that
+ *  rejects |y| > 0.05, or with neither (`hooks` false); `afterSolution` is
+ *  setMotionPerformanceAfterSolution. With `toFirst` the solve stops at the first
+ *  solution (a cost threshold of infinity), else after `iterations`. */
+JITstarStatistics solveWithHooks(bool hooks, bool afterSolution, bool toFirst,
+                                 unsigned int iterations = 4000) {
+  auto setup = makeSetup(makeNarrowPassage(4));
+  if (toFirst)
+    setup.pdef->getOptimizationObjective()->setCostThreshold(
+        ob::Cost(std::numeric_limits<double>::infinity()));
+  JITstar planner(setup.si);
+  planner.setSeed(11);
+  planner.setMotionPerformanceAfterSolution(afterSolution);
+  if (hooks) {
+    planner.setStatePenalty([](const ob::State* s) { return 10.0 * std::abs(coords(s)[1]); });
+    planner.setSampleFilter([](const ob::State* s) { return std::abs(coords(s)[1]) <= 0.05; });
+    planner.setAlpha(0.3);
+  }
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  EXPECT_EQ(planner.solve(ob::IterationTerminationCondition(iterations)),
+            ob::PlannerStatus::EXACT_SOLUTION);
+  return planner.statistics();
+}
+
+TEST(JITstarMotionHook, AfterSolutionTheFirstSearchIsThePlainOne) {
+  // Up to the first solution the hooks are off: the same iterations, checks, samples and
+  // path as without them.
+  const auto plain = solveWithHooks(false, true, true);
+  const auto deferred = solveWithHooks(true, true, true);
+  EXPECT_EQ(deferred.iterations, plain.iterations);
+  EXPECT_EQ(deferred.edgeCollisionChecks, plain.edgeCollisionChecks);
+  EXPECT_EQ(deferred.stateCollisionChecks, plain.stateCollisionChecks);
+  EXPECT_EQ(deferred.samples, plain.samples);
+  EXPECT_EQ(deferred.bestCost, plain.bestCost);
+  EXPECT_EQ(deferred.filteredSamples, 0u);
+  // The paper's module filters from the first batch and searches differently.
+  const auto fromStart = solveWithHooks(true, false, true);
+  EXPECT_GT(fromStart.filteredSamples, 0u);
+  EXPECT_NE(fromStart.edgeCollisionChecks, plain.edgeCollisionChecks);
+}
+
+TEST(JITstarMotionHook, AfterSolutionTheHooksShapeTheImprovements) {
+  const auto plain = solveWithHooks(false, true, false);
+  const auto deferred = solveWithHooks(true, true, false);
+  ASSERT_GT(deferred.batches, 2u);
+  // The batches after the first solution are filtered and keyed with the penalty.
+  EXPECT_GT(deferred.filteredSamples, 0u);
+  EXPECT_NE(deferred.edgeCollisionChecks, plain.edgeCollisionChecks);
 }
 
 double bump(const ob::State* s) {

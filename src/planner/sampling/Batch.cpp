@@ -64,6 +64,12 @@ void JITstar::Impl::prune() {
 void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
   // The best path keeps shortening between the graph's improvements.
   shortenSolution(settings_.shortcutAttempts);
+  if (!hooksActive_ && bestCost_ < kInf) {
+    // The motion-performance hooks start with this batch (both queues start over below).
+    hooksActive_ = true;
+    forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+    reverseQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+  }
   if (settings_.useGraphPruning) prune();
   takeNewGoals();
   const unsigned int batch = settings_.batchSize;
