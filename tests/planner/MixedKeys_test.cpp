@@ -110,6 +110,9 @@ class MixedKeysTest : public ::testing::Test {
     planner_->setUseJitSample(false);
     planner_->setShortcutAttempts(0);
     planner_->setAdmissibleStop(admissibleStop);
+    // The mixed keys from the start: these tests set a best cost by hand, without the
+    // batch after a solution that would switch the hooks on.
+    planner_->setMotionPerformanceAfterSolution(false);
     planner_->setStatePenalty([](const ompl::base::State* s) {
       const auto* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
       return std::hypot(v[0] - 0.0, v[1] - 0.3) < 0.05 ? 100.0 : 0.0;
