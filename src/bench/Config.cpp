@@ -64,9 +64,9 @@ bool looksLikeFile(const std::string& name) {
 const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
 
 /** Abstract problems: our variants (JITstar, JITstar-paper, JITstar-noShortcut and the
- *  paper's three ablations), then every baseline the OMPL in use has
- *  (JITstar-noMP, JITstar-noGoalOpt and JITstar-mpFromStart are JITstar there; AORRTC-noSimplify,
- * an ablation of a baseline, only when named). */
+ *  paper's three ablations), then every baseline the OMPL in use has (JITstar-noMP,
+ *  JITstar-noGoalOpt and JITstar-mpFromStart are JITstar there; AORRTC-noSimplify, an
+ *  ablation of a baseline, only when named). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
   for (auto& n : plannerNames()) {

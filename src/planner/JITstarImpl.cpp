@@ -40,8 +40,7 @@ JITstar::Impl::Impl(JITstarSettings settings, ompl::base::SpaceInformationPtr si
   hooksActive_ = !settings_.motionPerformanceAfterSolution;
   // Mixed keys do not order the queues by cost bound: their stop rules then need the
   // smallest bound of any queued edge, kept by a second heap.
-  forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
-  reverseQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+  trackCostBounds();
   makeShortcut();
 }
 

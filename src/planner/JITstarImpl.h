@@ -154,6 +154,12 @@ class JITstar::Impl {
    *  JITstar::setMotionPerformanceAfterSolution): they switch on at a batch's start only,
    *  when both queues start over, so that no queue mixes two kinds of keys. */
   bool hooksActive_{true};
+  /** Both queues keep the cost-bound heap that mixed keys' stop rules need (with the
+   *  admissible stop), and only then. */
+  void trackCostBounds() {
+    forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+    reverseQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+  }
   /** The vertex's penalty, computed on first use. */
   double penalty(VertexId v) const {
     const auto& x = graph_[v];

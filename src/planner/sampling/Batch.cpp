@@ -67,8 +67,7 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   if (!hooksActive_ && bestCost_ < kInf) {
     // The motion-performance hooks start with this batch (both queues start over below).
     hooksActive_ = true;
-    forwardQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
-    reverseQueue_.trackCostBound(mixedKeys() && settings_.admissibleStop);
+    trackCostBounds();
   }
   if (settings_.useGraphPruning) prune();
   takeNewGoals();
