@@ -54,6 +54,9 @@ struct JITstarStatistics {
   std::uint64_t vertices{0};
   std::uint64_t batches{0};
   std::uint64_t reverseRestarts{0};
+  /** Batches whose reverse search went on from the previous batch's tree instead of
+   *  restarting (resume_reverse_search). */
+  std::uint64_t reverseResumes{0};
   std::uint64_t jitEdgeShortcuts{0};   ///< ancestor shortcuts found collision-free
   std::uint64_t jitEdgeSurrogates{0};  ///< surrogate vertices inserted on blocked tree edges
   std::uint64_t jitSamples{0};         ///< samples added in lens regions
@@ -76,7 +79,7 @@ struct JITstarStatistics {
 
 /** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
  *  the planner publishes, resets and reads its progress counters. */
-inline constexpr std::array<std::uint64_t JITstarStatistics::*, 18> kStatisticsCounters{
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 19> kStatisticsCounters{
     &JITstarStatistics::iterations,
     &JITstarStatistics::stateCollisionChecks,
     &JITstarStatistics::edgeCollisionChecks,
@@ -84,6 +87,7 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 18> kStatisticsC
     &JITstarStatistics::vertices,
     &JITstarStatistics::batches,
     &JITstarStatistics::reverseRestarts,
+    &JITstarStatistics::reverseResumes,
     &JITstarStatistics::jitEdgeShortcuts,
     &JITstarStatistics::jitEdgeSurrogates,
     &JITstarStatistics::jitSamples,
@@ -102,6 +106,8 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 18> kStatisticsC
  *  effect at the next clear(). */
 struct JITstarSettings {
   unsigned int batchSize{100};
+  unsigned int batchSizeBeforeSolution{35};  ///< 0: batchSize
+  double batchGrowthBeforeSolution{1.05};
   double rewireFactor{1.001};
   bool useKNearest{true};
   bool useGraphPruning{true};
@@ -120,6 +126,7 @@ struct JITstarSettings {
   double alpha{1.0};
   bool admissibleStop{true};
   bool motionPerformanceAfterSolution{true};
+  bool resumeReverseSearch{true};
   std::uint32_t seed{0};
   StatePenaltyFn statePenalty;  ///< empty: none (alpha has no effect)
   SampleFilterFn sampleFilter;  ///< empty: every valid sample passes
@@ -166,6 +173,17 @@ class JITstar : public ompl::base::Planner {
   /** Samples per batch (EIT*: 100). */
   void setBatchSize(unsigned int n);
   unsigned int getBatchSize() const { return settings_.batchSize; }
+  /** Samples in the first stalled batch (35; 0: batch_size): a batch that begins with no
+   *  solution known and a reverse search that could not reach the start, the batches
+   *  that draw expansion samples. Each later stalled batch is
+   *  batch_growth_before_solution (1.05) times as large, up to batch_size; every other
+   *  batch has batch_size. Small stalled batches search sooner after a few expansion
+   *  steps, as an RRT extends its tree; the growth keeps the number of searches of a
+   *  hard problem logarithmic in its samples. */
+  void setBatchSizeBeforeSolution(unsigned int n) { settings_.batchSizeBeforeSolution = n; }
+  unsigned int getBatchSizeBeforeSolution() const { return settings_.batchSizeBeforeSolution; }
+  void setBatchGrowthBeforeSolution(double g);
+  double getBatchGrowthBeforeSolution() const { return settings_.batchGrowthBeforeSolution; }
   /** Rewire factor eta of the RGG (1.001). */
   void setRewireFactor(double f);
   double getRewireFactor() const { return settings_.rewireFactor; }
@@ -256,6 +274,14 @@ class JITstar : public ompl::base::Planner {
   bool getMotionPerformanceAfterSolution() const {
     return settings_.motionPerformanceAfterSolution;
   }
+  /** Whether a batch that begins before any solution, with no edge of the reverse tree
+   *  found blocked since the last restart, goes on with the reverse tree it finds (true,
+   *  the default: only edges that shorten a cost-to-go are queued, from every vertex of
+   *  the tree to its new neighbours) or restarts the reverse search from the goals
+   *  (false: EIT*'s rule). A batch only adds vertices and edges then, so both reach the
+   *  same costs-to-go; going on skips re-expanding the tree of every earlier batch. */
+  void setResumeReverseSearch(bool b) { settings_.resumeReverseSearch = b; }
+  bool getResumeReverseSearch() const { return settings_.resumeReverseSearch; }
   /** Seed of the planner's own random numbers; 0 = draw one from OMPL's RNG. A set seed
    *  is re-applied at every clear(), so repeated solves are identical. */
   void setSeed(std::uint32_t seed) { settings_.seed = seed; }

@@ -49,7 +49,8 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 bool usesMotionPerformance(const std::string& planner) {
   return planner == "JITstar" || planner == "JITstar-paper" || planner == "JITstar-noShortcut" ||
          planner == "JITstar-edge" || planner == "JITstar-sample" ||
-         planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart";
+         planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
+         planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

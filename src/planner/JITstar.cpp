@@ -34,6 +34,11 @@ JITstar::~JITstar() = default;
 void JITstar::declareParameters() {
   declareParam<unsigned int>("batch_size", this, &JITstar::setBatchSize, &JITstar::getBatchSize,
                              "1:1:100000");
+  declareParam<unsigned int>("batch_size_before_solution", this,
+                             &JITstar::setBatchSizeBeforeSolution,
+                             &JITstar::getBatchSizeBeforeSolution, "0:1:100000");
+  declareParam<double>("batch_growth_before_solution", this, &JITstar::setBatchGrowthBeforeSolution,
+                       &JITstar::getBatchGrowthBeforeSolution, "1.0:0.05:4.0");
   declareParam<double>("rewire_factor", this, &JITstar::setRewireFactor, &JITstar::getRewireFactor,
                        "0.1:0.1:10.0");
   declareParam<bool>("use_k_nearest", this, &JITstar::setUseKNearest, &JITstar::getUseKNearest,
@@ -70,6 +75,8 @@ void JITstar::declareParameters() {
   declareParam<bool>("motion_performance_after_solution", this,
                      &JITstar::setMotionPerformanceAfterSolution,
                      &JITstar::getMotionPerformanceAfterSolution, "0,1");
+  declareParam<bool>("resume_reverse_search", this, &JITstar::setResumeReverseSearch,
+                     &JITstar::getResumeReverseSearch, "0,1");
   declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
 }
 
@@ -91,6 +98,12 @@ void JITstar::declareProgressProperties() {
   addPlannerProgressProperty("samples INTEGER", count(&JITstarStatistics::samples));
   addPlannerProgressProperty("vertices INTEGER", count(&JITstarStatistics::vertices));
   addPlannerProgressProperty("goal states INTEGER", count(&JITstarStatistics::goalStates));
+}
+
+void JITstar::setBatchGrowthBeforeSolution(double g) {
+  if (!(g >= 1.0) || !std::isfinite(g))
+    throw ompl::Exception(getName(), "batch_growth_before_solution must be at least 1");
+  settings_.batchGrowthBeforeSolution = g;
 }
 
 void JITstar::setBatchSize(unsigned int n) {

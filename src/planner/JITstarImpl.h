@@ -107,10 +107,13 @@ class JITstar::Impl {
   planner::EdgeQueue reverseQueue_;
   planner::EdgeQueue forwardQueue_;
   std::uint64_t reverseTag_{1};
+  /** reverseTag_ as the last batch left it: a restart or pruning since changes it. */
+  std::uint64_t batchReverseTag_{0};
   std::uint64_t forwardTag_{1};
   double prunedAtCost_{planner::kInf};  ///< the best cost of the last pruning
   std::uint32_t sparseLevel_{1};
-  bool costOrdered_{false};  // forward suboptimality factor: false = infinity, true = 1
+  double batchBeforeSolution_{0.0};  ///< the size of the next batch before a solution
+  bool costOrdered_{false};          // forward suboptimality factor: false = infinity, true = 1
   bool initialised_{false};
 
   // ---- Solution ----
@@ -191,6 +194,13 @@ class JITstar::Impl {
   bool reverseValid(VertexId v) const { return graph_[v].reverseTag == reverseTag_; }
   double h(VertexId v) const { return reverseValid(v) ? graph_[v].costToGo : planner::kInf; }
   void restartReverseSearch();
+  /** Whether this batch may go on with the reverse tree (resume_reverse_search): no
+   *  solution yet, the tree is the one the last batch left (no restart after a blocked
+   *  tree edge, no pruning) and at the initial sparse level. */
+  bool canResumeReverseSearch() const;
+  /** Goes on with the reverse tree after a batch added vertices (and goals): every tree
+   *  vertex queues the edges to its new neighbourhood that shorten a cost-to-go. */
+  void resumeReverseSearch();
   bool continueReverseSearch() const;
   void iterateReverseSearch();
   void expandReverse(VertexId v);

@@ -69,11 +69,16 @@ struct JitVariant {
   bool sample{true};     ///< JIT Sample (and expansion sampling)
   bool shortcuts{true};  ///< solution shortcutting (beyond the paper)
   /** The paper's rules where the default goes beyond them: JIT Edge's forward walk
-   *  before the first solution too, one initial sparse check per reverse-search edge. */
+   *  before the first solution too, one initial sparse check per reverse-search edge, a
+   *  reverse search restarted at every batch, batches of one size. */
   bool paperEdge{false};
   /** The motion-performance hooks from the first batch after the first solution (beyond
    *  the paper) rather than from the first batch. */
   bool motionPerformanceAfterSolution{true};
+  /** The reverse search goes on across batches before the first solution (beyond EIT*). */
+  bool resumeReverseSearch{true};
+  /** Stalled batches start small and grow (beyond EIT*, whose batches all have one size). */
+  bool stalledBatchSchedule{true};
 };
 
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
@@ -86,6 +91,8 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   p->setMotionPerformanceAfterSolution(v.motionPerformanceAfterSolution);
   // The paper's planner (and EIT*) check one point of each reverse-search edge first.
   if (v.paperEdge) p->setInitialSparseChecks(1);
+  p->setResumeReverseSearch(v.resumeReverseSearch && !v.paperEdge);
+  if (!v.stalledBatchSchedule || v.paperEdge) p->setBatchSizeBeforeSolution(0);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
   // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
   if (!v.sample) p->setExpansionFraction(0.0);
@@ -188,6 +195,22 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
          JitVariant v;
          v.motionPerformanceAfterSolution = false;
          return makeJit(si, "JITstar-mpFromStart", seed, v);
+       }},
+      // The default JIT* with EIT*'s reverse search restarted at every batch before the
+      // first solution (an ablation of resume_reverse_search).
+      {"JITstar-reverseRestart",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         JitVariant v;
+         v.resumeReverseSearch = false;
+         return makeJit(si, "JITstar-reverseRestart", seed, v);
+       }},
+      // The default JIT* with every batch of batch_size samples (an ablation of
+      // batch_size_before_solution).
+      {"JITstar-fixedBatch",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         JitVariant v;
+         v.stalledBatchSchedule = false;
+         return makeJit(si, "JITstar-fixedBatch", seed, v);
        }},
       // JIT* with the motion-performance module but without x*_goal on pose-goal
       // samples (an ablation; on abstract problems identical to JITstar).

@@ -6,6 +6,9 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <stdexcept>
 
 #include "PlannerHarness.h"
@@ -15,6 +18,8 @@
 
 namespace jitstar {
 namespace {
+
+using planner::VertexId;
 
 /** R^n, bounds [-1, 1]^n, the goal at the closed end of a straight corridor along x0
  *  (interior x0 in [-half, length], |x_i| < half for the other axes, walls `wall` thick,
@@ -184,6 +189,155 @@ TEST(ExpansionSampling, TheFractionIsAParameterInZeroToOne) {
   EXPECT_THROW(planner.setExpansionFraction(-0.1), ompl::Exception);
   EXPECT_THROW(planner.setExpansionFraction(1.5), ompl::Exception);
   EXPECT_DOUBLE_EQ(planner.getExpansionFraction(), 0.25);
+}
+
+/** The costs-to-go of a finished reverse search, found independently: Dijkstra from the
+ *  goals over the graph's directed neighbourhood edges (v -> n for n in N(v), as the
+ *  reverse search expands them) that pass the sparse check at `level`, each costing the
+ *  straight-line heuristic, as the lazy reverse search prices them. */
+std::vector<double> referenceCostsToGo(JITstar::Impl::TestAccess& impl, std::uint32_t level) {
+  auto& graph = impl.graph();
+  std::size_t size = 0;
+  for (VertexId id : graph.ids()) size = std::max<std::size_t>(size, id + 1);
+  std::vector<double> dist(size, std::numeric_limits<double>::infinity());
+  using Entry = std::pair<double, VertexId>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  for (VertexId goal : impl.goals()) {
+    dist[goal] = 0.0;
+    open.emplace(0.0, goal);
+  }
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (d > dist[v]) continue;
+    const std::vector<VertexId> around = graph.neighbours(v);
+    for (VertexId n : around) {
+      if (graph[n].isGoal) continue;
+      const double through = d + impl.costHeuristic(v, n);
+      if (through >= dist[n] || !impl.validator().sparseValid(v, n, level)) continue;
+      dist[n] = through;
+      open.emplace(through, n);
+    }
+  }
+  return dist;
+}
+
+TEST(StalledBatches, AResumedReverseSearchFindsEveryPathOfAFreshOne) {
+  // While the reverse search cannot leave the pocket, every batch goes on with the tree
+  // of the last one. Each finished search must hold, for every vertex, a cost-to-go no
+  // dearer than a restart over the batch's graph would find (the reference), and no
+  // cheaper than the vertex's path of reverse parents, every edge of which passes the
+  // sparse check: a k-nearest graph can lose an edge when vertices are added, and the
+  // tree keeps the path it found (the forward search may use tree edges too).
+  const Problem problem = corridorProblem(6);
+  auto setup = makeSetup(problem);
+  for (const std::uint32_t seed : {1u, 2u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    JITstar planner(setup.si);
+    planner.setSeed(seed);
+    planner.setProblemDefinition(setup.pdef);
+    planner.setup();
+    JITstar::Impl::TestAccess impl(planner);
+    ASSERT_TRUE(impl.started());
+    std::size_t compared = 0, cheaper = 0;
+    for (std::uint64_t batch = 1; batch <= 12 && !impl.hasExactSolution(); ++batch) {
+      while (impl.statistics().batches < batch || impl.continueReverseSearch()) impl.iterate();
+      if (impl.hasExactSolution() || impl.reverseValid(impl.start())) break;
+      const std::uint32_t level = impl.sparseLevel();
+      const auto reference = referenceCostsToGo(impl, level);
+      for (VertexId id : impl.graph().ids()) {
+        const double h = impl.h(id);
+        const double tolerance = 1e-9 * (1.0 + (std::isinf(h) ? 0.0 : h));
+        if (!std::isinf(reference[id])) {
+          EXPECT_LE(h, reference[id] + tolerance) << "vertex " << id << ", batch " << batch;
+          ++compared;
+          if (h < reference[id] - tolerance) ++cheaper;
+        }
+        if (std::isinf(h)) continue;
+        double along = 0.0;
+        std::size_t steps = 0;
+        VertexId v = id;
+        while (!impl.graph()[v].isGoal && steps++ < impl.graph().size()) {
+          const VertexId parent = impl.graph()[v].reverseParent;
+          ASSERT_TRUE(impl.reverseValid(parent)) << "vertex " << id << ", batch " << batch;
+          EXPECT_TRUE(impl.validator().sparseValid(parent, v, level));
+          along += impl.costHeuristic(parent, v);
+          v = parent;
+        }
+        ASSERT_TRUE(impl.graph()[v].isGoal) << "vertex " << id << ", batch " << batch;
+        EXPECT_GE(h, along - tolerance) << "vertex " << id << ", batch " << batch;
+      }
+    }
+    const auto stats = impl.statistics();
+    EXPECT_GT(stats.reverseResumes, 2u) << stats.batches << " batches";
+    EXPECT_GT(compared, 100u);
+    // Lost edges are the exception: most vertices have exactly a restart's cost-to-go.
+    EXPECT_LT(cheaper * 2, compared);
+  }
+}
+
+TEST(StalledBatches, ResumingAndRestartingBothLeaveThePocket) {
+  const Problem problem = corridorProblem(6);
+  for (const std::uint32_t seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto resumed = testing::solve(problem, 150000, seed);
+    const auto restarted =
+        testing::solve(problem, 150000, seed, [](JITstar& p) { p.setResumeReverseSearch(false); });
+    for (const auto* run : {&resumed, &restarted}) {
+      ASSERT_EQ(run->status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+      EXPECT_TRUE(testing::validAtResolution(problem, run->path));
+    }
+    EXPECT_GT(resumed.stats.reverseResumes, 0u);
+    EXPECT_LT(resumed.stats.reverseRestarts, resumed.stats.batches);
+    EXPECT_EQ(restarted.stats.reverseResumes, 0u);
+    EXPECT_GE(restarted.stats.reverseRestarts, restarted.stats.batches);
+  }
+}
+
+TEST(StalledBatches, BatchesBeforeTheFirstSolutionGrowFromTheirOwnSize) {
+  // The first batch is never stalled (batch_size); stalled ones take 10, 20, 40, 80 and
+  // then batch_size samples (the cap).
+  const Problem problem = corridorProblem(6);
+  auto setup = makeSetup(problem);
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setBatchSize(100);
+  planner.setBatchSizeBeforeSolution(10);
+  planner.setBatchGrowthBeforeSolution(2.0);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  JITstar::Impl::TestAccess impl(planner);
+  ASSERT_TRUE(impl.started());
+  const std::vector<std::uint64_t> expected = {100, 10, 20, 40, 80, 100, 100};
+  std::vector<std::uint64_t> sizes;
+  auto before = impl.statistics();
+  while (sizes.size() < expected.size() && !impl.hasExactSolution()) {
+    impl.iterate();
+    const auto now = impl.statistics();
+    if (now.batches == before.batches) continue;
+    // The samples of the batch: all new ones but JIT Edge's and JIT Sample's.
+    const std::uint64_t jit =
+        (now.jitSamples - before.jitSamples) + (now.jitEdgeSurrogates - before.jitEdgeSurrogates);
+    sizes.push_back(now.samples - before.samples - jit);
+    EXPECT_EQ(now.stalledBatches - before.stalledBatches, sizes.size() == 1 ? 0u : 1u);
+    before = now;
+  }
+  ASSERT_EQ(sizes.size(), expected.size()) << "solved after " << sizes.size() << " batches";
+  EXPECT_EQ(sizes, expected);
+}
+
+TEST(StalledBatches, TheGrowthIsAtLeastOne) {
+  const Problem problem = corridorProblem(3);
+  auto setup = makeSetup(problem);
+  JITstar planner(setup.si);
+  EXPECT_THROW(planner.setBatchGrowthBeforeSolution(0.9), ompl::Exception);
+  EXPECT_THROW(planner.setBatchGrowthBeforeSolution(std::nan("")), ompl::Exception);
+  planner.params().setParam("batch_growth_before_solution", "1.5");
+  EXPECT_EQ(planner.getBatchGrowthBeforeSolution(), 1.5);
+  planner.params().setParam("batch_size_before_solution", "40");
+  EXPECT_EQ(planner.getBatchSizeBeforeSolution(), 40u);
+  planner.params().setParam("resume_reverse_search", "0");
+  EXPECT_FALSE(planner.getResumeReverseSearch());
 }
 
 }  // namespace

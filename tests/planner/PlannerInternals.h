@@ -69,6 +69,11 @@ class JITstar::Impl::TestAccess {
   void jitEdgeForward(VertexId s, VertexId t) { impl_->jitEdgeForward(s, t); }
   void jitEdgeReverse(VertexId s, VertexId t) { impl_->jitEdgeReverse(s, t); }
   std::size_t jitSample(VertexId s, VertexId t) { return impl_->jitSample(s, t); }
+  /** One iteration of the planner's loop (a search step or a new batch). */
+  void iterate() { impl_->iterate(ompl::base::plannerNonTerminatingCondition()); }
+  JITstarStatistics statistics() const { return impl_->statistics(); }
+  bool hasExactSolution() const { return impl_->hasExactSolution(); }
+  const std::vector<VertexId>& goals() const { return impl_->goals_; }
   unsigned int sampleExpansion(unsigned int count) {
     return impl_->sampleExpansion(count, ompl::base::plannerNonTerminatingCondition());
   }

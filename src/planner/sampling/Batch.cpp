@@ -1,6 +1,7 @@
 // Batches of informed samples and graph pruning.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "JITstarImpl.h"
@@ -71,9 +72,15 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   }
   if (settings_.useGraphPruning) prune();
   takeNewGoals();
-  const unsigned int batch = settings_.batchSize;
-  unsigned int added = 0;
+  unsigned int batch = settings_.batchSize;
   expanding_ = settings_.expansionFraction > 0.0 && reverseSearchStalled();
+  if (expanding_ && settings_.batchSizeBeforeSolution > 0) {
+    if (!(batchBeforeSolution_ > 0.0))
+      batchBeforeSolution_ = static_cast<double>(settings_.batchSizeBeforeSolution);
+    batch = std::min(batch, static_cast<unsigned int>(std::lround(batchBeforeSolution_)));
+    batchBeforeSolution_ *= settings_.batchGrowthBeforeSolution;
+  }
+  unsigned int added = 0;
   if (expanding_) {
     const auto share = static_cast<unsigned int>(
         std::lround(settings_.expansionFraction * static_cast<double>(batch)));
@@ -102,8 +109,14 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   }
   ++counters_.batches;
   graph_.startBatch(informedMeasure());
+  const bool resume = canResumeReverseSearch();
   sparseLevel_ = settings_.initialSparseChecks;
-  restartReverseSearch();
+  if (resume) {
+    resumeReverseSearch();
+  } else {
+    restartReverseSearch();
+  }
+  batchReverseTag_ = reverseTag_;
   restartForwardSearch();
 }
 

@@ -61,6 +61,36 @@ void JITstar::Impl::restartReverseSearch() {
   forwardQueue_.rekeyAll([this](VertexId s, VertexId t) { return forwardKey(s, t); });
 }
 
+bool JITstar::Impl::canResumeReverseSearch() const {
+  return settings_.resumeReverseSearch && !hasExactSolution() && counters_.batches > 1 &&
+         reverseTag_ == batchReverseTag_ && sparseLevel_ == settings_.initialSparseChecks;
+}
+
+void JITstar::Impl::resumeReverseSearch() {
+  ++counters_.reverseResumes;
+  // New goals are roots of the tree like the first ones.
+  for (VertexId goal : goals_) {
+    auto& v = graph_[goal];
+    if (v.reverseTag == reverseTag_) continue;
+    reverseTree_.push_back(goal);
+    v.reverseTag = reverseTag_;
+    v.reverseParent = kNoVertex;
+    v.costToGo = 0.0;
+    v.costToGoEstimate = 0.0;
+    v.effortToGo = 0.0;
+  }
+  // The batch only added vertices: every cost-to-go of the tree is still reachable, and
+  // one can only shorten through an edge to a vertex that is new to a neighbourhood
+  // (k grows with the graph too). expandReverse queues exactly the edges that shorten
+  // one; the search then settles them in the order a restart would. (An index loop:
+  // expandReverse does not grow the tree, but keep it safe against reallocation.)
+  for (std::size_t i = 0; i < reverseTree_.size(); ++i) {
+    const VertexId v = reverseTree_[i];
+    if (graph_[v].alive && reverseValid(v)) expandReverse(v);
+  }
+  forwardQueue_.rekeyAll([this](VertexId s, VertexId t) { return forwardKey(s, t); });
+}
+
 void JITstar::Impl::expandReverse(VertexId v) {
   const double hv = h(v);
   const VertexId parent = graph_[v].reverseParent;
