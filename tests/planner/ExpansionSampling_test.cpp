@@ -295,20 +295,23 @@ TEST(StalledBatches, ResumingAndRestartingBothLeaveThePocket) {
 }
 
 TEST(StalledBatches, BatchesBeforeTheFirstSolutionGrowFromTheirOwnSize) {
-  // The first batch is never stalled (batch_size); stalled ones take 10, 20, 40, 80 and
-  // then batch_size samples (the cap).
+  // The first batch is never stalled (batch_size); stalled ones take 10, 40 and then
+  // batch_size samples (the cap).
   const Problem problem = corridorProblem(6);
   auto setup = makeSetup(problem);
   JITstar planner(setup.si);
   planner.setSeed(1);
   planner.setBatchSize(100);
   planner.setBatchSizeBeforeSolution(10);
-  planner.setBatchGrowthBeforeSolution(2.0);
+  planner.setBatchGrowthBeforeSolution(4.0);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
   JITstar::Impl::TestAccess impl(planner);
   ASSERT_TRUE(impl.started());
-  const std::vector<std::uint64_t> expected = {100, 10, 20, 40, 80, 100, 100};
+  // Then batch_size for good: 4^16 stalled batches later the size would leave any
+  // integer's range if it kept growing.
+  std::vector<std::uint64_t> expected = {100, 10, 40, 100};
+  expected.resize(24, 100);
   std::vector<std::uint64_t> sizes;
   auto before = impl.statistics();
   while (sizes.size() < expected.size() && !impl.hasExactSolution()) {

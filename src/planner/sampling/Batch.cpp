@@ -78,7 +78,9 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
     if (!(batchBeforeSolution_ > 0.0))
       batchBeforeSolution_ = static_cast<double>(settings_.batchSizeBeforeSolution);
     batch = std::min(batch, static_cast<unsigned int>(std::lround(batchBeforeSolution_)));
-    batchBeforeSolution_ *= settings_.batchGrowthBeforeSolution;
+    // Capped before it grows out of range (a run may take thousands of stalled batches).
+    batchBeforeSolution_ = std::min(batchBeforeSolution_ * settings_.batchGrowthBeforeSolution,
+                                    static_cast<double>(settings_.batchSize));
   }
   unsigned int added = 0;
   if (expanding_) {
