@@ -102,7 +102,12 @@ struct PathRefinementOptions {
   double baseStep{0.05};    ///< rad: step along the normalised null-space gradient ...
   double stepMean{0.5};     ///< ... times a draw from N(mean, stddev^2) (paper: 0.5, 0.4)
   double stepStddev{0.4};
-  unsigned int passes{3};     ///< sweeps over the interior states
+  unsigned int passes{3};  ///< sweeps over the interior states
+  /** Move only states whose min sigma_min over the arms is below the smaller of the
+   *  start's and the goal's (beyond the paper, which moves every interior state): the
+   *  path's minimum cannot rise above its fixed ends', and moving a state that is better
+   *  conditioned than they are only lengthens the path. */
+  bool belowEnds{true};
   double gradientStep{1e-6};  ///< central finite differences of sigma_min
   std::uint32_t seed{1};
   /** Checked before each state: refinement ends early (keeping what it did) once this

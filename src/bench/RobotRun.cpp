@@ -50,7 +50,8 @@ bool usesMotionPerformance(const std::string& planner) {
   return planner == "JITstar" || planner == "JITstar-paper" || planner == "JITstar-noShortcut" ||
          planner == "JITstar-edge" || planner == "JITstar-sample" ||
          planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
-         planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch";
+         planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch" ||
+         planner == "JITstar-refineAll";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {
@@ -125,6 +126,9 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
   if (!options.enabled) return;
   PathRefinementOptions refinement = options.refinement;
   refinement.seed = request.seed;
+  // The paper's refinement moves every interior state.
+  if (request.planner == "JITstar-paper" || request.planner == "JITstar-refineAll")
+    refinement.belowEnds = false;
   request.refine = [checker, resolution, refinement](const RunRequest::Path& path,
                                                      const std::function<bool()>& stop) {
     PathRefinementOptions o = refinement;

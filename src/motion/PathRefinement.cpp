@@ -128,6 +128,9 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
   std::normal_distribution<double> stepScale(options.stepMean, options.stepStddev);
   std::vector<std::vector<std::size_t>> joints;
   for (std::size_t arm = 0; arm < model.numArms(); ++arm) joints.push_back(model.armJoints(arm));
+  const double ceiling = options.belowEnds ? std::min(minSigmaMin(model, states.front()),
+                                                      minSigmaMin(model, states.back()))
+                                           : std::numeric_limits<double>::infinity();
   for (unsigned int pass = 0; pass < options.passes; ++pass) {
     // One step scale per pass: neighbouring states move coherently (their null-space
     // directions are close), so the path shifts instead of turning into a zigzag.
@@ -136,6 +139,8 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
     for (std::size_t k = 1; k + 1 < states.size(); ++k) {
       if (options.stop && options.stop()) return result;
       const Eigen::VectorXd& x = states[k];
+      const double here = minSigmaMin(model, x);
+      if (!(here < ceiling)) continue;
       Eigen::VectorXd direction = Eigen::VectorXd::Zero(x.size());
       for (std::size_t arm = 0; arm < model.numArms(); ++arm) {
         const Eigen::VectorXd g = sigmaGradient(model, arm, x, joints[arm], options.gradientStep);
@@ -146,11 +151,10 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
       const double norm = direction.norm();
       if (!(norm > 1e-12)) continue;
       const Eigen::VectorXd candidate = x + (scale * options.baseStep / norm) * direction;
-      const bool keep =
-          model.withinLimits(candidate) && minSigmaMin(model, candidate) >= minSigmaMin(model, x) &&
-          (!valid || valid(candidate)) &&
-          (!motionValid ||
-           (motionValid(states[k - 1], candidate) && motionValid(candidate, states[k + 1])));
+      const bool keep = model.withinLimits(candidate) && minSigmaMin(model, candidate) >= here &&
+                        (!valid || valid(candidate)) &&
+                        (!motionValid || (motionValid(states[k - 1], candidate) &&
+                                          motionValid(candidate, states[k + 1])));
       if (keep) {
         states[k] = candidate;
         ++result.moved;

@@ -212,6 +212,12 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
          v.stalledBatchSchedule = false;
          return makeJit(si, "JITstar-fixedBatch", seed, v);
        }},
+      // JIT* whose path refinement moves every interior state, as in the paper (an
+      // ablation of the refinement's limit; on abstract problems identical to JITstar).
+      {"JITstar-refineAll",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+         return makeJit(si, "JITstar-refineAll", seed);
+       }},
       // JIT* with the motion-performance module but without x*_goal on pose-goal
       // samples (an ablation; on abstract problems identical to JITstar).
       {"JITstar-noGoalOpt",

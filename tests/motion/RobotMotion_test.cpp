@@ -141,6 +141,43 @@ TEST(NullSpaceGoal, ThresholdValidityAndBadInput) {
   EXPECT_THROW(optimiseGoal(panda(), bad, valid), std::invalid_argument);
 }
 
+TEST(NullSpacePath, BelowEndsMovesOnlyStatesWorseConditionedThanTheEnds) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  std::mt19937 rng(5);
+  int checked = 0;
+  std::size_t untouched = 0;
+  for (int attempt = 0; attempt < 400 && checked < 3; ++attempt) {
+    const VectorXd a = randomConfiguration(panda(), rng);
+    const VectorXd b = a + 0.8 * (randomConfiguration(panda(), rng) - a);
+    if (!valid(a) || !valid(b) || !motionValid(a, b)) continue;
+    const std::vector<VectorXd> path{a, b};
+    const double ceiling = std::min(minSigmaMin(panda(), a), minSigmaMin(panda(), b));
+    PathRefinementOptions options;  // belowEnds by default
+    options.seed = static_cast<std::uint32_t>(attempt + 1);
+    const auto result = refinePath(panda(), path, valid, motionValid, options);
+    const auto dense = interpolatePath(path, options.resolution);
+    ASSERT_EQ(dense.size(), result.path.size());
+    std::size_t below = 0;
+    for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
+      if (minSigmaMin(panda(), dense[i]) < ceiling) {
+        ++below;
+      } else {
+        // Never moved: a state changes only by a move, and it moves only below the ends.
+        EXPECT_EQ(result.path[i], dense[i]) << "state " << i << ", attempt " << attempt;
+        ++untouched;
+      }
+    }
+    // Paths whose interior dips below both ends and that the refinement changed.
+    if (below == 0 || result.moved == 0) continue;
+    ++checked;
+    // The paper's refinement moves states that this one leaves.
+    options.belowEnds = false;
+    EXPECT_GT(refinePath(panda(), path, valid, motionValid, options).moved, result.moved);
+  }
+  EXPECT_EQ(checked, 3);
+  EXPECT_GT(untouched, 0u);
+}
+
 TEST(NullSpacePath, RefinedPathsStayValidAndNeverLowerMinSigma) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
   std::mt19937 rng(8);
@@ -153,6 +190,7 @@ TEST(NullSpacePath, RefinedPathsStayValidAndNeverLowerMinSigma) {
     const std::vector<VectorXd> path{a, b};
     PathRefinementOptions options;
     options.seed = static_cast<std::uint32_t>(trial + 1);
+    options.belowEnds = false;  // the paper's refinement: every interior state
     const auto result = refinePath(panda(), path, valid, motionValid, options);
     ASSERT_GE(result.path.size(), 3u);
     EXPECT_EQ(result.path.front(), a);
