@@ -156,6 +156,15 @@ class AorrtcWithoutSimplification : public SafeAorrtc {
 
 using Factory = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&, std::uint32_t)>;
 
+/** The default JIT* with one rule of JitVariant turned off, under its own name. */
+std::pair<std::string, Factory> defaultJitWithout(const char* name, bool JitVariant::*rule) {
+  return {name, [name, rule](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
+            JitVariant v;
+            v.*rule = false;
+            return makeJit(si, name, seed, v);
+          }};
+}
+
 const std::vector<std::pair<std::string, Factory>>& registry() {
   static const std::vector<std::pair<std::string, Factory>> kRegistry = {
       {"JITstar", [](const ob::SpaceInformationPtr& si,
@@ -190,28 +199,13 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
                           std::uint32_t seed) { return makeJit(si, "JITstar-noMP", seed); }},
       // The default JIT* with the motion-performance module from the first batch, as in the
       // paper (an ablation; on abstract problems identical to JITstar).
-      {"JITstar-mpFromStart",
-       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         JitVariant v;
-         v.motionPerformanceAfterSolution = false;
-         return makeJit(si, "JITstar-mpFromStart", seed, v);
-       }},
+      defaultJitWithout("JITstar-mpFromStart", &JitVariant::motionPerformanceAfterSolution),
       // The default JIT* with EIT*'s reverse search restarted at every batch before the
       // first solution (an ablation of resume_reverse_search).
-      {"JITstar-reverseRestart",
-       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         JitVariant v;
-         v.resumeReverseSearch = false;
-         return makeJit(si, "JITstar-reverseRestart", seed, v);
-       }},
+      defaultJitWithout("JITstar-reverseRestart", &JitVariant::resumeReverseSearch),
       // The default JIT* with every batch of batch_size samples (an ablation of
       // batch_size_before_solution).
-      {"JITstar-fixedBatch",
-       [](const ob::SpaceInformationPtr& si, std::uint32_t seed) {
-         JitVariant v;
-         v.stalledBatchSchedule = false;
-         return makeJit(si, "JITstar-fixedBatch", seed, v);
-       }},
+      defaultJitWithout("JITstar-fixedBatch", &JitVariant::stalledBatchSchedule),
       // JIT* whose path refinement moves every interior state, as in the paper (an
       // ablation of the refinement's limit; on abstract problems identical to JITstar).
       {"JITstar-refineAll",
