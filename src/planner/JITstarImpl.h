@@ -193,6 +193,8 @@ class JITstar::Impl {
   // Reverse search (search/ReverseSearch.cpp).
   bool reverseValid(VertexId v) const { return graph_[v].reverseTag == reverseTag_; }
   double h(VertexId v) const { return reverseValid(v) ? graph_[v].costToGo : planner::kInf; }
+  /** A goal as a root of the current reverse tree (cost-to-go, estimate and effort 0). */
+  void makeReverseRoot(VertexId goal);
   void restartReverseSearch();
   /** Whether this batch may go on with the reverse tree (resume_reverse_search): no
    *  solution yet, the tree is the one the last batch left (no restart after a blocked

@@ -43,19 +43,21 @@ void JITstar::Impl::setReverseParent(VertexId child, VertexId parent, double cos
   c.effortToGo = p.effortToGo + validator_.effort(parent, child);
 }
 
+void JITstar::Impl::makeReverseRoot(VertexId goal) {
+  auto& v = graph_[goal];
+  v.reverseTag = reverseTag_;
+  v.reverseParent = kNoVertex;
+  v.costToGo = 0.0;
+  v.costToGoEstimate = 0.0;
+  v.effortToGo = 0.0;
+}
+
 void JITstar::Impl::restartReverseSearch() {
   ++reverseTag_;
   ++counters_.reverseRestarts;
   reverseQueue_.clear();
   reverseTree_.assign(goals_.begin(), goals_.end());
-  for (VertexId goal : goals_) {
-    auto& v = graph_[goal];
-    v.reverseTag = reverseTag_;
-    v.reverseParent = kNoVertex;
-    v.costToGo = 0.0;
-    v.costToGoEstimate = 0.0;
-    v.effortToGo = 0.0;
-  }
+  for (VertexId goal : goals_) makeReverseRoot(goal);
   for (VertexId goal : goals_) expandReverse(goal);
   // Every forward key depends on the reverse values, which are unknown again.
   forwardQueue_.rekeyAll([this](VertexId s, VertexId t) { return forwardKey(s, t); });
@@ -70,14 +72,9 @@ void JITstar::Impl::resumeReverseSearch() {
   ++counters_.reverseResumes;
   // New goals are roots of the tree like the first ones.
   for (VertexId goal : goals_) {
-    auto& v = graph_[goal];
-    if (v.reverseTag == reverseTag_) continue;
+    if (reverseValid(goal)) continue;
     reverseTree_.push_back(goal);
-    v.reverseTag = reverseTag_;
-    v.reverseParent = kNoVertex;
-    v.costToGo = 0.0;
-    v.costToGoEstimate = 0.0;
-    v.effortToGo = 0.0;
+    makeReverseRoot(goal);
   }
   // The batch only added vertices: every cost-to-go of the tree is still reachable, and
   // one can only shorten through an edge to a vertex that is new to a neighbourhood
