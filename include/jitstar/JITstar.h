@@ -122,6 +122,7 @@ struct JITstarSettings {
   unsigned int shortcutAttempts{100};
   bool shortcutCertificate{true};
   bool shortcutCandidates{true};
+  double shortcutPartialShare{0.25};  ///< 0: no partial shortcuts
   unsigned int goalSamplesPerBatch{1};
   double alpha{1.0};
   bool admissibleStop{true};
@@ -240,6 +241,9 @@ class JITstar : public ompl::base::Planner {
    *  space (true, the default): a shortened path hugs obstacles, and checks at discrete
    *  points can miss a corner between two of them. Elsewhere, or false: checks at the
    *  resolution, like every edge. */
+  /** Share of shortcut attempts that are partial shortcuts, in [0, 1]. */
+  void setShortcutPartialShare(double share);
+  double getShortcutPartialShare() const { return settings_.shortcutPartialShare; }
   void setShortcutCertificate(bool b) { settings_.shortcutCertificate = b; }
   bool getShortcutCertificate() const { return settings_.shortcutCertificate; }
   /** With shortcutting: every new path of the graph since the last pruning is shortened

@@ -51,7 +51,7 @@ bool usesMotionPerformance(const std::string& planner) {
          planner == "JITstar-edge" || planner == "JITstar-sample" ||
          planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
          planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch" ||
-         planner == "JITstar-refineAll";
+         planner == "JITstar-refineAll" || planner == "JITstar-noPartial";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

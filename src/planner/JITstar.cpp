@@ -65,6 +65,8 @@ void JITstar::declareParameters() {
                              &JITstar::getShortcutAttempts, "0:1:100000");
   declareParam<bool>("shortcut_certificate", this, &JITstar::setShortcutCertificate,
                      &JITstar::getShortcutCertificate, "0,1");
+  declareParam<double>("shortcut_partial", this, &JITstar::setShortcutPartialShare,
+                       &JITstar::getShortcutPartialShare, "0.0:0.05:1.0");
   declareParam<bool>("shortcut_candidates", this, &JITstar::setShortcutCandidates,
                      &JITstar::getShortcutCandidates, "0,1");
   declareParam<unsigned int>("goal_samples_per_batch", this, &JITstar::setGoalSamplesPerBatch,
@@ -132,6 +134,12 @@ void JITstar::setExpansionFraction(double f) {
   if (!(f >= 0.0 && f <= 1.0))
     throw ompl::Exception(getName(), "expansion_fraction must be in [0, 1]");
   settings_.expansionFraction = f;
+}
+
+void JITstar::setShortcutPartialShare(double share) {
+  if (!(share >= 0.0 && share <= 1.0))
+    throw ompl::Exception(getName(), "shortcut_partial must be in [0, 1]");
+  settings_.shortcutPartialShare = share;
 }
 
 void JITstar::setAlpha(double a) {

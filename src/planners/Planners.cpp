@@ -79,6 +79,8 @@ struct JitVariant {
   bool resumeReverseSearch{true};
   /** Stalled batches start small and grow (beyond EIT*, whose batches all have one size). */
   bool stalledBatchSchedule{true};
+  /** Partial shortcuts among the shortcut attempts (beyond the paper). */
+  bool partialShortcuts{true};
 };
 
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
@@ -87,6 +89,7 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   p->setUseJitEdge(v.edge);
   p->setUseJitSample(v.sample);
   if (!v.shortcuts) p->setShortcutAttempts(0);
+  if (!v.partialShortcuts) p->setShortcutPartialShare(0.0);
   p->setJitEdgeForwardBeforeSolution(v.paperEdge);
   p->setMotionPerformanceAfterSolution(v.motionPerformanceAfterSolution);
   // The paper's planner (and EIT*) check one point of each reverse-search edge first.
@@ -206,6 +209,9 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // The default JIT* with every batch of batch_size samples (an ablation of
       // batch_size_before_solution).
       defaultJitWithout("JITstar-fixedBatch", &JitVariant::stalledBatchSchedule),
+      // The default JIT* whose shortcut attempts are all full shortcuts and pulls (an
+      // ablation of shortcut_partial).
+      defaultJitWithout("JITstar-noPartial", &JitVariant::partialShortcuts),
       // JIT* whose path refinement moves every interior state, as in the paper (an
       // ablation of the refinement's limit; on abstract problems identical to JITstar).
       {"JITstar-refineAll",

@@ -139,19 +139,29 @@ TEST_F(PathShortcutTest, NeverRaisesTheCostOfAnotherObjective) {
       return ob::Cost(1.0 + 10.0 * std::exp(-y * y));
     }
   };
+  // The integral is evaluated at the space's resolution, so a segment costs a little
+  // more or less than its two pieces: a shortcut that splits segments must count the
+  // whole segments it replaces. One attempt at a time, every kept one checked.
   auto objective = std::make_shared<Penalty>(si_);
-  const Box nothing{{100, 100}, {101, 101}};
-  auto shortcut = shortcutter(objective, nothing);
-  auto path = makePath({{0, 0}, {0, 3}, {5, 3.5}, {10, 3}, {10, 0}});
-  double cost = shortcut.cost(path);
-  ompl::RNG rng(11);
-  for (int round = 0; round < 20; ++round) {
-    shortcut.shorten(path, 20, rng);
-    const double next = shortcut.cost(path);
-    EXPECT_LE(next, cost * (1.0 + 1e-12));
-    cost = next;
+  si_->setStateValidityCheckingResolution(0.05);
+  si_->setup();
+  for (const double partialShare : {0.0, 0.5}) {
+    jitstar::refine::PathShortcut shortcut(
+        si_, objective, [](const ob::State*, const ob::State*) { return true; },
+        [](const ob::State*) { return true; }, partialShare);
+    auto path = makePath({{0, 0}, {0, 3}, {5, 3.5}, {10, 3}, {10, 0}});
+    double cost = shortcut.cost(path);
+    const double start = cost;
+    ompl::RNG rng(11);
+    for (int round = 0; round < 400; ++round) {
+      if (shortcut.shorten(path, 1, rng) == 0) continue;
+      const double next = shortcut.cost(path);
+      EXPECT_LT(next, cost) << "share " << partialShare << " round " << round;
+      cost = next;
+    }
+    EXPECT_LT(cost, start);
+    freePath(path);
   }
-  freePath(path);
 }
 
 TEST_F(PathShortcutTest, LeavesAStraightOrBlockedPathAlone) {
@@ -246,6 +256,89 @@ TEST_F(PathShortcutTest, CertifiedShortcutsNeverCutACornerThatDiscreteChecksMiss
   si_->freeState(scratch);
   EXPECT_GT(cutByDiscrete, 0) << "the discrete checks no longer miss a corner: a weak test";
   EXPECT_EQ(cutByCertified, 0);
+}
+
+/** Shortcuts in R^3 around a box that spans every height: the path must go around it in
+ *  the (x, y) plane, whatever its z. */
+class PartialShortcutTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
+    space->setBounds(-20.0, 20.0);
+    si_ = std::make_shared<ob::SpaceInformation>(space);
+    si_->setStateValidityChecker([](const ob::State*) { return true; });
+    si_->setup();
+  }
+  static Point point(const ob::State* s) {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    return {v[0], v[1], v[2]};
+  }
+  std::vector<ob::State*> makePath(const std::vector<Point>& points) const {
+    std::vector<ob::State*> path;
+    for (const auto& p : points) {
+      ob::State* s = si_->allocState();
+      std::copy(p.begin(), p.end(), s->as<ob::RealVectorStateSpace::StateType>()->values);
+      path.push_back(s);
+    }
+    return path;
+  }
+  jitstar::refine::PathShortcut shortcutter(double partialShare) const {
+    return jitstar::refine::PathShortcut(
+        si_, std::make_shared<ob::PathLengthOptimizationObjective>(si_),
+        [this](const ob::State* a, const ob::State* b) {
+          return !segmentHitsBox(point(a), point(b), box_);
+        },
+        [](const ob::State*) { return true; }, partialShare);
+  }
+  bool cutsTheBox(const std::vector<ob::State*>& path) const {
+    for (std::size_t i = 1; i < path.size(); ++i)
+      if (segmentHitsBox(point(path[i - 1]), point(path[i]), box_)) return true;
+    return false;
+  }
+  ob::SpaceInformationPtr si_;
+  const Box box_{{4.0, -1.0, -30.0}, {6.0, 1.0, 30.0}};
+};
+
+TEST_F(PartialShortcutTest, StraightenACoordinateThatNoFullShortcutCanReach) {
+  // Taut around the box's upper corners in (x, y), but swinging up and down in z: every
+  // full shortcut and every pull of a waypoint cuts the box in (x, y), so only a change of
+  // z alone shortens it. The shortest path keeps the (x, y) course at z = 0.
+  const std::vector<Point> swinging = {{0, 0, 0}, {4, 1, -3}, {6, 1, 3}, {10, 0, 0}};
+  const double optimum = 2.0 * std::sqrt(17.0) + 2.0;
+  for (unsigned int seed = 1; seed <= 5; ++seed) {
+    auto full = makePath(swinging), partial = makePath(swinging);
+    ompl::RNG rngFull(seed), rngPartial(seed);
+    const auto withoutPartial = shortcutter(0.0);
+    const auto withPartial = shortcutter(0.25);
+    const double before = withoutPartial.cost(full);
+    withoutPartial.shorten(full, 2000, rngFull);
+    withPartial.shorten(partial, 2000, rngPartial);
+    EXPECT_NEAR(withoutPartial.cost(full), before, 1e-9 * before) << "seed " << seed;
+    const double cost = withPartial.cost(partial);
+    EXPECT_GE(cost, optimum - 1e-9) << "seed " << seed;
+    EXPECT_LT(cost, optimum * 1.01) << "seed " << seed;
+    EXPECT_FALSE(cutsTheBox(partial)) << "seed " << seed;
+    EXPECT_EQ(point(partial.front()), swinging.front());
+    EXPECT_EQ(point(partial.back()), swinging.back());
+    for (auto* s : full) si_->freeState(s);
+    for (auto* s : partial) si_->freeState(s);
+  }
+}
+
+TEST_F(PartialShortcutTest, AreRepeatableForASeed) {
+  const std::vector<Point> swinging = {{0, 0, 0}, {4, 1, -3}, {6, 1, 3}, {10, 0, 0}};
+  std::vector<std::vector<Point>> results;
+  for (int run = 0; run < 2; ++run) {
+    auto path = makePath(swinging);
+    ompl::RNG rng(11);
+    shortcutter(0.5).shorten(path, 300, rng);
+    std::vector<Point> out;
+    for (auto* s : path) out.push_back(point(s));
+    results.push_back(out);
+    for (auto* s : path) si_->freeState(s);
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_NE(results[0], swinging);
 }
 
 }  // namespace

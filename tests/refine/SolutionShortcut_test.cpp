@@ -77,10 +77,16 @@ TEST(SolutionShortcut, DearerGraphPathsAreShortenedAsCandidates) {
   // it. Without candidates the searches stop at that bound and only the shortcuts on the
   // best path go on (0.79 after 10^4 iterations); with them, each new graph path since
   // the last pruning is shortened too, and one through the passage ends far lower.
+  // Partial shortcuts are off in both: they straighten this problem's detour on the one
+  // best path already (0.424 either way), which is not what this test is about.
   const Problem problem = makeNarrowPassage(16);
-  const auto with = solve(problem, kIterations, 1, [](JITstar& p) { p.setShortcutAttempts(30); });
+  const auto with = solve(problem, kIterations, 1, [](JITstar& p) {
+    p.setShortcutAttempts(30);
+    p.setShortcutPartialShare(0.0);
+  });
   const auto without = solve(problem, kIterations, 1, [](JITstar& p) {
     p.setShortcutAttempts(30);
+    p.setShortcutPartialShare(0.0);
     p.setShortcutCandidates(false);
   });
   ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION);

@@ -1,7 +1,10 @@
 #include "refine/PathShortcut.h"
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
 #include <algorithm>
 #include <cstddef>
+#include <tuple>
 #include <utility>
 
 namespace jitstar::refine {
@@ -23,15 +26,42 @@ struct PathPoint {
   double t{0.0};
 };
 
+/** The point at cost `s` along a path of these segment costs. */
+PathPoint locate(const std::vector<double>& segmentCost, double s) {
+  const std::size_t segments = segmentCost.size();
+  std::size_t i = 0;
+  while (i + 1 < segments && s > segmentCost[i]) s -= segmentCost[i++];
+  const double t = segmentCost[i] > 0.0 ? std::clamp(s / segmentCost[i], 0.0, 1.0) : 0.0;
+  return PathPoint{i, t};
+}
+
+/** Two points drawn uniformly by cost along the path, the first no later. */
+std::pair<PathPoint, PathPoint> drawPoints(const std::vector<double>& segmentCost, double total,
+                                           ompl::RNG& rng) {
+  double u = rng.uniformReal(0.0, total), v = rng.uniformReal(0.0, total);
+  if (u > v) std::swap(u, v);
+  return {locate(segmentCost, u), locate(segmentCost, v)};
+}
+
+double* coordinates(ompl::base::State* s) {
+  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+
 }  // namespace
 
 PathShortcut::PathShortcut(ompl::base::SpaceInformationPtr si,
                            ompl::base::OptimizationObjectivePtr objective, MotionCheck motionValid,
-                           StateCheck stateValid)
+                           StateCheck stateValid, double partialShare)
     : si_(std::move(si)),
       objective_(std::move(objective)),
       motionValid_(std::move(motionValid)),
-      stateValid_(std::move(stateValid)) {}
+      stateValid_(std::move(stateValid)) {
+  if (si_->getStateSpace()->getType() == ompl::base::STATE_SPACE_REAL_VECTOR &&
+      partialShare > 0.0) {
+    partialShare_ = std::min(partialShare, 1.0);
+    dimension_ = si_->getStateDimension();
+  }
+}
 
 double PathShortcut::motionCost(const ompl::base::State* a, const ompl::base::State* b) const {
   return objective_->motionCost(a, b).value();
@@ -58,6 +88,77 @@ bool PathShortcut::pull(std::vector<ompl::base::State*>& path, ompl::RNG& rng,
   return true;
 }
 
+bool PathShortcut::partial(std::vector<ompl::base::State*>& path,
+                           const std::vector<double>& segmentCost, double total, ompl::RNG& rng,
+                           ompl::base::State* a, ompl::base::State* b) const {
+  const auto [p, q] = drawPoints(segmentCost, total, rng);
+  // At least one waypoint between the two points: else one straight piece.
+  if (q.segment == p.segment) return false;
+  const auto& space = *si_->getStateSpace();
+  space.interpolate(path[p.segment], path[p.segment + 1], p.t, a);
+  space.interpolate(path[q.segment], path[q.segment + 1], q.t, b);
+  const auto j = static_cast<unsigned int>(rng.uniformInt(0, static_cast<int>(dimension_) - 1));
+
+  // The waypoints between the two points, coordinate j moved onto the line from a to b at
+  // their share of the arc length from a.
+  std::vector<ompl::base::State*> moved;
+  moved.reserve(q.segment - p.segment);
+  for (std::size_t i = p.segment + 1; i <= q.segment; ++i)
+    moved.push_back(si_->cloneState(path[i]));
+  const auto release = [&] {
+    for (ompl::base::State* s : moved) si_->freeState(s);
+  };
+  std::vector<double> arc(moved.size() + 1);
+  double length = si_->distance(a, path[p.segment + 1]);
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    arc[k] = length;
+    length +=
+        si_->distance(path[p.segment + 1 + k], k + 1 < moved.size() ? path[p.segment + 2 + k] : b);
+  }
+  const double aj = coordinates(a)[j], bj = coordinates(b)[j];
+  bool changed = false;
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    double& x = coordinates(moved[k])[j];
+    const double line = aj + (bj - aj) * (length > 0.0 ? arc[k] / length : 0.0);
+    changed = changed || line != x;
+    x = line;
+  }
+  if (!changed) {
+    release();
+    return false;
+  }
+  // The old segments from p's to q's, and the new ones (the end segments split at a and
+  // b: a segment's cost need not be the sum of its pieces').
+  double before = 0.0;
+  for (std::size_t i = p.segment; i <= q.segment; ++i) before += segmentCost[i];
+  double after = (p.t > 0.0 ? motionCost(path[p.segment], a) : 0.0) + motionCost(a, moved.front()) +
+                 motionCost(moved.back(), b) +
+                 (q.t < 1.0 ? motionCost(b, path[q.segment + 1]) : 0.0);
+  for (std::size_t k = 0; k + 1 < moved.size(); ++k) after += motionCost(moved[k], moved[k + 1]);
+  bool keep = after < before * (1.0 - kMinRelativeSaving);
+  for (std::size_t k = 0; keep && k < moved.size(); ++k)
+    keep = stateValid_(moved[k]) && motionValid_(k == 0 ? a : moved[k - 1], moved[k]);
+  keep = keep && motionValid_(moved.back(), b);
+  if (keep && p.t > 0.0) keep = stateValid_(a) && motionValid_(path[p.segment], a);
+  if (keep && q.t < 1.0) keep = stateValid_(b) && motionValid_(b, path[q.segment + 1]);
+  if (!keep) {
+    release();
+    return false;
+  }
+  // path[0..p.segment], a, moved, b, path[q.segment + 1..] (a and b only where they are
+  // not waypoints already).
+  std::vector<ompl::base::State*> next;
+  next.reserve(path.size() + 2);
+  for (std::size_t i = 0; i <= p.segment; ++i) next.push_back(path[i]);
+  if (p.t > 0.0) next.push_back(si_->cloneState(a));
+  next.insert(next.end(), moved.begin(), moved.end());
+  if (q.t < 1.0) next.push_back(si_->cloneState(b));
+  for (std::size_t i = q.segment + 1; i < path.size(); ++i) next.push_back(path[i]);
+  for (std::size_t i = p.segment + 1; i <= q.segment; ++i) si_->freeState(path[i]);
+  path = std::move(next);
+  return true;
+}
+
 unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsigned int attempts,
                                    ompl::RNG& rng) const {
   unsigned int kept = 0;
@@ -74,7 +175,15 @@ unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsign
     }
     if (!(total > 0.0)) break;
 
-    const double move = rng.uniform01();
+    double move = rng.uniform01();
+    if (partialShare_ > 0.0) {
+      if (move < partialShare_) {
+        if (partial(path, segmentCost, total, rng, a, b)) ++kept;
+        continue;
+      }
+      // The rest of the draw keeps the other moves' shares among themselves.
+      move = (move - partialShare_) / (1.0 - partialShare_);
+    }
     if (move >= 1.0 - kPullShare) {
       if (pull(path, rng, a, b)) ++kept;
       continue;
@@ -89,26 +198,19 @@ unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsign
       q = {j - 1, 1.0};
     } else {
       // Two points drawn uniformly by cost along the path.
-      double u = rng.uniformReal(0.0, total), v = rng.uniformReal(0.0, total);
-      if (u > v) std::swap(u, v);
-      const auto locate = [&](double s) {
-        std::size_t i = 0;
-        while (i + 1 < segments && s > segmentCost[i]) s -= segmentCost[i++];
-        const double t = segmentCost[i] > 0.0 ? std::clamp(s / segmentCost[i], 0.0, 1.0) : 0.0;
-        return PathPoint{i, t};
-      };
-      p = locate(u);
-      q = locate(v);
+      std::tie(p, q) = drawPoints(segmentCost, total, rng);
       if (p.segment == q.segment) continue;  // one straight segment: nothing to shorten
     }
 
     si_->getStateSpace()->interpolate(path[p.segment], path[p.segment + 1], p.t, a);
     si_->getStateSpace()->interpolate(path[q.segment], path[q.segment + 1], q.t, b);
-    // The cost of the path between the two points, and of the straight motion.
-    double replaced = motionCost(a, path[p.segment + 1]);
-    for (std::size_t i = p.segment + 1; i < q.segment; ++i) replaced += segmentCost[i];
-    replaced += motionCost(path[q.segment], b);
-    const double direct = motionCost(a, b);
+    // The old segments from p's to q's, and what replaces them: the pieces of the two
+    // end segments left and the straight motion (a segment's cost need not be the sum
+    // of its pieces', e.g. an integral evaluated at a resolution).
+    double replaced = 0.0;
+    for (std::size_t i = p.segment; i <= q.segment; ++i) replaced += segmentCost[i];
+    const double direct = (p.t > 0.0 ? motionCost(path[p.segment], a) : 0.0) + motionCost(a, b) +
+                          (q.t < 1.0 ? motionCost(b, path[q.segment + 1]) : 0.0);
     if (!(direct < replaced * (1.0 - kMinRelativeSaving))) continue;
     // The shortcut first (it is what usually fails), then its end states and the two
     // pieces left of the old segments.

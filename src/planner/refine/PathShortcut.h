@@ -6,8 +6,11 @@
 // the same idea inside JIT*. Each attempt is one of: two random points on the path
 // (positions drawn uniformly by cost along it, or two waypoints) joined by a straight
 // motion that replaces the part between them; or one waypoint pulled part of the way
-// toward the midpoint of its neighbours. A change is kept only when it lowers the
-// objective's cost and is valid, so the cost never rises, whatever the objective.
+// toward the midpoint of its neighbours; or, in a real vector space, one coordinate made
+// linear between two points of the path while the others keep their course (the partial
+// shortcut of Geraerts and Overmars: an arm's joint that swings out and back while the
+// others must detour). A change is kept only when it lowers the objective's cost and is
+// valid, so the cost never rises, whatever the objective.
 //
 // Works on OMPL states through the space information (interpolation) and the objective
 // (motion costs); collision checks go through the caller's checks so that they are
@@ -36,8 +39,10 @@ using StateCheck = std::function<bool(const ompl::base::State*)>;
 
 class PathShortcut {
  public:
+  /** `partialShare`: the share of attempts that are partial shortcuts (real vector
+   *  spaces only; elsewhere, and at 0, none). */
   PathShortcut(ompl::base::SpaceInformationPtr si, ompl::base::OptimizationObjectivePtr objective,
-               MotionCheck motionValid, StateCheck stateValid);
+               MotionCheck motionValid, StateCheck stateValid, double partialShare = 0.0);
 
   /** Additive cost of a path (sum of the objective's motion costs). */
   double cost(const std::vector<ompl::base::State*>& path) const;
@@ -56,10 +61,19 @@ class PathShortcut {
   bool pull(std::vector<ompl::base::State*>& path, ompl::RNG& rng, ompl::base::State* midpoint,
             ompl::base::State* moved) const;
 
+  /** Makes one random coordinate linear (by arc length) between two random points of the
+   *  path when that is cheaper and valid (scratch states: the two points). */
+  bool partial(std::vector<ompl::base::State*>& path, const std::vector<double>& segmentCost,
+               double total, ompl::RNG& rng, ompl::base::State* a, ompl::base::State* b) const;
+
   ompl::base::SpaceInformationPtr si_;
   ompl::base::OptimizationObjectivePtr objective_;
   MotionCheck motionValid_;
   StateCheck stateValid_;
+  /** Share of partial shortcuts; 0 outside real vector spaces. */
+  double partialShare_{0.0};
+  /** Coordinates of the real vector space (0 elsewhere). */
+  unsigned int dimension_{0};
 };
 
 }  // namespace jitstar::refine

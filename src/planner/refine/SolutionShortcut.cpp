@@ -32,7 +32,8 @@ void JITstar::Impl::makeShortcut() {
       [this](const ompl::base::State* a, const ompl::base::State* b) {
         return shortcutMotionValid(a, b);
       },
-      [this](const ompl::base::State* s) { return validator_.isValid(s); });
+      [this](const ompl::base::State* s) { return validator_.isValid(s); },
+      settings_.shortcutPartialShare);
 }
 
 bool JITstar::Impl::shortcutMotionValid(const ompl::base::State* a, const ompl::base::State* b) {
@@ -60,14 +61,14 @@ void JITstar::Impl::shortenSolution(unsigned int attempts) {
   const unsigned int kept = shortcut_->shorten(bestPath_, attempts, rng_);
   if (kept == 0) return;
   counters_.solutionShortcuts += kept;
-  const double cost = shortcut_->cost(bestPath_);
   // Kept shortcuts lower the cost; the recomputed sum can differ from the graph's
-  // accumulated cost by rounding only.
-  if (cost < bestCost_) {
-    bestCost_ = cost;
-    if (!settings_.shortcutCandidates) searchBound_ = bestCost_;
-    reportSolution();
-  }
+  // accumulated cost by rounding only. The best cost is always the best path's, so that
+  // the solution handed over at the end carries its own cost.
+  const double cost = shortcut_->cost(bestPath_);
+  const bool lower = cost < bestCost_;
+  bestCost_ = cost;
+  if (!settings_.shortcutCandidates) searchBound_ = bestCost_;
+  if (lower) reportSolution();
 }
 
 }  // namespace jitstar
