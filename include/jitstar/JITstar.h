@@ -66,7 +66,9 @@ struct JITstarStatistics {
   /** Batches that drew expansion samples: begun while no solution was known and the
    *  reverse search could not reach the start, with expansion_fraction > 0. */
   std::uint64_t stalledBatches{0};
-  std::uint64_t expansionSamples{0};   ///< samples placed next to the stalled reverse tree
+  std::uint64_t expansionSamples{0};  ///< samples placed next to the stalled reverse tree
+  /** Expansion samples placed a step from the start rather than from the reverse tree. */
+  std::uint64_t startExpansionSamples{0};
   std::uint64_t solutionShortcuts{0};  ///< shortcuts kept on the best solution path
   /** Motions of shortcuts certified free by clearance (shortcut_certificate). */
   std::uint64_t certifiedMotions{0};
@@ -79,7 +81,7 @@ struct JITstarStatistics {
 
 /** Every counter of JITstarStatistics (all fields but bestCost): the one list from which
  *  the planner publishes, resets and reads its progress counters. */
-inline constexpr std::array<std::uint64_t JITstarStatistics::*, 19> kStatisticsCounters{
+inline constexpr std::array<std::uint64_t JITstarStatistics::*, 20> kStatisticsCounters{
     &JITstarStatistics::iterations,
     &JITstarStatistics::stateCollisionChecks,
     &JITstarStatistics::edgeCollisionChecks,
@@ -95,6 +97,7 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 19> kStatisticsC
     &JITstarStatistics::unfilteredBatches,
     &JITstarStatistics::stalledBatches,
     &JITstarStatistics::expansionSamples,
+    &JITstarStatistics::startExpansionSamples,
     &JITstarStatistics::solutionShortcuts,
     &JITstarStatistics::certifiedMotions,
     &JITstarStatistics::candidatePaths,
@@ -119,6 +122,7 @@ struct JITstarSettings {
   double jitSampleDensity{2.0};
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
+  unsigned int expansionPatience{50};  ///< stalled batches before the patient ones; 0: none
   unsigned int shortcutAttempts{100};
   bool shortcutCertificate{true};
   bool shortcutCandidates{true};
@@ -241,6 +245,9 @@ class JITstar : public ompl::base::Planner {
    *  space (true, the default): a shortened path hugs obstacles, and checks at discrete
    *  points can miss a corner between two of them. Elsewhere, or false: checks at the
    *  resolution, like every edge. */
+  /** Expansion batches after this many stalled batches are patient (0: none are). */
+  void setExpansionPatience(unsigned int n) { settings_.expansionPatience = n; }
+  unsigned int getExpansionPatience() const { return settings_.expansionPatience; }
   /** Share of shortcut attempts that are partial shortcuts, in [0, 1]. */
   void setShortcutPartialShare(double share);
   double getShortcutPartialShare() const { return settings_.shortcutPartialShare; }

@@ -51,7 +51,8 @@ bool usesMotionPerformance(const std::string& planner) {
          planner == "JITstar-edge" || planner == "JITstar-sample" ||
          planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
          planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch" ||
-         planner == "JITstar-refineAll" || planner == "JITstar-noPartial";
+         planner == "JITstar-refineAll" || planner == "JITstar-noPartial" ||
+         planner == "JITstar-impatient";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

@@ -61,6 +61,8 @@ void JITstar::declareParameters() {
                              &JITstar::getMaxJitSamples, "1:1:10000");
   declareParam<double>("expansion_fraction", this, &JITstar::setExpansionFraction,
                        &JITstar::getExpansionFraction, "0.0:0.05:1.0");
+  declareParam<unsigned int>("expansion_patience", this, &JITstar::setExpansionPatience,
+                             &JITstar::getExpansionPatience, "0:1:100000");
   declareParam<unsigned int>("shortcut_attempts", this, &JITstar::setShortcutAttempts,
                              &JITstar::getShortcutAttempts, "0:1:100000");
   declareParam<bool>("shortcut_certificate", this, &JITstar::setShortcutCertificate,

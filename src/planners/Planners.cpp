@@ -81,6 +81,8 @@ struct JitVariant {
   bool stalledBatchSchedule{true};
   /** Partial shortcuts among the shortcut attempts (beyond the paper). */
   bool partialShortcuts{true};
+  /** Patient expansion batches after expansion_patience stalled ones (beyond the paper). */
+  bool patientExpansion{true};
 };
 
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
@@ -96,6 +98,7 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   if (v.paperEdge) p->setInitialSparseChecks(1);
   p->setResumeReverseSearch(v.resumeReverseSearch && !v.paperEdge);
   if (!v.stalledBatchSchedule || v.paperEdge) p->setBatchSizeBeforeSolution(0);
+  if (!v.patientExpansion || v.paperEdge) p->setExpansionPatience(0);
   // Expansion sampling is sampling where the search is stuck, like JIT Sample: the
   // ablations without JIT Sample (JITstar-noJIT is our EIT*) go without it too.
   if (!v.sample) p->setExpansionFraction(0.0);
@@ -212,6 +215,9 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // The default JIT* whose shortcut attempts are all full shortcuts and pulls (an
       // ablation of shortcut_partial).
       defaultJitWithout("JITstar-noPartial", &JitVariant::partialShortcuts),
+      // The default JIT* whose expansion batches all take few draws per sample (an
+      // ablation of expansion_patience).
+      defaultJitWithout("JITstar-impatient", &JitVariant::patientExpansion),
       // JIT* whose path refinement moves every interior state, as in the paper (an
       // ablation of the refinement's limit; on abstract problems identical to JITstar).
       {"JITstar-refineAll",

@@ -179,6 +179,36 @@ TEST(ExpansionSampling, AnOpenProblemNeverStalls) {
   EXPECT_EQ(run.stats.expansionSamples, 0u);
 }
 
+TEST(ExpansionSampling, PatientBatchesGiveTheReverseTreeItsShare) {
+  // In the corridor nearly every step from the reverse tree collides. With a few draws
+  // per sample, the steps from the start (which rarely collide) fill most of a batch;
+  // patient batches draw until the tree has its share, and at most a tenth of their
+  // expansion samples (rounded up) come from the start.
+  const Problem problem = corridorProblem(6);
+  for (const std::uint32_t seed : {1u, 2u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const auto impatient =
+        testing::solve(problem, 3000, seed, [](JITstar& p) { p.setExpansionPatience(0); });
+    const auto patient =
+        testing::solve(problem, 3000, seed, [](JITstar& p) { p.setExpansionPatience(1); });
+    ASSERT_GT(impatient.stats.stalledBatches, 10u);
+    ASSERT_GT(patient.stats.stalledBatches, 10u);
+    const auto fromTree = [](const testing::PlanRun& r) {
+      return static_cast<double>(r.stats.expansionSamples - r.stats.startExpansionSamples) /
+             static_cast<double>(r.stats.stalledBatches);
+    };
+    // Impatient: most expansion samples are the start's.
+    EXPECT_GT(2 * impatient.stats.startExpansionSamples, impatient.stats.expansionSamples);
+    // Patient from the second stalled batch on: a tenth (plus one per batch for the
+    // rounding, plus the 18 expansion samples of the first, impatient, batch of 35).
+    EXPECT_LE(static_cast<double>(patient.stats.startExpansionSamples),
+              0.1 * static_cast<double>(patient.stats.expansionSamples) +
+                  static_cast<double>(patient.stats.stalledBatches) + 18.0);
+    // The reverse tree gets more than twice the samples per batch.
+    EXPECT_GT(fromTree(patient), 2.0 * fromTree(impatient));
+  }
+}
+
 TEST(ExpansionSampling, TheFractionIsAParameterInZeroToOne) {
   const Problem problem = corridorProblem(3);
   auto setup = makeSetup(problem);

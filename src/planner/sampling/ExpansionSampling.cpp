@@ -33,6 +33,8 @@ constexpr double kStartShare = 0.1;
 /** Draws allowed per expansion sample wanted (rejections by bounds, informed set and
  *  collisions). */
 constexpr std::size_t kDrawsPerSample = 10;
+/** The same in a patient batch (expansion_patience). */
+constexpr std::size_t kPatientDrawsPerSample = 100;
 /** The smallest step, in collision-checking steps of the space. */
 constexpr double kMinStepResolutions = 2.0;
 /** The step's change after a stalled batch in which the reverse tree grew / did not. */
@@ -72,7 +74,17 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
   ompl::base::ScopedState<> scopedTarget(si_);
   ompl::base::State* target = scopedTarget.get();
   unsigned int added = 0;
-  const std::size_t maxDraws = kDrawsPerSample * static_cast<std::size_t>(count);
+  // A patient batch (after expansion_patience stalled batches; 0: never) draws until the
+  // tree has its share of the samples: in a pocket nearly every step from the tree
+  // collides, and with a few draws per sample the steps from the start, which rarely
+  // collide, would fill the batch.
+  const bool patient =
+      settings_.expansionPatience > 0 && counters_.stalledBatches > settings_.expansionPatience;
+  const unsigned int startCap =
+      patient ? static_cast<unsigned int>(std::ceil(kStartShare * count)) : count;
+  const std::size_t maxDraws =
+      (patient ? kPatientDrawsPerSample : kDrawsPerSample) * static_cast<std::size_t>(count);
+  unsigned int fromStart = 0;
   for (std::size_t draw = 1; draw <= maxDraws && added < count; ++draw) {
     if (draw % planner::kTerminationCheckPeriod == 0 && ptc()) break;
     // Toward the start now and then (RRT's goal bias), else toward a uniform sample.
@@ -100,6 +112,7 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
       }
     };
     if (rng_.uniform01() < kStartShare) {
+      if (fromStart >= startCap) continue;
       consider(starts_.front());
     } else if (tree.size() <= kCentreCandidates) {
       for (VertexId id : tree) consider(id);
@@ -114,9 +127,11 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
     if (!validator_.isValid(scratch_)) continue;
     addVertex(scratch_, false);
+    if (centre == starts_.front()) ++fromStart;
     ++added;
   }
   counters_.expansionSamples += added;
+  counters_.startExpansionSamples += fromStart;
   return added;
 }
 
