@@ -43,15 +43,19 @@ bool segmentHitsBox(const Point& a, const Point& b, const Box& box) {
   return true;
 }
 
+/** R^n in [-20, 20]^n, every state valid (the tests' motion checks hold the obstacles). */
+ob::SpaceInformationPtr freeSpace(unsigned int n) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  space->setBounds(-20.0, 20.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  return si;
+}
+
 class PathShortcutTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-    space->setBounds(-20.0, 20.0);
-    si_ = std::make_shared<ob::SpaceInformation>(space);
-    si_->setStateValidityChecker([](const ob::State*) { return true; });
-    si_->setup();
-  }
+  void SetUp() override { si_ = freeSpace(2); }
   Point point(const ob::State* s) const {
     const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
     return {v[0], v[1]};
@@ -262,13 +266,7 @@ TEST_F(PathShortcutTest, CertifiedShortcutsNeverCutACornerThatDiscreteChecksMiss
  *  the (x, y) plane, whatever its z. */
 class PartialShortcutTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(3);
-    space->setBounds(-20.0, 20.0);
-    si_ = std::make_shared<ob::SpaceInformation>(space);
-    si_->setStateValidityChecker([](const ob::State*) { return true; });
-    si_->setup();
-  }
+  void SetUp() override { si_ = freeSpace(3); }
   static Point point(const ob::State* s) {
     const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
     return {v[0], v[1], v[2]};
