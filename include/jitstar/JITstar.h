@@ -240,17 +240,17 @@ class JITstar : public ompl::base::Planner {
    *  and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
   unsigned int getShortcutAttempts() const { return settings_.shortcutAttempts; }
-  /** Shortcut motions are certified free by the clearance of their points where the
-   *  validity checker gives exact clearance (OMPL's CLEARANCE_EXACT) in a real vector
-   *  space (true, the default): a shortened path hugs obstacles, and checks at discrete
-   *  points can miss a corner between two of them. Elsewhere, or false: checks at the
-   *  resolution, like every edge. */
   /** Expansion batches after this many stalled batches are patient (0: none are). */
   void setExpansionPatience(unsigned int n) { settings_.expansionPatience = n; }
   unsigned int getExpansionPatience() const { return settings_.expansionPatience; }
   /** Share of shortcut attempts that are partial shortcuts, in [0, 1]. */
   void setShortcutPartialShare(double share);
   double getShortcutPartialShare() const { return settings_.shortcutPartialShare; }
+  /** Shortcut motions are certified free by the clearance of their points where the
+   *  validity checker gives exact clearance (OMPL's CLEARANCE_EXACT) in a real vector
+   *  space (true, the default): a shortened path hugs obstacles, and checks at discrete
+   *  points can miss a corner between two of them. Elsewhere, or false: checks at the
+   *  resolution, like every edge. */
   void setShortcutCertificate(bool b) { settings_.shortcutCertificate = b; }
   bool getShortcutCertificate() const { return settings_.shortcutCertificate; }
   /** With shortcutting: every new path of the graph since the last pruning is shortened

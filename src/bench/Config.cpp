@@ -67,8 +67,7 @@ const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "r
  *  paper's three ablations), then every baseline the OMPL in use has (JITstar-noMP,
  *  JITstar-noGoalOpt, JITstar-mpFromStart and JITstar-refineAll are JITstar there;
  * JITstar-reverseRestart, JITstar-fixedBatch, JITstar-noPartial, JITstar-impatient and
- * AORRTC-noSimplify,
- * single-rule ablations, only when named). */
+ * AORRTC-noSimplify, single-rule ablations, only when named). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
   for (auto& n : plannerNames()) {

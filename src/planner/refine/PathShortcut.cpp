@@ -108,7 +108,7 @@ bool PathShortcut::partial(std::vector<ompl::base::State*>& path,
   const auto release = [&] {
     for (ompl::base::State* s : moved) si_->freeState(s);
   };
-  std::vector<double> arc(moved.size() + 1);
+  std::vector<double> arc(moved.size());
   double length = si_->distance(a, path[p.segment + 1]);
   for (std::size_t k = 0; k < moved.size(); ++k) {
     arc[k] = length;
