@@ -24,6 +24,7 @@ add_library(jitstar_core
   planner/refine/PathShortcut.cpp
   planner/refine/SolutionShortcut.cpp
   planner/sampling/Batch.cpp
+  planner/sampling/CentreWindow.cpp
   planner/sampling/ExpansionSampling.cpp
   planner/sampling/InformedSampling.cpp
   planner/search/ForwardSearch.cpp

@@ -23,6 +23,7 @@
 #include "graph/Graph.h"
 #include "jitstar/JITstar.h"
 #include "refine/PathShortcut.h"
+#include "sampling/CentreWindow.h"
 #include "sampling/InformedSampling.h"
 #include "search/EdgeQueue.h"
 
@@ -142,6 +143,8 @@ class JITstar::Impl {
   double expansionStep_{0.0};       ///< 0: no stalled batch yet
   bool expanding_{false};           ///< this batch began stalled
   std::size_t stalledTreeSize_{0};  ///< reverse-tree size at the last stalled batch
+  /** The reverse tree in the random order of the last expansion batch (R^n). */
+  sampling::CentreWindow centreWindow_;
 
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty of
    *  the edge's target t, with the alpha the problem started with. */

@@ -204,8 +204,10 @@ TEST(ExpansionSampling, PatientBatchesGiveTheReverseTreeItsShare) {
     EXPECT_LE(static_cast<double>(patient.stats.startExpansionSamples),
               0.1 * static_cast<double>(patient.stats.expansionSamples) +
                   static_cast<double>(patient.stats.stalledBatches) + 18.0);
-    // The reverse tree gets more than twice the samples per batch.
-    EXPECT_GT(fromTree(patient), 2.0 * fromTree(impatient));
+    // The reverse tree gets more samples per batch: 1.9x on both seeds (more than 2x while
+    // every centre candidate was drawn on its own, which grew the tree of an impatient
+    // batch more slowly).
+    EXPECT_GT(fromTree(patient), 1.5 * fromTree(impatient));
   }
 }
 
