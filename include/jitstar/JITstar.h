@@ -123,7 +123,7 @@ struct JITstarSettings {
   unsigned int maxJitSamples{50};
   double expansionFraction{0.5};
   unsigned int expansionPatience{50};  ///< stalled batches before the patient ones; 0: none
-  unsigned int shortcutAttempts{100};
+  unsigned int shortcutAttempts{1000};
   bool shortcutCertificate{true};
   bool shortcutCandidates{true};
   double shortcutPartialShare{0.25};  ///< 0: no partial shortcuts

@@ -66,14 +66,15 @@ const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "r
 /** Abstract problems: our variants (JITstar, JITstar-paper, JITstar-noShortcut and the
  *  paper's three ablations), then every baseline the OMPL in use has (JITstar-noMP,
  *  JITstar-noGoalOpt, JITstar-mpFromStart and JITstar-refineAll are JITstar there;
- * JITstar-reverseRestart, JITstar-fixedBatch, JITstar-noPartial, JITstar-impatient and
- * AORRTC-noSimplify, single-rule ablations, only when named). */
+ * JITstar-reverseRestart, JITstar-fixedBatch, JITstar-noPartial, JITstar-impatient,
+ * JITstar-fewShortcuts and AORRTC-noSimplify, single-rule ablations, only when named). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
   for (auto& n : plannerNames()) {
     if (n != "JITstar-noMP" && n != "JITstar-noGoalOpt" && n != "JITstar-mpFromStart" &&
         n != "JITstar-refineAll" && n != "JITstar-reverseRestart" && n != "JITstar-fixedBatch" &&
-        n != "JITstar-noPartial" && n != "JITstar-impatient" && n != "AORRTC-noSimplify")
+        n != "JITstar-noPartial" && n != "JITstar-impatient" && n != "JITstar-fewShortcuts" &&
+        n != "AORRTC-noSimplify")
       names.push_back(std::move(n));
   }
   return names;

@@ -52,7 +52,7 @@ bool usesMotionPerformance(const std::string& planner) {
          planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
          planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch" ||
          planner == "JITstar-refineAll" || planner == "JITstar-noPartial" ||
-         planner == "JITstar-impatient";
+         planner == "JITstar-impatient" || planner == "JITstar-fewShortcuts";
 }
 
 bool usesGoalOptimisation(const std::string& planner) {

@@ -83,7 +83,12 @@ struct JitVariant {
   bool partialShortcuts{true};
   /** Patient expansion batches after expansion_patience stalled ones (beyond the paper). */
   bool patientExpansion{true};
+  /** The default shortcut_attempts; else kFewShortcutAttempts (the default before it). */
+  bool manyShortcutAttempts{true};
 };
+
+/** shortcut_attempts of JITstar-fewShortcuts. */
+constexpr unsigned int kFewShortcutAttempts = 100;
 
 ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& name,
                        std::uint32_t seed, JitVariant v = {}) {
@@ -92,6 +97,7 @@ ob::PlannerPtr makeJit(const ob::SpaceInformationPtr& si, const std::string& nam
   p->setUseJitSample(v.sample);
   if (!v.shortcuts) p->setShortcutAttempts(0);
   if (!v.partialShortcuts) p->setShortcutPartialShare(0.0);
+  if (v.shortcuts && !v.manyShortcutAttempts) p->setShortcutAttempts(kFewShortcutAttempts);
   p->setJitEdgeForwardBeforeSolution(v.paperEdge);
   p->setMotionPerformanceAfterSolution(v.motionPerformanceAfterSolution);
   // The paper's planner (and EIT*) check one point of each reverse-search edge first.
@@ -218,6 +224,9 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       // The default JIT* whose expansion batches all take few draws per sample (an
       // ablation of expansion_patience).
       defaultJitWithout("JITstar-impatient", &JitVariant::patientExpansion),
+      // The default JIT* with 100 shortcut attempts per solution, candidate and batch
+      // rather than 1000 (an ablation of shortcut_attempts).
+      defaultJitWithout("JITstar-fewShortcuts", &JitVariant::manyShortcutAttempts),
       // JIT* whose path refinement moves every interior state, as in the paper (an
       // ablation of the refinement's limit; on abstract problems identical to JITstar).
       {"JITstar-refineAll",

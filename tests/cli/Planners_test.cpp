@@ -82,6 +82,19 @@ TEST(Planners, JitVariantsSwitchTheModules) {
   EXPECT_EQ(unseeded->getSeed(), 0u);
 }
 
+TEST(Planners, ShortcutVariantsSetTheirAttempts) {
+  const auto si = space(4);
+  const auto attempts = [&](const char* name) {
+    const auto planner = std::dynamic_pointer_cast<JITstar>(makePlanner(name, si));
+    return planner ? planner->getShortcutAttempts() : 12345u;
+  };
+  EXPECT_EQ(attempts("JITstar"), 1000u);
+  EXPECT_EQ(attempts("JITstar-fewShortcuts"), 100u);
+  EXPECT_EQ(attempts("JITstar-noShortcut"), 0u);
+  EXPECT_EQ(attempts("JITstar-paper"), 0u);
+  EXPECT_EQ(attempts("JITstar-noPartial"), 1000u);
+}
+
 TEST(Planners, RrtRangesFollowPdtAndInterpolate) {
   auto range = [](std::size_t n) {
     return std::dynamic_pointer_cast<og::RRTConnect>(makePlanner("RRTConnect", space(n)))

@@ -65,6 +65,9 @@ TEST(JITstarReuse, ThousandSolveClearCycles) {
   ASSERT_TRUE(params.setParam("ancestor_threshold", "6"));
   ASSERT_TRUE(params.setParam("max_jit_samples", "30"));
   ASSERT_TRUE(params.setParam("use_graph_pruning", "0"));
+  // Few enough shortcuts that no cycle reaches the straight line (a proven optimum ends
+  // a solve early): every cycle takes all kIterations.
+  ASSERT_TRUE(params.setParam("shortcut_attempts", "100"));
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
 

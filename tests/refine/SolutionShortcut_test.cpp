@@ -125,7 +125,7 @@ TEST(SolutionShortcut, ChecksAtTheResolutionWhereTheCheckerHasNoExactClearance) 
 TEST(SolutionShortcut, ParametersAreDeclaredWithTheirDefaults) {
   const auto setup = makeSetup(makeNarrowPassage(4));
   JITstar planner(setup.si);
-  EXPECT_EQ(planner.getShortcutAttempts(), 100u);
+  EXPECT_EQ(planner.getShortcutAttempts(), 1000u);
   EXPECT_TRUE(planner.params().setParam("shortcut_attempts", "10"));
   EXPECT_EQ(planner.getShortcutAttempts(), 10u);
   EXPECT_TRUE(planner.getShortcutCertificate());
