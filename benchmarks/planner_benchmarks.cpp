@@ -1,16 +1,22 @@
 // Micro-benchmarks of JIT*'s hot paths: state checks, full edge checks, neighbour
-// queries, and whole solves with an iteration budget.
+// queries, expansion sampling's centre candidates, and whole solves with an iteration
+// budget.
 //   cmake -S . -B build -DJITSTAR_BUILD_BENCHMARKS=ON && cmake --build build -j2
 //   build/benchmarks/jitstar_benchmarks
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <limits>
+#include <vector>
 
 #include "graph/EdgeValidator.h"
 #include "graph/Graph.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Problem.h"
+#include "sampling/CentreWindow.h"
 
 namespace {
 
@@ -83,6 +89,46 @@ void BM_NeighbourQuery(benchmark::State& state) {
 }
 // Args: dimension, vertices, search (0 = GNAT, 1 = scan of packed coordinates).
 BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{4, 8, 16}, {1000, 10000, 50000, 200000}, {0, 1}});
+
+void BM_CentreCandidates(benchmark::State& state) {
+  // Expansion sampling's centre choice: the nearest of 64 tree points to a target, either
+  // 64 random rows of row-major double coordinates (a random number each, as before
+  // sampling::CentreWindow) or one window of the shuffled points packed by coordinate.
+  constexpr std::size_t kDim = 14, kCandidates = 64;
+  const auto rows = static_cast<std::size_t>(state.range(0));
+  ompl::RNG rng(3);
+  std::vector<double> points(rows * kDim);
+  for (double& x : points) x = rng.uniformReal(-3.0, 3.0);
+  jitstar::sampling::CentreWindow window;
+  window.reset(rows, kDim);
+  for (std::size_t r = 0; r < rows; ++r) window.setRow(r, points.data() + r * kDim);
+  std::vector<double> target(kDim);
+  const bool windowed = state.range(1) == 1;
+  for (auto _ : state) {
+    for (double& x : target) x = rng.uniformReal(-3.0, 3.0);
+    std::size_t nearest = 0;
+    if (windowed) {
+      nearest = window.nearest(
+          target.data(), static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(rows) - 1)),
+          kCandidates);
+    } else {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < kCandidates; ++k) {
+        const auto r = static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(rows) - 1));
+        const double* p = points.data() + r * kDim;
+        double d = 0.0;
+        for (std::size_t i = 0; i < kDim; ++i) d += (target[i] - p[i]) * (target[i] - p[i]);
+        if (d < best) {
+          best = d;
+          nearest = r;
+        }
+      }
+    }
+    benchmark::DoNotOptimize(nearest);
+  }
+}
+// Args: tree points (R^14), method (0 = 64 random rows, 1 = a window of CentreWindow).
+BENCHMARK(BM_CentreCandidates)->ArgsProduct({{1000, 5000, 20000}, {0, 1}});
 
 void BM_Solve(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
