@@ -307,6 +307,7 @@ TEST(Avx2Lanes, JitStarChecksEdgesInTheLanesAndFindsTheSamePaths) {
       EXPECT_EQ(batch->batchWidth(), on ? 8u : 1u);
       JITstar planner(p.si);
       planner.setSeed(5);
+      planner.setShortcutAttempts(100);  // the lanes are tested, not the shortcut effort
       planner.setProblemDefinition(p.pdef);
       planner.setup();
       const auto status = planner.solve(ompl::base::IterationTerminationCondition(pr.iterations));

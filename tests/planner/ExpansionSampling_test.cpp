@@ -312,9 +312,14 @@ TEST(StalledBatches, ResumingAndRestartingBothLeaveThePocket) {
   const Problem problem = corridorProblem(6);
   for (const std::uint32_t seed : {1u, 2u, 3u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto resumed = testing::solve(problem, 150000, seed);
-    const auto restarted =
-        testing::solve(problem, 150000, seed, [](JITstar& p) { p.setResumeReverseSearch(false); });
+    // The pocket is what is tested; 100 shortcut attempts keep the 150,000 iterations
+    // after the first solution cheap.
+    const auto resumed =
+        testing::solve(problem, 150000, seed, [](JITstar& p) { p.setShortcutAttempts(100); });
+    const auto restarted = testing::solve(problem, 150000, seed, [](JITstar& p) {
+      p.setResumeReverseSearch(false);
+      p.setShortcutAttempts(100);
+    });
     for (const auto* run : {&resumed, &restarted}) {
       ASSERT_EQ(run->status, ompl::base::PlannerStatus::EXACT_SOLUTION);
       EXPECT_TRUE(testing::validAtResolution(problem, run->path));

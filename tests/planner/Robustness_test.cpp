@@ -117,7 +117,12 @@ TEST(JITstarRobustness, BatchSizeOneSolves) {
   const Problem problem = makeNarrowPassage(4);
   for (std::uint32_t seed : {1u, 2u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const PlanRun run = solve(problem, 2000, seed, [](JITstar& p) { p.setBatchSize(1); });
+    // A batch of one sample still gets the per-batch shortcut attempts: 100, not the
+    // default's 1000, keep the 2000 iterations cheap.
+    const PlanRun run = solve(problem, 2000, seed, [](JITstar& p) {
+      p.setBatchSize(1);
+      p.setShortcutAttempts(100);
+    });
     expectSolvedAndValid(problem, run);
     EXPECT_GT(run.stats.batches, 1u);
   }

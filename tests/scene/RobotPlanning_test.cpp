@@ -42,6 +42,9 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
 
   JITstar planner(p.si);
   planner.setSeed(11);
+  // What is tested is a valid path within the budget: the default's 1000 shortcut
+  // attempts per solution and batch would make each iteration several times dearer.
+  planner.setShortcutAttempts(100);
   planner.setProblemDefinition(p.pdef);
   planner.setup();
   const auto status = planner.solve(ompl::base::IterationTerminationCondition(c.iterations));
