@@ -74,7 +74,10 @@ TEST(ExpansionSampling, LeadsTheReverseSearchOutOfAGoalPocket) {
   constexpr unsigned int kIterations = 150000;
   for (const std::uint32_t seed : {1u, 2u, 3u}) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const auto with = testing::solve(problem, kIterations, seed);
+    // The pocket is what is tested; 100 shortcut attempts keep the iterations after the
+    // first solution cheap.
+    const auto with =
+        testing::solve(problem, kIterations, seed, [](JITstar& p) { p.setShortcutAttempts(100); });
     ASSERT_EQ(with.status, ompl::base::PlannerStatus::EXACT_SOLUTION)
         << with.stats.batches << " batches " << with.stats.stalledBatches << " stalled "
         << with.stats.expansionSamples << " expansion samples " << with.stats.vertices
