@@ -72,8 +72,8 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
   const int last = static_cast<int>(tree.size()) - 1;
   // In R^n the centre candidates of a draw are a window of consecutive rows of the tree
   // in a random order (sampling/CentreWindow.h): one random number and a vectorised scan
-  // per draw (measured on the Baxter problems: 0.75x the CPU time to the first solution
-  // of drawing each candidate).
+  // per draw, where drawing each candidate costs a random number and cache misses (on the
+  // Baxter problems the window takes the CPU time to the first solution to 0.75x).
   const bool windows = graph_.packedCoordinates() && tree.size() > kCentreCandidates;
   if (windows) {
     for (std::size_t i = tree.size() - 1; i > 0; --i)
