@@ -88,7 +88,7 @@ void BM_NeighbourQuery(benchmark::State& state) {
   }
 }
 // Args: dimension, vertices, search (0 = GNAT, 1 = scan of packed coordinates).
-BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{4, 8, 16}, {1000, 10000, 50000, 200000}, {0, 1}});
+BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{4, 8, 14, 16}, {1000, 10000, 50000, 200000}, {0, 1}});
 
 void BM_CentreCandidates(benchmark::State& state) {
   // Expansion sampling's centre choice: the nearest of 64 tree points to a target, either

@@ -10,6 +10,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <utility>
 #include <vector>
@@ -122,6 +123,45 @@ TEST(Graph, GrowingKIsServedByTheReserveWithoutRescans) {
   ASSERT_LE(g.k() - k0, Graph::kNeighbourReserve);
   // Only the new vertices were scanned.
   EXPECT_EQ(g.neighbourScans(), 700u);
+}
+
+TEST(Graph, GroupedSquaredDistancesEqualTheSingleOnesBitForBit) {
+  // The scan's distances, four rows at a time, against squaredDistance row by row and an
+  // independent sum: equal to the last bit (ties between vertices must break the same way)
+  // for every remainder of the row count and in dimensions with and without a multiple of
+  // four coordinates; rows in any order, with repeats.
+  for (const unsigned dim : {2u, 7u, 14u, 16u}) {
+    Space space(dim);
+    Graph g(space.si);
+    std::mt19937 rng(dim);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<std::vector<double>> coords;
+    for (int i = 0; i < 40; ++i) {
+      ompl::base::ScopedState<> s(space.si);
+      std::vector<double> x(dim);
+      for (unsigned j = 0; j < dim; ++j) s[j] = x[j] = u(rng) * std::pow(10.0, 4.0 * u(rng) - 2.0);
+      ASSERT_EQ(g.add(s.get()), coords.size());
+      coords.push_back(x);
+    }
+    std::vector<double> target(dim);
+    for (double& t : target) t = u(rng);
+    for (std::size_t count = 0; count <= 11; ++count) {
+      std::vector<VertexId> rows(count);
+      for (auto& r : rows) r = static_cast<VertexId>(rng() % coords.size());
+      std::vector<double> out(count, -1.0);
+      g.squaredDistances(target.data(), rows.data(), count, out.data());
+      for (std::size_t i = 0; i < count; ++i) {
+        double reference = 0.0;
+        for (unsigned j = 0; j < dim; ++j) {
+          const double d = target[j] - coords[rows[i]][j];
+          reference += d * d;
+        }
+        EXPECT_EQ(out[i], g.squaredDistance(target.data(), rows[i]))
+            << "dim " << dim << ", " << count << " rows, row " << i;
+        EXPECT_EQ(out[i], reference) << "dim " << dim << ", " << count << " rows, row " << i;
+      }
+    }
+  }
 }
 
 }  // namespace

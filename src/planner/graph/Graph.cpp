@@ -177,33 +177,72 @@ void Graph::scanNeighbours(VertexId id) {
   // those within r), ordered by (distance, id): exact and independent of any randomness.
   // (Measured with BM_NeighbourQuery: a partial-distance search, stopping each sum at the
   // k-th best so far, was 1.5-1.7x slower in R^8 and R^16; its branches cost more than
-  // the additions they save.)
+  // the additions they save.) The k-nearest keep the smallest pairs in a max-heap: after
+  // the first few hundred rows hardly any row enters it, so a row costs one comparison
+  // instead of a place in a list of every vertex that a selection then reorders.
   ++scans_;
   Vertex& v = vertices_[id];
   const double* x = coords_.data() + id * dimension_;
   ranked_.clear();
-  const bool kNearest = useKNearest_;
-  const double r2 = kNearest ? kInf : radius_ * radius_;
-  for (VertexId other : ids()) {
-    if (other == id) continue;
-    const double d2 = squaredDistance(x, other);
-    if (d2 <= r2) ranked_.emplace_back(d2, other);
+  const std::vector<VertexId>& all = ids();
+  squared_.resize(all.size());
+  squaredDistances(x, all.data(), all.size(), squared_.data());
+  if (!useKNearest_) {
+    const double r2 = radius_ * radius_;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (all[i] != id && squared_[i] <= r2) ranked_.emplace_back(squared_[i], all[i]);
+    }
+    v.neighboursK = 0;
+    std::sort(ranked_.begin(), ranked_.end());
+    keepNearest(v, ranked_.size());
+    return;
   }
   const std::size_t wanted = k_ + kNeighbourReserve;
-  if (kNearest) {
-    if (ranked_.size() > wanted) {
-      std::nth_element(ranked_.begin(), ranked_.begin() + static_cast<std::ptrdiff_t>(wanted),
-                       ranked_.end());
-      ranked_.resize(wanted);
-      v.neighboursK = wanted;
-    } else {
-      v.neighboursK = std::numeric_limits<std::size_t>::max();  // every other vertex
+  std::size_t others = 0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (all[i] == id) continue;
+    ++others;
+    const std::pair<double, VertexId> candidate(squared_[i], all[i]);
+    if (ranked_.size() < wanted) {
+      ranked_.push_back(candidate);
+      if (ranked_.size() == wanted) std::make_heap(ranked_.begin(), ranked_.end());
+    } else if (candidate < ranked_.front()) {
+      std::pop_heap(ranked_.begin(), ranked_.end());
+      ranked_.back() = candidate;
+      std::push_heap(ranked_.begin(), ranked_.end());
     }
-  } else {
-    v.neighboursK = 0;
   }
+  // Every other vertex is a candidate when there are no more than wanted of them.
+  v.neighboursK = others > wanted ? wanted : std::numeric_limits<std::size_t>::max();
   std::sort(ranked_.begin(), ranked_.end());
-  keepNearest(v, kNearest ? k_ : ranked_.size());
+  keepNearest(v, k_);
+}
+
+void Graph::squaredDistances(const double* x, const VertexId* rows, std::size_t count,
+                             double* out) const {
+  const std::size_t n = dimension_;
+  const double* c = coords_.data();
+  std::size_t r = 0;
+  for (; r + 4 <= count; r += 4) {
+    const double* y0 = c + static_cast<std::size_t>(rows[r]) * n;
+    const double* y1 = c + static_cast<std::size_t>(rows[r + 1]) * n;
+    const double* y2 = c + static_cast<std::size_t>(rows[r + 2]) * n;
+    const double* y3 = c + static_cast<std::size_t>(rows[r + 3]) * n;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double d0 = x[i] - y0[i], d1 = x[i] - y1[i];
+      const double d2 = x[i] - y2[i], d3 = x[i] - y3[i];
+      s0 += d0 * d0;
+      s1 += d1 * d1;
+      s2 += d2 * d2;
+      s3 += d3 * d3;
+    }
+    out[r] = s0;
+    out[r + 1] = s1;
+    out[r + 2] = s2;
+    out[r + 3] = s3;
+  }
+  for (; r < count; ++r) out[r] = squaredDistance(x, rows[r]);
 }
 
 void Graph::keepNearest(Vertex& v, std::size_t k) {

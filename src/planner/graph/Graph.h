@@ -64,6 +64,12 @@ class Graph {
     }
     return s;
   }
+  /** squaredDistance(x, rows[i]) into out[i] for i < count, each summed exactly as
+   *  squaredDistance sums (the same values, bit for bit); four rows at a time, so that
+   *  their four sums are independent chains instead of one chain of dependent additions
+   *  per row. */
+  void squaredDistances(const double* x, const VertexId* rows, std::size_t count,
+                        double* out) const;
   /** Whether the graph keeps packed coordinates (real vector state spaces). */
   bool packedCoordinates() const { return realVector_; }
 
@@ -100,6 +106,7 @@ class Graph {
   std::size_t dimension_{0};
   std::vector<double> coords_;
   std::vector<std::pair<double, VertexId>> ranked_;
+  std::vector<double> squared_;  ///< a scan's squared distances, in the order of ids()
   std::size_t scans_{0};
   Search search_{Search::Auto};
   std::uint64_t version_{1};
