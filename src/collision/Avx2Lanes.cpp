@@ -42,9 +42,10 @@ struct Frame {
  *  the self check's sphere filter, and per slot whether its spheres are placed. */
 struct Scratch {
   Frame* frames;
-  V* bound;   ///< 3 per slot
-  V* sphere;  ///< 3 per sphere
-  V* mask;    ///< 1 per sphere
+  V* bound;       ///< 3 per slot
+  V* sphere;      ///< 3 per sphere
+  V* mask;        ///< 1 per sphere
+  V* frameBound;  ///< 3 per frame
   float* placed;
 };
 
@@ -61,6 +62,8 @@ Scratch layout(const FloatModel& m, float* raw) {
   v += 3 * m.numSpheres;
   s.mask = v;
   v += m.numSpheres;
+  s.frameBound = v;
+  v += 3 * (m.numSteps + 1);
   s.placed = reinterpret_cast<float*>(v);
   return s;
 }
@@ -310,7 +313,7 @@ unsigned prepare(const FloatModel& m, const double* q, Scratch& s) {
 }  // namespace
 
 std::size_t avx2ScratchFloats(const FloatModel& m) {
-  return 8 * (12 * (m.numSteps + 1) + 3 * m.numSlots + 4 * m.numSpheres) + m.numSlots + 8;
+  return 8 * (15 * (m.numSteps + 1) + 3 * m.numSlots + 4 * m.numSpheres) + m.numSlots + 8;
 }
 
 unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned active, float* scratch) {
@@ -321,9 +324,39 @@ unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned activ
     const unsigned u = sceneUncertain(m, k, s, active);
     if (u != 0) return u;
   }
-  for (std::uint32_t p = 0; p < m.numSelfPairs; ++p) {
-    const unsigned u = selfUncertain(m, m.selfPairs[2 * p], m.selfPairs[2 * p + 1], s, active);
-    if (u != 0) return u;
+  // A group of several pairs first as a whole: its two frames' bounding spheres.
+  for (std::uint32_t f = 0; f <= m.numSteps; ++f) {
+    if (m.frameSelfRadius[f] > 0.0f)
+      transform(s.frames[f], m.frameCx[f], m.frameCy[f], m.frameCz[f], s.frameBound + 3 * f);
+  }
+  // Then a run of several pairs of one slot as a whole: the slot's bounding sphere
+  // against the other frame's.
+  const auto near = [](const V* a, const V* b, float r) {
+    const V dx = sub(a[0], b[0]), dy = sub(a[1], b[1]), dz = sub(a[2], b[2]);
+    return bits(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(set1(r), set1(r))));
+  };
+  for (std::uint32_t g = 0; g < m.numSelfGroups; ++g) {
+    const std::uint32_t* group = m.selfGroups + 6 * g;
+    const V* fb = s.frameBound + 3 * group[1];
+    const float rb = m.frameSelfRadius[group[1]];
+    unsigned lanes = active;
+    if (group[3] - group[2] > 1) {
+      lanes &= near(s.frameBound + 3 * group[0], fb, m.frameSelfRadius[group[0]] + rb);
+      if (lanes == 0) continue;
+    }
+    for (std::uint32_t r = group[4]; r < group[5]; ++r) {
+      const std::uint32_t* run = m.selfRuns + 3 * r;
+      unsigned runLanes = lanes;
+      if (run[2] - run[1] > 1) {
+        runLanes &= near(s.bound + 3 * run[0], fb, m.slotSelfRadius[run[0]] + rb);
+        if (runLanes == 0) continue;
+      }
+      for (std::uint32_t p = run[1]; p < run[2]; ++p) {
+        const unsigned u =
+            selfUncertain(m, m.selfPairs[2 * p], m.selfPairs[2 * p + 1], s, runLanes);
+        if (u != 0) return u;
+      }
+    }
   }
   return 0;
 }

@@ -62,6 +62,13 @@ struct FloatModel {
   FloatPrimitives sets[3];              ///< by PrimitiveType
   const std::uint32_t* selfPairs;       ///< 2 * numSelfPairs slot indices
   std::uint32_t numSelfPairs;
+  /** SphereRobot::selfGroups, 6 values each: frame A, frame B, first and end pair, first
+   *  and end run; SphereRobot::selfRuns, 3 values each: slot, first and end pair. */
+  const std::uint32_t* selfGroups;
+  std::uint32_t numSelfGroups;
+  const std::uint32_t* selfRuns;
+  /** Per frame (numSteps + 1): SphereRobot's frame sphere, radius + margin (0: none). */
+  const float *frameCx, *frameCy, *frameCz, *frameSelfRadius;
   std::uint32_t numSpheres;
 };
 

@@ -1,6 +1,8 @@
 // The collision check of one state: forward kinematics of the sphere-carrying links, then
 // per link a bounding-sphere test against each primitive before its spheres are tested;
-// then the self pairs, again bounding spheres first. Returns at the first contact.
+// then the self pairs, again bounding spheres first: the pairs of two frames as a group
+// (the frames' bounding spheres), then those of one slot with a frame, then each pair.
+// Returns at the first contact.
 #include "jitstar/CollisionChecker.h"
 
 #include <sstream>
@@ -26,11 +28,12 @@ struct Scratch {
   std::vector<Frame> frames;
   std::vector<double> trig;
   std::vector<double> x, y, z;
-  std::vector<Eigen::Vector3d> bound;
+  std::vector<Eigen::Vector3d> bound, frameBound;
   std::vector<unsigned char> placed;
   std::vector<std::uint32_t> nearA, nearB;
   void resize(const collision::SphereRobot& s) {
     if (frames.size() < s.numFrames()) frames.resize(s.numFrames());
+    if (frameBound.size() < s.numFrames()) frameBound.resize(s.numFrames());
     if (trig.size() < 2 * s.steps.size()) trig.resize(2 * s.steps.size());
     if (x.size() < s.r.size()) {
       x.resize(s.r.size());
@@ -270,8 +273,33 @@ struct CollisionChecker::Impl {
       }
     }
     if (what & kSelf) {
-      for (const auto& [a, b] : spheres.selfPairs) {
-        if (slotsTouch(a, b, s)) return {true, true, a, b};
+      // A group of several pairs first as a whole: its two frames' bounding spheres.
+      for (std::size_t f = 0; f < spheres.numFrames(); ++f) {
+        if (spheres.frameRadius[f] > 0.0) {
+          s.frameBound[f].noalias() = s.frames[f].R * spheres.frameCenter[f];
+          s.frameBound[f] += s.frames[f].t;
+        }
+      }
+      // Then a run of several pairs of one slot as a whole: the slot's bounding sphere
+      // against the other frame's.
+      for (const auto& g : spheres.selfGroups) {
+        const auto fa = static_cast<std::size_t>(g.frameA);
+        const auto fb = static_cast<std::size_t>(g.frameB);
+        if (g.end - g.begin > 1) {
+          const double rr = spheres.frameRadius[fa] + spheres.frameRadius[fb];
+          if ((s.frameBound[fa] - s.frameBound[fb]).squaredNorm() > rr * rr) continue;
+        }
+        for (std::uint32_t r = g.runBegin; r < g.runEnd; ++r) {
+          const auto& run = spheres.selfRuns[r];
+          if (run.end - run.begin > 1) {
+            const double rr = spheres.slotRadius[run.slot] + spheres.frameRadius[fb];
+            if ((s.bound[run.slot] - s.frameBound[fb]).squaredNorm() > rr * rr) continue;
+          }
+          for (std::uint32_t i = run.begin; i < run.end; ++i) {
+            const auto [a, b] = spheres.selfPairs[i];
+            if (slotsTouch(a, b, s)) return {true, true, a, b};
+          }
+        }
       }
     }
     return {};

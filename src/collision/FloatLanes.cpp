@@ -121,6 +121,9 @@ FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, cons
       bound(f, std::hypot(spheres.cx[i], spheres.cy[i], spheres.cz[i]));
     }
   }
+  for (std::size_t f = 0; f < spheres.numFrames(); ++f) {
+    if (spheres.frameRadius[f] > 0.0) bound(f, spheres.frameCenter[f].norm());
+  }
   margin_ = std::max(2.0 * worst, 1e-6);
   const double m = margin_;
 
@@ -192,6 +195,20 @@ FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, cons
     selfPairs_.push_back(a);
     selfPairs_.push_back(b);
   }
+  for (const auto& g : spheres.selfGroups) {
+    selfGroups_.insert(selfGroups_.end(),
+                       {static_cast<std::uint32_t>(g.frameA), static_cast<std::uint32_t>(g.frameB),
+                        g.begin, g.end, g.runBegin, g.runEnd});
+  }
+  for (const auto& r : spheres.selfRuns)
+    selfRuns_.insert(selfRuns_.end(), {r.slot, r.begin, r.end});
+  for (std::size_t f = 0; f < spheres.numFrames(); ++f) {
+    frameCx_.push_back(static_cast<float>(spheres.frameCenter[f].x()));
+    frameCy_.push_back(static_cast<float>(spheres.frameCenter[f].y()));
+    frameCz_.push_back(static_cast<float>(spheres.frameCenter[f].z()));
+    frameSelfRadius_.push_back(spheres.frameRadius[f] > 0.0 ? roundUp(spheres.frameRadius[f] + m)
+                                                            : 0.0f);
+  }
   model_.steps = steps_.data();
   model_.numSteps = static_cast<std::uint32_t>(steps_.size());
   model_.numSlots = static_cast<std::uint32_t>(slots);
@@ -212,6 +229,13 @@ FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, cons
   model_.candidateBegin = candidateBegin_.data();
   model_.selfPairs = selfPairs_.data();
   model_.numSelfPairs = static_cast<std::uint32_t>(spheres.selfPairs.size());
+  model_.selfGroups = selfGroups_.data();
+  model_.numSelfGroups = static_cast<std::uint32_t>(spheres.selfGroups.size());
+  model_.selfRuns = selfRuns_.data();
+  model_.frameCx = frameCx_.data();
+  model_.frameCy = frameCy_.data();
+  model_.frameCz = frameCz_.data();
+  model_.frameSelfRadius = frameSelfRadius_.data();
   model_.numSpheres = static_cast<std::uint32_t>(cx_.size());
 }
 

@@ -68,7 +68,8 @@ class FloatLanes {
     std::vector<float> r[9], px, py, pz, a, b, c;
   };
   Set sets_[kPrimitiveTypes];
-  std::vector<std::uint32_t> selfPairs_;
+  std::vector<std::uint32_t> selfPairs_, selfGroups_, selfRuns_;
+  std::vector<float> frameCx_, frameCy_, frameCz_, frameSelfRadius_;
   FloatModel model_{};
 };
 

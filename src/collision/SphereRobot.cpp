@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "collision/Culling.h"
 #include "collision/SinCos.h"
@@ -10,6 +11,8 @@
 namespace jitstar::collision {
 
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /** A rotation that takes the z axis to `axis` (unit). */
 Eigen::Matrix3d zTo(const Eigen::Vector3d& axis) {
@@ -100,6 +103,50 @@ SphereRobot::SphereRobot(const RobotModel& robot) {
         selfPairs.emplace_back(a, b);
       }
     }
+  }
+  // Groups by frame pair, the pairs of a group in their order above.
+  const auto frames = [this](const std::pair<std::uint32_t, std::uint32_t>& p) {
+    return std::make_pair(slotFrame[p.first], slotFrame[p.second]);
+  };
+  std::stable_sort(selfPairs.begin(), selfPairs.end(),
+                   [&](const auto& x, const auto& y) { return frames(x) < frames(y); });
+  for (std::uint32_t i = 0; i < selfPairs.size(); ++i) {
+    const auto [fa, fb] = frames(selfPairs[i]);
+    const auto runs = static_cast<std::uint32_t>(selfRuns.size());
+    if (selfGroups.empty() || selfGroups.back().frameA != fa || selfGroups.back().frameB != fb) {
+      selfGroups.push_back({fa, fb, i, i, runs, runs});
+    }
+    SelfGroup& g = selfGroups.back();
+    if (g.runEnd == g.runBegin || selfRuns.back().slot != selfPairs[i].first) {
+      selfRuns.push_back({selfPairs[i].first, i, i});
+      g.runEnd = runs + 1;
+    }
+    selfRuns.back().end = i + 1;
+    g.end = i + 1;
+  }
+  frameCenter.assign(numFrames(), Eigen::Vector3d::Zero());
+  frameRadius.assign(numFrames(), 0.0);
+  for (std::size_t f = 0; f < numFrames(); ++f) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+    for (std::size_t k = 0; k < slotLink.size(); ++k) {
+      if (static_cast<std::size_t>(slotFrame[k]) != f) continue;
+      for (std::uint32_t i = slotBegin[k]; i < slotEnd[k]; ++i) {
+        const Eigen::Vector3d c(cx[i], cy[i], cz[i]);
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+      }
+    }
+    if (!(lo.x() <= hi.x())) continue;  // no slot moves with this frame
+    frameCenter[f] = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (std::size_t k = 0; k < slotLink.size(); ++k) {
+      if (static_cast<std::size_t>(slotFrame[k]) != f) continue;
+      for (std::uint32_t i = slotBegin[k]; i < slotEnd[k]; ++i) {
+        radius =
+            std::max(radius, (Eigen::Vector3d(cx[i], cy[i], cz[i]) - frameCenter[f]).norm() + r[i]);
+      }
+    }
+    frameRadius[f] = padForCulling(radius);
   }
 }
 

@@ -64,8 +64,28 @@ struct SphereRobot {
   std::vector<double> slotRadius;
   // Sphere centres (in the slot's frame) and radii, grouped by slot.
   std::vector<double> cx, cy, cz, r;
-  // Self-check pairs of slots (a < b).
+  // Self-check pairs of slots (a < b), grouped by the frames the two slots move with.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> selfPairs;
+  /** selfPairs[begin, end) are the pairs of a slot in frameA with a slot in frameB, in
+   *  runs selfRuns[runBegin, runEnd) of one slot of frameA each. */
+  struct SelfGroup {
+    std::int32_t frameA{0}, frameB{0};
+    std::uint32_t begin{0}, end{0};
+    std::uint32_t runBegin{0}, runEnd{0};
+  };
+  /** selfPairs[begin, end) are the pairs of `slot` (in its group's frameA) with slots of
+   *  the group's frameB. */
+  struct SelfRun {
+    std::uint32_t slot{0};
+    std::uint32_t begin{0}, end{0};
+  };
+  std::vector<SelfGroup> selfGroups;
+  std::vector<SelfRun> selfRuns;
+  /** Per frame, a sphere in its coordinates around every sphere of its slots (a pre-test
+   *  bound, padded as Culling.h says; radius 0 for a frame without slots): two frames'
+   *  spheres apart clear every pair of their group at once. */
+  std::vector<Eigen::Vector3d> frameCenter;
+  std::vector<double> frameRadius;
 };
 
 }  // namespace jitstar::collision
