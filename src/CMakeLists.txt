@@ -47,6 +47,7 @@ add_library(jitstar_robot
   collision/FloatLanes.cpp
   collision/LaneChecker.cpp
   collision/OmplCheckers.cpp
+  collision/SceneGroups.cpp
   collision/SphereRobot.cpp
   motion/DangerField.cpp
   motion/DangerFieldRobot.cpp

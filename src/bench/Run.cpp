@@ -155,6 +155,50 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
   r.path = std::move(refined);
 }
 
+/** Refinement is anytime and mostly needs a small part of its share of the budget: the
+ *  search resumes in the time it left, until what a second refinement needs is left
+ *  (twice the first one's time, at least kResumeReserve of the budget), and a better
+ *  solution it finds is validated and refined in that time in place of the first. */
+void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInformationPtr& si,
+                           const ob::ProblemDefinitionPtr& pdef, const RunRequest& request,
+                           const PathValidator& validate, CostHistory& history, RunRecord& r,
+                           ob::IterationTerminationCondition* iterations) {
+  constexpr double kResumeReserve = 0.01;
+  const double reserve =
+      std::max(2.0 * r.refineTime.value_or(0.0), kResumeReserve * request.timeLimit);
+  const double searchTime = request.timeLimit - reserve - history.now();
+  if (!(searchTime > reserve) || !r.unrefinedCost) return;
+  const double cpuStart = threadCpuTime();
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(searchTime);
+  if (iterations != nullptr) ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
+  {
+    CostPoller poller(history, {bestCostReader(planner), solutionReader(pdef)},
+                      request.logFrequency);
+    planner->solve(ptc);
+  }
+  r.elapsed = history.now();
+  if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
+  const auto pg = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
+  if (!pdef->hasExactSolution() || !pg) return;
+  const double cost = pg->cost(pdef->getOptimizationObjective()).value();
+  if (!(cost < *r.unrefinedCost)) return;  // nothing better: the refined first path stays
+  RunRecord candidate = r;
+  candidate.path.clear();
+  const auto n = si->getStateDimension();
+  for (const ob::State* s : pg->getStates()) {
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    candidate.path.emplace_back(v, v + n);
+  }
+  if (validate && !validate(candidate.path).empty()) return;  // the first path stays
+  history.recordAt(history.now(), cost, true);
+  candidate.finalCost = cost;
+  const double firstRefinement = r.refineTime.value_or(0.0);
+  refineSolution(si, pdef, request, validate, history, candidate);
+  if (!candidate.exact) return;  // its refinement failed validation: the first path stays
+  candidate.refineTime = firstRefinement + candidate.refineTime.value_or(0.0);
+  r = std::move(candidate);
+}
+
 }  // namespace
 
 void setPlannerParams(ob::Planner& planner, const std::string& name, const PlannerParams& params) {
@@ -277,7 +321,12 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
           r.exact = true;
           r.finalCost = pg->cost(pdef->getOptimizationObjective()).value();
           history.recordAt(r.elapsed, *r.finalCost, true);
-          if (request.refine) refineSolution(si, pdef, request, validate, history, r);
+          if (request.refine) {
+            refineSolution(si, pdef, request, validate, history, r);
+            if (r.exact)
+              resumeAfterRefinement(planner, si, pdef, request, validate, history, r,
+                                    iterations ? &*iterations : nullptr);
+          }
         } else {
           r.status = "invalid path: " + problem;
         }

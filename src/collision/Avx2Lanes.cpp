@@ -254,6 +254,49 @@ unsigned sceneUncertain(const FloatModel& m, std::uint32_t slot, Scratch& s, uns
   return 0;
 }
 
+/** Outside a candidate's box grown by (ex, ey, ez) on some axis: certainly free. */
+inline unsigned outsideBox(const V* b, const FloatCandidate& c, float ex, float ey, float ez) {
+  const V outside = orv(orv(_mm256_cmp_ps(absv(sub(b[0], set1(c.px))), set1(ex), _CMP_GT_OQ),
+                            _mm256_cmp_ps(absv(sub(b[1], set1(c.py))), set1(ey), _CMP_GT_OQ)),
+                        _mm256_cmp_ps(absv(sub(b[2], set1(c.pz))), set1(ez), _CMP_GT_OQ));
+  return bits(outside);
+}
+
+unsigned slotNearCandidate(const FloatModel& m, std::uint32_t slot, const FloatCandidate& c,
+                           Scratch& s, unsigned lanes) {
+  switch (c.type) {
+    case 0:
+      return slotNear<0>(m, slot, c.k, s, lanes);
+    case 1:
+      return slotNear<1>(m, slot, c.k, s, lanes);
+    default:
+      return slotNear<2>(m, slot, c.k, s, lanes);
+  }
+}
+
+/** The slots of scene group g: each candidate against the frame's bounding sphere, then
+ *  against each slot's. */
+unsigned groupSceneUncertain(const FloatModel& m, std::uint32_t g, Scratch& s, unsigned active) {
+  const std::uint32_t* group = m.sceneGroups + 5 * g;
+  const V* f = s.frameBound + 3 * group[0];
+  const std::uint32_t slots = group[4] - group[3];
+  const float* extent = m.groupSlotExtents + m.groupExtentBegin[g];
+  for (std::uint32_t i = group[1]; i < group[2]; ++i, extent += 3 * slots) {
+    const FloatCandidate& c = m.groupCandidates[i];
+    const unsigned lanes = ~outsideBox(f, c, c.ex, c.ey, c.ez) & active;
+    if (lanes == 0) continue;
+    for (std::uint32_t j = 0; j < slots; ++j) {
+      const std::uint32_t slot = m.groupSlots[group[3] + j];
+      const float* e = extent + 3 * j;
+      const unsigned near = ~outsideBox(s.bound + 3 * slot, c, e[0], e[1], e[2]) & lanes;
+      if (near == 0) continue;
+      const unsigned u = slotNearCandidate(m, slot, c, s, near);
+      if (u != 0) return u;
+    }
+  }
+  return 0;
+}
+
 /** Spheres of `slot` not certainly clear of the bounding sphere of `other` (masks into
  *  s.mask, restricted to `lanes`); whether any are. */
 bool nearOther(const FloatModel& m, std::uint32_t slot, std::uint32_t other, Scratch& s, V lanes) {
@@ -320,15 +363,24 @@ unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned activ
   Scratch s = layout(m, scratch);
   const unsigned bad = prepare(m, q, s) & active;
   if (bad != 0) return bad;
-  for (std::uint32_t k = 0; k < m.numSlots; ++k) {
-    const unsigned u = sceneUncertain(m, k, s, active);
-    if (u != 0) return u;
-  }
-  // A group of several pairs first as a whole: its two frames' bounding spheres.
+  // The frames' bounding spheres, for the scene groups and the self groups.
   for (std::uint32_t f = 0; f <= m.numSteps; ++f) {
     if (m.frameSelfRadius[f] > 0.0f)
       transform(s.frames[f], m.frameCx[f], m.frameCy[f], m.frameCz[f], s.frameBound + 3 * f);
   }
+  // Slot by slot; the slots of a frame with several as one group, in the place of its
+  // first slot.
+  for (std::uint32_t k = 0; k < m.numSlots; ++k) {
+    const std::int32_t g = m.slotGroup[k];
+    unsigned u = 0;
+    if (g < 0) {
+      u = sceneUncertain(m, k, s, active);
+    } else if (m.groupSlots[m.sceneGroups[5 * static_cast<std::uint32_t>(g) + 3]] == k) {
+      u = groupSceneUncertain(m, static_cast<std::uint32_t>(g), s, active);
+    }
+    if (u != 0) return u;
+  }
+  // A group of several pairs first as a whole: its two frames' bounding spheres.
   // Then a run of several pairs of one slot as a whole: the slot's bounding sphere
   // against the other frame's.
   const auto near = [](const V* a, const V* b, float r) {

@@ -69,6 +69,16 @@ struct FloatModel {
   const std::uint32_t* selfRuns;
   /** Per frame (numSteps + 1): SphereRobot's frame sphere, radius + margin (0: none). */
   const float *frameCx, *frameCy, *frameCz, *frameSelfRadius;
+  /** SceneGroups (SceneGroups.h): per slot its group or -1; per group 5 values (frame,
+   *  first and end candidate, first and end slot); the groups' candidates with their
+   *  boxes grown by the frame's radius + margin, and per candidate and slot of its group
+   *  the box grown by the slot's bounding radius + margin (3 values, candidate-major). */
+  const std::int32_t* slotGroup;
+  const std::uint32_t* sceneGroups;
+  const std::uint32_t* groupSlots;
+  const FloatCandidate* groupCandidates;
+  const float* groupSlotExtents;
+  const std::uint32_t* groupExtentBegin;  ///< per group, its first value in groupSlotExtents
   std::uint32_t numSpheres;
 };
 

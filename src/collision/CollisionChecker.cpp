@@ -1,8 +1,9 @@
 // The collision check of one state: forward kinematics of the sphere-carrying links, then
-// per link a bounding-sphere test against each primitive before its spheres are tested;
-// then the self pairs, again bounding spheres first: the pairs of two frames as a group
-// (the frames' bounding spheres), then those of one slot with a frame, then each pair.
-// Returns at the first contact.
+// per link a bounding-sphere test against each primitive before its spheres are tested
+// (the links of a frame with several as one group first, SceneGroups.h); then the self
+// pairs, again bounding spheres first: the pairs of two frames as a group (the frames'
+// bounding spheres), then those of one slot with a frame, then each pair. Returns at the
+// first contact.
 #include "jitstar/CollisionChecker.h"
 
 #include <sstream>
@@ -11,6 +12,7 @@
 #include "collision/FloatLanes.h"
 #include "collision/LaneChecker.h"
 #include "collision/Primitives.h"
+#include "collision/SceneGroups.h"
 #include "collision/SphereRobot.h"
 #include "jitstar/Scene.h"
 
@@ -111,8 +113,9 @@ struct CollisionChecker::Impl {
       }
       candidateBegin.push_back(static_cast<std::uint32_t>(candidates.size()));
     }
-    floats =
-        std::make_unique<collision::FloatLanes>(robot, spheres, prims, candidates, candidateBegin);
+    sceneGroups = collision::buildSceneGroups(spheres, candidates, candidateBegin);
+    floats = std::make_unique<collision::FloatLanes>(robot, spheres, prims, candidates,
+                                                     candidateBegin, sceneGroups);
   }
 
   RobotModel robot;
@@ -123,6 +126,7 @@ struct CollisionChecker::Impl {
    *  candidateBegin[slot + 1]). */
   std::vector<Candidate> candidates;
   std::vector<std::uint32_t> candidateBegin;
+  collision::SceneGroups sceneGroups;
   collision::LaneChecker lanes;
   /** The AVX2 filter's data (used where collision::avx2LanesActive()). */
   std::unique_ptr<collision::FloatLanes> floats;
@@ -184,31 +188,55 @@ struct CollisionChecker::Impl {
    *  by the slot's bounding radius first (|d| <= e + r on every axis), then the exact
    *  test. */
   bool slotHitsScene(std::size_t slot, Scratch& s, std::size_t* which) const {
-    const Eigen::Vector3d& b = s.bound[slot];
-    const double bx = b.x(), by = b.y(), bz = b.z(), br = spheres.slotRadius[slot];
     const Candidate* c = candidates.data() + candidateBegin[slot];
     const Candidate* end = candidates.data() + candidateBegin[slot + 1];
     for (; c != end; ++c) {
-      if (std::abs(bx - c->px) > c->ex + br || std::abs(by - c->py) > c->ey + br ||
-          std::abs(bz - c->pz) > c->ez + br) {
+      if (slotHitsCandidate(slot, *c, s, which)) return true;
+    }
+    return false;
+  }
+
+  /** Slot against one candidate primitive: the box test, then the exact test. */
+  bool slotHitsCandidate(std::size_t slot, const Candidate& c, Scratch& s,
+                         std::size_t* which) const {
+    const Eigen::Vector3d& b = s.bound[slot];
+    const double br = spheres.slotRadius[slot];
+    if (std::abs(b.x() - c.px) > c.ex + br || std::abs(b.y() - c.py) > c.ey + br ||
+        std::abs(b.z() - c.pz) > c.ez + br) {
+      return false;
+    }
+    const PrimitiveSet& set = prims.set(c.type);
+    bool hit = false;
+    switch (c.type) {
+      case collision::kBox:
+        hit = slotHits<collision::kBox>(set, c.k, slot, s);
+        break;
+      case collision::kCylinder:
+        hit = slotHits<collision::kCylinder>(set, c.k, slot, s);
+        break;
+      default:
+        hit = slotHits<collision::kSphere>(set, c.k, slot, s);
+        break;
+    }
+    if (hit) *which = set.index[c.k];
+    return hit;
+  }
+
+  /** The slots of a scene group against their primitives: each primitive against the
+   *  frame's bounding sphere first (box grown by its radius), then against each slot. */
+  bool groupHitsScene(const collision::SceneGroups::Group& g, Scratch& s, std::size_t* slot,
+                      std::size_t* which) const {
+    const Eigen::Vector3d& f = s.frameBound[g.frame];
+    const double fr = spheres.frameRadius[g.frame];
+    for (std::uint32_t i = g.candidateBegin; i < g.candidateEnd; ++i) {
+      const Candidate& c = sceneGroups.candidates[i];
+      if (std::abs(f.x() - c.px) > c.ex + fr || std::abs(f.y() - c.py) > c.ey + fr ||
+          std::abs(f.z() - c.pz) > c.ez + fr) {
         continue;
       }
-      const PrimitiveSet& set = prims.set(c->type);
-      bool hit = false;
-      switch (c->type) {
-        case collision::kBox:
-          hit = slotHits<collision::kBox>(set, c->k, slot, s);
-          break;
-        case collision::kCylinder:
-          hit = slotHits<collision::kCylinder>(set, c->k, slot, s);
-          break;
-        default:
-          hit = slotHits<collision::kSphere>(set, c->k, slot, s);
-          break;
-      }
-      if (hit) {
-        *which = set.index[c->k];
-        return true;
+      for (std::uint32_t j = g.slotBegin; j < g.slotEnd; ++j) {
+        *slot = sceneGroups.slots[j];
+        if (slotHitsCandidate(*slot, c, s, which)) return true;
       }
     }
     return false;
@@ -266,20 +294,31 @@ struct CollisionChecker::Impl {
       s.bound[k] += f.t;
       s.placed[k] = 0;
     }
+    // The frames' bounding spheres, for the scene groups and the self groups.
+    for (std::size_t f = 0; f < spheres.numFrames(); ++f) {
+      if (spheres.frameRadius[f] > 0.0) {
+        s.frameBound[f].noalias() = s.frames[f].R * spheres.frameCenter[f];
+        s.frameBound[f] += s.frames[f].t;
+      }
+    }
     if (what & kScene) {
+      // Slot by slot; the slots of a frame with several as one group, in the place of its
+      // first slot.
       for (std::size_t k = 0; k < slots; ++k) {
         std::size_t which = 0;
-        if (slotHitsScene(k, s, &which)) return {true, false, k, which};
+        const std::int32_t g = sceneGroups.slotGroup[k];
+        if (g < 0) {
+          if (slotHitsScene(k, s, &which)) return {true, false, k, which};
+          continue;
+        }
+        const auto& group = sceneGroups.groups[static_cast<std::size_t>(g)];
+        std::size_t slot = 0;
+        if (sceneGroups.slots[group.slotBegin] == k && groupHitsScene(group, s, &slot, &which))
+          return {true, false, slot, which};
       }
     }
     if (what & kSelf) {
       // A group of several pairs first as a whole: its two frames' bounding spheres.
-      for (std::size_t f = 0; f < spheres.numFrames(); ++f) {
-        if (spheres.frameRadius[f] > 0.0) {
-          s.frameBound[f].noalias() = s.frames[f].R * spheres.frameCenter[f];
-          s.frameBound[f] += s.frames[f].t;
-        }
-      }
       // Then a run of several pairs of one slot as a whole: the slot's bounding sphere
       // against the other frame's.
       for (const auto& g : spheres.selfGroups) {

@@ -84,7 +84,8 @@ FloatLaneCounts& floatLaneCounts() {
 // states per robot (about 1e-6 m) against it.
 FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, const Primitives& prims,
                        const std::vector<Candidate>& candidates,
-                       const std::vector<std::uint32_t>& candidateBegin) {
+                       const std::vector<std::uint32_t>& candidateBegin,
+                       const SceneGroups& groups) {
   constexpr double u = 0x1p-24;
   // Per frame: joints from the world (D) and chain length (L).
   const std::size_t frames = spheres.numFrames();
@@ -209,6 +210,31 @@ FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, cons
     frameSelfRadius_.push_back(spheres.frameRadius[f] > 0.0 ? roundUp(spheres.frameRadius[f] + m)
                                                             : 0.0f);
   }
+  slotGroup_ = groups.slotGroup;
+  groupSlots_ = groups.slots;
+  for (const auto& g : groups.groups) {
+    sceneGroups_.insert(sceneGroups_.end(),
+                        {g.frame, g.candidateBegin, g.candidateEnd, g.slotBegin, g.slotEnd});
+    groupExtentBegin_.push_back(static_cast<std::uint32_t>(groupSlotExtents_.size()));
+    const double fr = spheres.frameRadius[g.frame] + m;
+    for (std::uint32_t i = g.candidateBegin; i < g.candidateEnd; ++i) {
+      const Candidate& c = groups.candidates[i];
+      groupCandidates_.push_back({static_cast<float>(c.px), static_cast<float>(c.py),
+                                  static_cast<float>(c.pz), roundUp(c.ex + fr), roundUp(c.ey + fr),
+                                  roundUp(c.ez + fr), c.type, c.k});
+      for (std::uint32_t j = g.slotBegin; j < g.slotEnd; ++j) {
+        const double br = spheres.slotRadius[groups.slots[j]] + m;
+        groupSlotExtents_.insert(groupSlotExtents_.end(),
+                                 {roundUp(c.ex + br), roundUp(c.ey + br), roundUp(c.ez + br)});
+      }
+    }
+  }
+  model_.slotGroup = slotGroup_.data();
+  model_.sceneGroups = sceneGroups_.data();
+  model_.groupSlots = groupSlots_.data();
+  model_.groupCandidates = groupCandidates_.data();
+  model_.groupSlotExtents = groupSlotExtents_.data();
+  model_.groupExtentBegin = groupExtentBegin_.data();
   model_.steps = steps_.data();
   model_.numSteps = static_cast<std::uint32_t>(steps_.size());
   model_.numSlots = static_cast<std::uint32_t>(slots);

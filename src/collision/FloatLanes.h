@@ -9,6 +9,7 @@
 
 #include "collision/Avx2Lanes.h"
 #include "collision/Primitives.h"
+#include "collision/SceneGroups.h"
 #include "collision/SphereRobot.h"
 
 namespace jitstar::collision {
@@ -41,7 +42,7 @@ class FloatLanes {
    *  joints' travel for the margin. */
   FloatLanes(const RobotModel& robot, const SphereRobot& spheres, const Primitives& prims,
              const std::vector<Candidate>& candidates,
-             const std::vector<std::uint32_t>& candidateBegin);
+             const std::vector<std::uint32_t>& candidateBegin, const SceneGroups& groups);
   FloatLanes(const FloatLanes&) = delete;
   FloatLanes& operator=(const FloatLanes&) = delete;
 
@@ -70,6 +71,10 @@ class FloatLanes {
   Set sets_[kPrimitiveTypes];
   std::vector<std::uint32_t> selfPairs_, selfGroups_, selfRuns_;
   std::vector<float> frameCx_, frameCy_, frameCz_, frameSelfRadius_;
+  std::vector<std::int32_t> slotGroup_;
+  std::vector<std::uint32_t> sceneGroups_, groupSlots_, groupExtentBegin_;
+  std::vector<FloatCandidate> groupCandidates_;
+  std::vector<float> groupSlotExtents_;
   FloatModel model_{};
 };
 

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
 #include <utility>
 
+#include "collision/SceneGroups.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar {
@@ -75,6 +77,57 @@ TEST(SphereRobot, SelfPairsAreGroupedByFrameInRunsOfOneSlotInsideSoundFrameSpher
   std::size_t largest = 0;
   for (const auto& g : baxter.selfGroups) largest = std::max<std::size_t>(largest, g.end - g.begin);
   EXPECT_EQ(largest, 81u);
+}
+
+TEST(SceneGroups, AFrameWithSeveralSlotsTestsTheUnionOfTheirPrimitivesOnce) {
+  // Each slot's candidates a random subset of 12 primitives of three types; the groups
+  // must hold the slots of every frame with two or more (in slot order, each once) and
+  // exactly the union of their candidates, each primitive once; lone slots stay alone.
+  const RobotModel robot = RobotModel::baxter();
+  const collision::SphereRobot s(robot);
+  std::mt19937 rng(7);
+  std::vector<collision::Candidate> candidates;
+  std::vector<std::uint32_t> begin{0};
+  for (std::size_t k = 0; k < s.slotLink.size(); ++k) {
+    for (std::uint32_t j = 0; j < 12; ++j) {
+      if (rng() % 3 != 0) continue;
+      const double x = static_cast<double>(j);
+      candidates.push_back({x, -x, 0.5 * x, 0.1, 0.2, 0.3, j % 3, j / 3});
+    }
+    begin.push_back(static_cast<std::uint32_t>(candidates.size()));
+  }
+  const collision::SceneGroups g = collision::buildSceneGroups(s, candidates, begin);
+  ASSERT_EQ(g.slotGroup.size(), s.slotLink.size());
+  std::set<std::uint32_t> grouped;
+  for (std::size_t i = 0; i < g.groups.size(); ++i) {
+    const auto& group = g.groups[i];
+    ASSERT_GE(group.slotEnd - group.slotBegin, 2u);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> expected, seen;
+    for (std::uint32_t j = group.slotBegin; j < group.slotEnd; ++j) {
+      const std::uint32_t slot = g.slots[j];
+      if (j > group.slotBegin) {
+        EXPECT_LT(g.slots[j - 1], slot);
+      }
+      EXPECT_EQ(static_cast<std::uint32_t>(s.slotFrame[slot]), group.frame);
+      EXPECT_EQ(g.slotGroup[slot], static_cast<std::int32_t>(i));
+      EXPECT_TRUE(grouped.insert(slot).second);
+      for (std::uint32_t c = begin[slot]; c < begin[slot + 1]; ++c)
+        expected.insert({candidates[c].type, candidates[c].k});
+    }
+    for (std::uint32_t c = group.candidateBegin; c < group.candidateEnd; ++c)
+      EXPECT_TRUE(seen.insert({g.candidates[c].type, g.candidates[c].k}).second);
+    EXPECT_EQ(seen, expected);
+  }
+  // Every slot of a frame with several is grouped; every other slot is alone.
+  for (std::size_t k = 0; k < s.slotLink.size(); ++k) {
+    std::size_t onFrame = 0;
+    for (std::size_t j = 0; j < s.slotLink.size(); ++j) onFrame += s.slotFrame[j] == s.slotFrame[k];
+    EXPECT_EQ(grouped.count(static_cast<std::uint32_t>(k)) == 1, onFrame >= 2) << "slot " << k;
+    if (onFrame < 2) {
+      EXPECT_EQ(g.slotGroup[k], -1);
+    }
+  }
+  EXPECT_EQ(g.groups.size(), 3u);  // the world frame (torso, head, pedestal) and two wrists
 }
 
 }  // namespace
