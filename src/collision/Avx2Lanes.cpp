@@ -370,7 +370,9 @@ unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned activ
   }
   // Slot by slot; the slots of a frame with several as one group, in the place of its
   // first slot.
+  if (m.fixedCollides != 0) return active;
   for (std::uint32_t k = 0; k < m.numSlots; ++k) {
+    if (m.slotFrame[k] == 0) continue;  // fixed in the world: clear of the scene
     const std::int32_t g = m.slotGroup[k];
     unsigned u = 0;
     if (g < 0) {

@@ -74,6 +74,9 @@ struct FloatModel {
    *  boxes grown by the frame's radius + margin, and per candidate and slot of its group
    *  the box grown by the slot's bounding radius + margin (3 values, candidate-major). */
   const std::int32_t* slotGroup;
+  /** The slots fixed in the world (frame 0) touch the scene: every lane is uncertain.
+   *  Otherwise their scene tests are left out (they hold in every state). */
+  std::uint32_t fixedCollides;
   const std::uint32_t* sceneGroups;
   const std::uint32_t* groupSlots;
   const FloatCandidate* groupCandidates;

@@ -56,7 +56,10 @@ Scratch& scratch() {
   return s;
 }
 
-enum : unsigned { kScene = 1u, kSelf = 2u };
+/** What a check tests: the scene (without the slots fixed in the world, whose contact
+ *  with it CollisionChecker::Impl::fixedHit holds), the self pairs, or only the fixed
+ *  slots against the scene (once, for fixedHit). */
+enum : unsigned { kScene = 1u, kSelf = 2u, kFixedOnly = 4u };
 
 /** A contact found: slot and the primitive (scene) or the other slot (self). */
 struct Hit {
@@ -114,8 +117,9 @@ struct CollisionChecker::Impl {
       candidateBegin.push_back(static_cast<std::uint32_t>(candidates.size()));
     }
     sceneGroups = collision::buildSceneGroups(spheres, candidates, candidateBegin);
+    fixedHit = check(std::vector<double>(robot.dof(), 0.0).data(), kScene | kFixedOnly);
     floats = std::make_unique<collision::FloatLanes>(robot, spheres, prims, candidates,
-                                                     candidateBegin, sceneGroups);
+                                                     candidateBegin, sceneGroups, fixedHit.found);
   }
 
   RobotModel robot;
@@ -127,6 +131,9 @@ struct CollisionChecker::Impl {
   std::vector<Candidate> candidates;
   std::vector<std::uint32_t> candidateBegin;
   collision::SceneGroups sceneGroups;
+  /** The first contact of the slots fixed in the world with the scene (none found: not
+   *  found), the same in every state: checks test them only through this. */
+  Hit fixedHit;
   collision::LaneChecker lanes;
   /** The AVX2 filter's data (used where collision::avx2LanesActive()). */
   std::unique_ptr<collision::FloatLanes> floats;
@@ -302,9 +309,12 @@ struct CollisionChecker::Impl {
       }
     }
     if (what & kScene) {
+      // The slots fixed in the world (frame 0) touch the scene in every state or in none.
+      if (!(what & kFixedOnly) && fixedHit.found) return fixedHit;
       // Slot by slot; the slots of a frame with several as one group, in the place of its
       // first slot.
       for (std::size_t k = 0; k < slots; ++k) {
+        if ((spheres.slotFrame[k] == 0) != ((what & kFixedOnly) != 0)) continue;
         std::size_t which = 0;
         const std::int32_t g = sceneGroups.slotGroup[k];
         if (g < 0) {

@@ -84,8 +84,8 @@ FloatLaneCounts& floatLaneCounts() {
 // states per robot (about 1e-6 m) against it.
 FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, const Primitives& prims,
                        const std::vector<Candidate>& candidates,
-                       const std::vector<std::uint32_t>& candidateBegin,
-                       const SceneGroups& groups) {
+                       const std::vector<std::uint32_t>& candidateBegin, const SceneGroups& groups,
+                       bool fixedCollides) {
   constexpr double u = 0x1p-24;
   // Per frame: joints from the world (D) and chain length (L).
   const std::size_t frames = spheres.numFrames();
@@ -229,6 +229,7 @@ FloatLanes::FloatLanes(const RobotModel& robot, const SphereRobot& spheres, cons
       }
     }
   }
+  model_.fixedCollides = fixedCollides ? 1u : 0u;
   model_.slotGroup = slotGroup_.data();
   model_.sceneGroups = sceneGroups_.data();
   model_.groupSlots = groupSlots_.data();

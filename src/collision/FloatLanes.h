@@ -39,10 +39,12 @@ FloatLaneCounts& floatLaneCounts();
 class FloatLanes {
  public:
   /** The checker's data, copied to float (nothing borrowed). `robot` gives the prismatic
-   *  joints' travel for the margin. */
+   *  joints' travel for the margin; fixedCollides: the slots fixed in the world touch the
+   *  scene (then every lane is uncertain), else the filter leaves them out. */
   FloatLanes(const RobotModel& robot, const SphereRobot& spheres, const Primitives& prims,
              const std::vector<Candidate>& candidates,
-             const std::vector<std::uint32_t>& candidateBegin, const SceneGroups& groups);
+             const std::vector<std::uint32_t>& candidateBegin, const SceneGroups& groups,
+             bool fixedCollides);
   FloatLanes(const FloatLanes&) = delete;
   FloatLanes& operator=(const FloatLanes&) = delete;
 

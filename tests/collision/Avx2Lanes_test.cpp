@@ -72,7 +72,7 @@ TEST(Avx2Lanes, FloatSphereCentresStayWellWithinTheMargin) {
     const std::vector<collision::Candidate> none;
     const std::vector<std::uint32_t> begin(spheres.slotLink.size() + 1, 0);
     const collision::FloatLanes lanes(robot, spheres, prims, none, begin,
-                                      collision::buildSceneGroups(spheres, none, begin));
+                                      collision::buildSceneGroups(spheres, none, begin), false);
     const std::size_t n = robot.dof(), count = spheres.r.size();
     ASSERT_EQ(lanes.numSpheres(), count);
     std::vector<collision::Frame> frames(spheres.numFrames());

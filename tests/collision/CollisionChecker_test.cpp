@@ -9,6 +9,7 @@
 #include <random>
 
 #include "collision/Primitives.h"
+#include "collision/SphereRobot.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/OmplCheckers.h"
 #include "jitstar/Robot.h"
@@ -136,6 +137,43 @@ TEST(CollisionChecker, SelfCollisionSkipsAdjacentLinks) {
   EXPECT_NE(checker.describeCollision(q).find("self collision of base and l2"), std::string::npos)
       << checker.describeCollision(q);
   EXPECT_FALSE(checker.sceneCollision(q));
+}
+
+TEST(CollisionChecker, LinksFixedInTheWorldTouchingTheSceneMakeEveryStateCollide) {
+  // Baxter's pedestal, torso and head are fixed in the world: their contact with the
+  // scene is found once, and then holds for every state, in the scalar check, in the
+  // lanes and in the description; without it they are left out of the checks.
+  const RobotModel baxter = RobotModel::baxter();
+  const collision::SphereRobot spheres(baxter);
+  std::size_t pedestal = spheres.slotLink.size();
+  for (std::size_t k = 0; k < spheres.slotLink.size(); ++k)
+    if (baxter.links()[static_cast<std::size_t>(spheres.slotLink[k])].name == "pedestal")
+      pedestal = k;
+  ASSERT_LT(pedestal, spheres.slotLink.size());
+  ASSERT_EQ(spheres.slotFrame[pedestal], 0);
+  const std::uint32_t i = spheres.slotBegin[pedestal];
+  const Eigen::Vector3d at(spheres.cx[i], spheres.cy[i], spheres.cz[i]);
+  Scene touching;
+  touching.primitives.push_back(box(at, Eigen::Vector3d::Constant(0.02)));
+  touching.primitives.back().object = "post";
+  const CollisionChecker checker(baxter, touching);
+  const CollisionChecker free(baxter, Scene{});
+  std::mt19937 rng(4);
+  std::vector<double> states;
+  for (int s = 0; s < 64; ++s) {
+    Eigen::VectorXd q(static_cast<Eigen::Index>(baxter.dof()));
+    for (Eigen::Index j = 0; j < q.size(); ++j)
+      q[j] = std::uniform_real_distribution<double>(baxter.lowerLimits()[j],
+                                                    baxter.upperLimits()[j])(rng);
+    EXPECT_TRUE(checker.inCollision(q));
+    EXPECT_EQ(checker.describeCollision(q), "pedestal touches object 'post'");
+    if (!free.inCollision(q)) {
+      EXPECT_TRUE(checker.anyInCollision(q.data(), 1));
+      EXPECT_FALSE(free.anyInCollision(q.data(), 1));
+    }
+    states.insert(states.end(), q.data(), q.data() + q.size());
+  }
+  EXPECT_TRUE(checker.anyInCollision(states.data(), 64));
 }
 
 TEST(CollisionChecker, PandaSelfCollisionWhenFolded) {
