@@ -44,7 +44,7 @@ RunRequest request(Probe& probe, bool useWholeShare) {
   RunRequest r;
   r.planner = "JITstar";
   r.seed = 3;
-  r.timeLimit = 0.6;
+  r.timeLimit = 2.0;  // a first solution well within the first second, also under the sanitizers
   r.refineShare = 0.5;
   r.configure = [&probe](ompl::base::Planner& p) { probe.planner = &p; };
   r.inspect = [&probe](const ompl::base::Planner&) { probe.finalIterations = probe.iterations(); };
@@ -64,10 +64,14 @@ RunRequest request(Probe& probe, bool useWholeShare) {
   return r;
 }
 
+/** A run on RR R^4 (seed 1) in 2 s, half of it kept for refinement. */
+RunRecord run(Probe& probe, bool useWholeShare) {
+  return runPlanner(makeRandomRectangles(4, 1), request(probe, useWholeShare));
+}
+
 TEST(RefineResume, TheSearchResumesInTheTimeRefinementLeavesAndABetterPathIsRefined) {
-  const Problem problem = makeRandomRectangles(4, 1);
   Probe probe;
-  const RunRecord r = runPlanner(problem, request(probe, false));
+  const RunRecord r = run(probe, false);
   ASSERT_TRUE(r.exact) << r.status;
   ASSERT_GE(probe.calls.size(), 1u);
   ASSERT_LE(probe.calls.size(), 2u);
@@ -86,9 +90,8 @@ TEST(RefineResume, TheSearchResumesInTheTimeRefinementLeavesAndABetterPathIsRefi
 }
 
 TEST(RefineResume, ARefinementThatUsesItsWholeShareLeavesNoResumedSearch) {
-  const Problem problem = makeRandomRectangles(4, 1);
   Probe probe;
-  const RunRecord r = runPlanner(problem, request(probe, true));
+  const RunRecord r = run(probe, true);
   ASSERT_TRUE(r.exact) << r.status;
   ASSERT_EQ(probe.calls.size(), 1u);
   EXPECT_EQ(probe.finalIterations, probe.calls[0].iterations);
