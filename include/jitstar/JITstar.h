@@ -110,6 +110,7 @@ inline constexpr std::array<std::uint64_t JITstarStatistics::*, 20> kStatisticsC
 struct JITstarSettings {
   unsigned int batchSize{100};
   unsigned int batchSizeBeforeSolution{35};  ///< 0: batchSize
+  unsigned int firstBatchSize{0};            ///< 0: batchSize
   double batchGrowthBeforeSolution{1.05};
   double rewireFactor{1.001};
   bool useKNearest{true};
@@ -189,6 +190,13 @@ class JITstar : public ompl::base::Planner {
   unsigned int getBatchSizeBeforeSolution() const { return settings_.batchSizeBeforeSolution; }
   void setBatchGrowthBeforeSolution(double g);
   double getBatchGrowthBeforeSolution() const { return settings_.batchGrowthBeforeSolution; }
+  /** Samples in the first batch (0, the default: batch_size). Until the first solution,
+   *  each batch that is not stalled is batch_growth_before_solution times the last one
+   *  of them, up to batch_size (stalled batches keep their own sizes). Small first
+   *  batches find the solutions of easy problems after fewer samples; the robot problems
+   *  of the benchmark set 15 (docs/planner.md, "First batches"). */
+  void setFirstBatchSize(unsigned int n) { settings_.firstBatchSize = n; }
+  unsigned int getFirstBatchSize() const { return settings_.firstBatchSize; }
   /** Rewire factor eta of the RGG (1.001). */
   void setRewireFactor(double f);
   double getRewireFactor() const { return settings_.rewireFactor; }

@@ -36,6 +36,13 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
                                bool enabled = true, const DangerFieldParams& dangerField = {});
 
+/** JIT*'s first batches on a robot problem (every JIT* variant that keeps the batch
+ *  schedule before the first solution, i.e. batch_size_before_solution > 0, and has no
+ *  first_batch_size of its own): first_batch_size kRobotFirstBatchSize. Parameters the
+ *  request gives still override it. Keeps a configure hook already in the request. */
+inline constexpr unsigned int kRobotFirstBatchSize = 15;
+void addRobotPlannerDefaults(RunRequest& request);
+
 /** Whether a planner's pose-goal samples are improved by x*_goal (the null-space goal
  *  optimisation): the planners that usesMotionPerformance, except JITstar-noGoalOpt (the
  *  module without x*_goal, for ablations). */

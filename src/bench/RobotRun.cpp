@@ -113,6 +113,19 @@ nlohmann::json poseGoalMetrics(const RobotModel& robot, const RobotQuery& query,
   return j;
 }
 
+void addRobotPlannerDefaults(RunRequest& request) {
+  // Most robot problems of the benchmark are solved within the first batch or two: a
+  // first batch of batch_size (100) samples costs them more collision checks and
+  // neighbour scans than the search needs (docs/planner.md, "First batches").
+  auto previous = std::move(request.configure);
+  request.configure = [previous](ompl::base::Planner& planner) {
+    if (previous) previous(planner);
+    auto* jit = dynamic_cast<JITstar*>(&planner);
+    if (jit != nullptr && jit->getBatchSizeBeforeSolution() > 0 && jit->getFirstBatchSize() == 0)
+      jit->setFirstBatchSize(kRobotFirstBatchSize);
+  };
+}
+
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
                                std::shared_ptr<const CollisionChecker> checker, double resolution,
                                bool enabled, const DangerFieldParams& dangerField) {
@@ -204,6 +217,7 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
   };
   instance.prepare = [model, checker, resolution, options = out.options,
                       region = out.problem.poseGoal](RunRequest& run) {
+    addRobotPlannerDefaults(run);
     addRobotMotionPerformance(run, model, checker, resolution, options.motionPerformance,
                               options.dangerField);
     if (region) {

@@ -37,6 +37,8 @@ void JITstar::declareParameters() {
   declareParam<unsigned int>("batch_size_before_solution", this,
                              &JITstar::setBatchSizeBeforeSolution,
                              &JITstar::getBatchSizeBeforeSolution, "0:1:100000");
+  declareParam<unsigned int>("first_batch_size", this, &JITstar::setFirstBatchSize,
+                             &JITstar::getFirstBatchSize, "0:1:100000");
   declareParam<double>("batch_growth_before_solution", this, &JITstar::setBatchGrowthBeforeSolution,
                        &JITstar::getBatchGrowthBeforeSolution, "1.0:0.05:4.0");
   declareParam<double>("rewire_factor", this, &JITstar::setRewireFactor, &JITstar::getRewireFactor,

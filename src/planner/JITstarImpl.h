@@ -114,7 +114,10 @@ class JITstar::Impl {
   double prunedAtCost_{planner::kInf};  ///< the best cost of the last pruning
   std::uint32_t sparseLevel_{1};
   double batchBeforeSolution_{0.0};  ///< the size of the next batch before a solution
-  bool costOrdered_{false};          // forward suboptimality factor: false = infinity, true = 1
+  /** The size of the next batch before a solution that is not stalled (first_batch_size
+   *  grown); 0: none yet. */
+  double firstBatches_{0.0};
+  bool costOrdered_{false};  // forward suboptimality factor: false = infinity, true = 1
   bool initialised_{false};
 
   // ---- Solution ----

@@ -7,6 +7,8 @@
 
 #include "jitstar/Bench.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotRun.h"
+#include "jitstar/Run.h"
 #include "support/CliRunner.h"
 
 namespace jitstar::testing {
@@ -69,6 +71,36 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
   }
   EXPECT_GE(solved, 4u);
   EXPECT_NE(readFile(out + "/kpi.md").find("min sigma_min"), std::string::npos);
+}
+
+TEST(RobotBench, JitStarOnRobotsStartsWithSmallBatchesUnlessTheVariantOrTheRequestSaysOtherwise) {
+  if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
+  bench::BenchConfig c;
+  c.problems = {"mbm:panda/box"};
+  c.planners = {"JITstar"};
+  c.runs = 1;
+  const auto problems = bench::resolveProblems(c);
+  ASSERT_EQ(problems.size(), 1u);
+  const auto firstBatch = [&](const std::string& planner, const bench::PlannerParams& params) {
+    const bench::Instance instance = problems[0].make(0);
+    bench::RunRequest request;
+    request.planner = planner;
+    request.timeLimit = 20.0;
+    request.maxIterations = 50;
+    request.params = params;
+    instance.prepare(request);
+    const bench::RunRecord r = bench::runPlanner(instance, request);
+    return r.params.at("first_batch_size");
+  };
+  const auto expected = std::to_string(bench::kRobotFirstBatchSize);
+  EXPECT_EQ(firstBatch("JITstar", {}), expected);
+  EXPECT_EQ(firstBatch("JITstar-noMP", {}), expected);
+  // The paper's planner and the ablation of the batch schedule keep batch_size.
+  EXPECT_EQ(firstBatch("JITstar-paper", {}), "0");
+  EXPECT_EQ(firstBatch("JITstar-fixedBatch", {}), "0");
+  // A parameter of the request is set after the robot's defaults.
+  EXPECT_EQ(firstBatch("JITstar", {{"first_batch_size", "0"}}), "0");
+  EXPECT_EQ(firstBatch("JITstar", {{"first_batch_size", "40"}}), "40");
 }
 
 TEST(RobotBench, BadRobotSpecsAreClearErrors) {

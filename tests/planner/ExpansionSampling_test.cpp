@@ -369,6 +369,82 @@ TEST(StalledBatches, BatchesBeforeTheFirstSolutionGrowFromTheirOwnSize) {
   EXPECT_EQ(sizes, expected);
 }
 
+/** The samples of each batch (all new ones but JIT Edge's and JIT Sample's) until a
+ *  solution or `count` batches, and whether each was stalled. */
+std::vector<std::pair<std::uint64_t, bool>> batchSizes(JITstar& planner, std::size_t count) {
+  JITstar::Impl::TestAccess impl(planner);
+  std::vector<std::pair<std::uint64_t, bool>> sizes;
+  if (!impl.started()) return sizes;
+  auto before = impl.statistics();
+  while (sizes.size() < count && !impl.hasExactSolution()) {
+    impl.iterate();
+    const auto now = impl.statistics();
+    if (now.batches == before.batches) continue;
+    const std::uint64_t jit =
+        (now.jitSamples - before.jitSamples) + (now.jitEdgeSurrogates - before.jitEdgeSurrogates);
+    sizes.emplace_back(now.samples - before.samples - jit,
+                       now.stalledBatches > before.stalledBatches);
+    before = now;
+  }
+  return sizes;
+}
+
+TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSize) {
+  // Without expansion sampling no batch is stalled: 10, 40, then batch_size.
+  const Problem problem = corridorProblem(6);
+  auto setup = makeSetup(problem);
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setBatchSize(100);
+  planner.setExpansionFraction(0.0);
+  planner.setFirstBatchSize(10);
+  planner.setBatchGrowthBeforeSolution(4.0);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto sizes = batchSizes(planner, 6);
+  ASSERT_EQ(sizes.size(), 6u) << "solved after " << sizes.size() << " batches";
+  const std::vector<std::pair<std::uint64_t, bool>> expected = {
+      {10, false}, {40, false}, {100, false}, {100, false}, {100, false}, {100, false}};
+  EXPECT_EQ(sizes, expected);
+}
+
+TEST(FirstBatches, StalledBatchesKeepTheirOwnSchedule) {
+  // The first batch is never stalled (first_batch_size); the stalled ones that follow
+  // take 20, 80, then batch_size, as without first_batch_size.
+  const Problem problem = corridorProblem(6);
+  auto setup = makeSetup(problem);
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setBatchSize(100);
+  planner.setFirstBatchSize(10);
+  planner.setBatchSizeBeforeSolution(20);
+  planner.setBatchGrowthBeforeSolution(4.0);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto sizes = batchSizes(planner, 5);
+  ASSERT_EQ(sizes.size(), 5u) << "solved after " << sizes.size() << " batches";
+  const std::vector<std::pair<std::uint64_t, bool>> expected = {
+      {10, false}, {20, true}, {80, true}, {100, true}, {100, true}};
+  EXPECT_EQ(sizes, expected);
+}
+
+TEST(FirstBatches, ZeroIsBatchSizeAndTheParameterIsDeclared) {
+  const Problem problem = corridorProblem(6);
+  auto setup = makeSetup(problem);
+  JITstar planner(setup.si);
+  EXPECT_EQ(planner.getFirstBatchSize(), 0u);
+  planner.params().setParam("first_batch_size", "25");
+  EXPECT_EQ(planner.getFirstBatchSize(), 25u);
+  planner.params().setParam("first_batch_size", "0");
+  planner.setSeed(1);
+  planner.setBatchSize(60);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto sizes = batchSizes(planner, 1);
+  ASSERT_EQ(sizes.size(), 1u);
+  EXPECT_EQ(sizes.front().first, 60u);
+}
+
 TEST(StalledBatches, TheGrowthIsAtLeastOne) {
   const Problem problem = corridorProblem(3);
   auto setup = makeSetup(problem);

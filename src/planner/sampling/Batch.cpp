@@ -82,6 +82,14 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
     batchBeforeSolution_ = std::min(batchBeforeSolution_ * settings_.batchGrowthBeforeSolution,
                                     static_cast<double>(settings_.batchSize));
   }
+  if (!expanding_ && !hasExactSolution() && settings_.firstBatchSize > 0) {
+    // The first batch, and each later one before a solution that is not stalled: small,
+    // then growing (docs/planner.md, "First batches").
+    if (!(firstBatches_ > 0.0)) firstBatches_ = static_cast<double>(settings_.firstBatchSize);
+    batch = std::min(batch, static_cast<unsigned int>(std::lround(firstBatches_)));
+    firstBatches_ = std::min(firstBatches_ * settings_.batchGrowthBeforeSolution,
+                             static_cast<double>(settings_.batchSize));
+  }
   unsigned int added = 0;
   if (expanding_) {
     const auto share = static_cast<unsigned int>(
