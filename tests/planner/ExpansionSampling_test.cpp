@@ -389,19 +389,26 @@ std::vector<std::pair<std::uint64_t, bool>> batchSizes(JITstar& planner, std::si
   return sizes;
 }
 
-TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSize) {
-  // Without expansion sampling no batch is stalled: 10, 40, then batch_size.
+/** The batch sizes on the corridor problem of a planner with batches of 100, a first batch
+ *  of 10 and a growth of 4 before the first solution, after `configure`. */
+std::vector<std::pair<std::uint64_t, bool>> firstBatchSizes(
+    const std::function<void(JITstar&)>& configure, std::size_t count) {
   const Problem problem = corridorProblem(6);
   auto setup = makeSetup(problem);
   JITstar planner(setup.si);
   planner.setSeed(1);
   planner.setBatchSize(100);
-  planner.setExpansionFraction(0.0);
   planner.setFirstBatchSize(10);
   planner.setBatchGrowthBeforeSolution(4.0);
+  configure(planner);
   planner.setProblemDefinition(setup.pdef);
   planner.setup();
-  const auto sizes = batchSizes(planner, 6);
+  return batchSizes(planner, count);
+}
+
+TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSize) {
+  // Without expansion sampling no batch is stalled: 10, 40, then batch_size.
+  const auto sizes = firstBatchSizes([](JITstar& p) { p.setExpansionFraction(0.0); }, 6);
   ASSERT_EQ(sizes.size(), 6u) << "solved after " << sizes.size() << " batches";
   const std::vector<std::pair<std::uint64_t, bool>> expected = {
       {10, false}, {40, false}, {100, false}, {100, false}, {100, false}, {100, false}};
@@ -411,17 +418,7 @@ TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSiz
 TEST(FirstBatches, StalledBatchesKeepTheirOwnSchedule) {
   // The first batch is never stalled (first_batch_size); the stalled ones that follow
   // take 20, 80, then batch_size, as without first_batch_size.
-  const Problem problem = corridorProblem(6);
-  auto setup = makeSetup(problem);
-  JITstar planner(setup.si);
-  planner.setSeed(1);
-  planner.setBatchSize(100);
-  planner.setFirstBatchSize(10);
-  planner.setBatchSizeBeforeSolution(20);
-  planner.setBatchGrowthBeforeSolution(4.0);
-  planner.setProblemDefinition(setup.pdef);
-  planner.setup();
-  const auto sizes = batchSizes(planner, 5);
+  const auto sizes = firstBatchSizes([](JITstar& p) { p.setBatchSizeBeforeSolution(20); }, 5);
   ASSERT_EQ(sizes.size(), 5u) << "solved after " << sizes.size() << " batches";
   const std::vector<std::pair<std::uint64_t, bool>> expected = {
       {10, false}, {20, true}, {80, true}, {100, true}, {100, true}};
