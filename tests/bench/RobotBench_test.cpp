@@ -18,13 +18,18 @@ bool haveMbm() {
   return std::filesystem::exists(RobotModel::dataDirectory() + "/mbm/panda/box/scene0001.yaml");
 }
 
-TEST(RobotBench, MbmFamilyIsAFamilyOfInstances) {
-  if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
+/** The campaign problems of one problem name (one run of JIT*). */
+std::vector<bench::NamedProblem> resolveOne(const std::string& name) {
   bench::BenchConfig c;
-  c.problems = {"mbm:panda/box"};
+  c.problems = {name};
   c.planners = {"JITstar"};
   c.runs = 1;
-  const auto problems = bench::resolveProblems(c);
+  return bench::resolveProblems(c);
+}
+
+TEST(RobotBench, MbmFamilyIsAFamilyOfInstances) {
+  if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
+  const auto problems = resolveOne("mbm:panda/box");
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_EQ(problems[0].name, "mbm-panda-box");
   EXPECT_EQ(problems[0].instances, 20u);
@@ -75,11 +80,7 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
 
 TEST(RobotBench, JitStarOnRobotsStartsWithSmallBatchesUnlessTheVariantOrTheRequestSaysOtherwise) {
   if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
-  bench::BenchConfig c;
-  c.problems = {"mbm:panda/box"};
-  c.planners = {"JITstar"};
-  c.runs = 1;
-  const auto problems = bench::resolveProblems(c);
+  const auto problems = resolveOne("mbm:panda/box");
   ASSERT_EQ(problems.size(), 1u);
   const auto firstBatch = [&](const std::string& planner, const bench::PlannerParams& params) {
     const bench::Instance instance = problems[0].make(0);

@@ -334,41 +334,6 @@ TEST(StalledBatches, ResumingAndRestartingBothLeaveThePocket) {
   }
 }
 
-TEST(StalledBatches, BatchesBeforeTheFirstSolutionGrowFromTheirOwnSize) {
-  // The first batch is never stalled (batch_size); stalled ones take 10, 40 and then
-  // batch_size samples (the cap).
-  const Problem problem = corridorProblem(6);
-  auto setup = makeSetup(problem);
-  JITstar planner(setup.si);
-  planner.setSeed(1);
-  planner.setBatchSize(100);
-  planner.setBatchSizeBeforeSolution(10);
-  planner.setBatchGrowthBeforeSolution(4.0);
-  planner.setProblemDefinition(setup.pdef);
-  planner.setup();
-  JITstar::Impl::TestAccess impl(planner);
-  ASSERT_TRUE(impl.started());
-  // Then batch_size for good: 4^16 stalled batches later the size would leave any
-  // integer's range if it kept growing.
-  std::vector<std::uint64_t> expected = {100, 10, 40, 100};
-  expected.resize(24, 100);
-  std::vector<std::uint64_t> sizes;
-  auto before = impl.statistics();
-  while (sizes.size() < expected.size() && !impl.hasExactSolution()) {
-    impl.iterate();
-    const auto now = impl.statistics();
-    if (now.batches == before.batches) continue;
-    // The samples of the batch: all new ones but JIT Edge's and JIT Sample's.
-    const std::uint64_t jit =
-        (now.jitSamples - before.jitSamples) + (now.jitEdgeSurrogates - before.jitEdgeSurrogates);
-    sizes.push_back(now.samples - before.samples - jit);
-    EXPECT_EQ(now.stalledBatches - before.stalledBatches, sizes.size() == 1 ? 0u : 1u);
-    before = now;
-  }
-  ASSERT_EQ(sizes.size(), expected.size()) << "solved after " << sizes.size() << " batches";
-  EXPECT_EQ(sizes, expected);
-}
-
 /** The samples of each batch (all new ones but JIT Edge's and JIT Sample's) until a
  *  solution or `count` batches, and whether each was stalled. */
 std::vector<std::pair<std::uint64_t, bool>> batchSizes(JITstar& planner, std::size_t count) {
@@ -389,16 +354,15 @@ std::vector<std::pair<std::uint64_t, bool>> batchSizes(JITstar& planner, std::si
   return sizes;
 }
 
-/** The batch sizes on the corridor problem of a planner with batches of 100, a first batch
- *  of 10 and a growth of 4 before the first solution, after `configure`. */
-std::vector<std::pair<std::uint64_t, bool>> firstBatchSizes(
+/** The batch sizes on the corridor problem of a planner with batches of 100 and a growth
+ *  of 4 before the first solution, after `configure`. */
+std::vector<std::pair<std::uint64_t, bool>> corridorBatchSizes(
     const std::function<void(JITstar&)>& configure, std::size_t count) {
   const Problem problem = corridorProblem(6);
   auto setup = makeSetup(problem);
   JITstar planner(setup.si);
   planner.setSeed(1);
   planner.setBatchSize(100);
-  planner.setFirstBatchSize(10);
   planner.setBatchGrowthBeforeSolution(4.0);
   configure(planner);
   planner.setProblemDefinition(setup.pdef);
@@ -406,9 +370,25 @@ std::vector<std::pair<std::uint64_t, bool>> firstBatchSizes(
   return batchSizes(planner, count);
 }
 
+TEST(StalledBatches, BatchesBeforeTheFirstSolutionGrowFromTheirOwnSize) {
+  // The first batch is never stalled (batch_size); stalled ones take 10, 40 and then
+  // batch_size samples (the cap), for good: 4^16 stalled batches later the size would
+  // leave any integer's range if it kept growing.
+  const auto sizes = corridorBatchSizes([](JITstar& p) { p.setBatchSizeBeforeSolution(10); }, 24);
+  std::vector<std::pair<std::uint64_t, bool>> expected = {{100, false}, {10, true}, {40, true}};
+  expected.resize(24, {100, true});
+  ASSERT_EQ(sizes.size(), expected.size()) << "solved after " << sizes.size() << " batches";
+  EXPECT_EQ(sizes, expected);
+}
+
 TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSize) {
   // Without expansion sampling no batch is stalled: 10, 40, then batch_size.
-  const auto sizes = firstBatchSizes([](JITstar& p) { p.setExpansionFraction(0.0); }, 6);
+  const auto sizes = corridorBatchSizes(
+      [](JITstar& p) {
+        p.setFirstBatchSize(10);
+        p.setExpansionFraction(0.0);
+      },
+      6);
   ASSERT_EQ(sizes.size(), 6u) << "solved after " << sizes.size() << " batches";
   const std::vector<std::pair<std::uint64_t, bool>> expected = {
       {10, false}, {40, false}, {100, false}, {100, false}, {100, false}, {100, false}};
@@ -418,7 +398,12 @@ TEST(FirstBatches, TheFirstBatchAndLaterOnesBeforeASolutionGrowFromFirstBatchSiz
 TEST(FirstBatches, StalledBatchesKeepTheirOwnSchedule) {
   // The first batch is never stalled (first_batch_size); the stalled ones that follow
   // take 20, 80, then batch_size, as without first_batch_size.
-  const auto sizes = firstBatchSizes([](JITstar& p) { p.setBatchSizeBeforeSolution(20); }, 5);
+  const auto sizes = corridorBatchSizes(
+      [](JITstar& p) {
+        p.setFirstBatchSize(10);
+        p.setBatchSizeBeforeSolution(20);
+      },
+      5);
   ASSERT_EQ(sizes.size(), 5u) << "solved after " << sizes.size() << " batches";
   const std::vector<std::pair<std::uint64_t, bool>> expected = {
       {10, false}, {20, true}, {80, true}, {100, true}, {100, true}};
