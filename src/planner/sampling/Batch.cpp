@@ -17,6 +17,16 @@ namespace {
  *  it (a filter tuned for another robot can reject nearly all). */
 constexpr std::uint64_t kFilterProbe = 1000;
 constexpr std::uint64_t kFilterRejectedPerKept = 19;  // 95 % : 5 %
+/** The next batch of a schedule that starts at `initial` samples and grows by `growth`
+ *  per batch up to `cap`: `size` (0 before the first) is kept as a double and capped
+ *  before it grows out of range (a run may take thousands of stalled batches). */
+unsigned int nextScheduledSize(double& size, unsigned int initial, double growth,
+                               unsigned int cap) {
+  if (!(size > 0.0)) size = static_cast<double>(initial);
+  const unsigned int next = std::min(cap, static_cast<unsigned int>(std::lround(size)));
+  size = std::min(size * growth, static_cast<double>(cap));
+  return next;
+}
 }  // namespace
 
 bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
@@ -74,21 +84,15 @@ void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCon
   takeNewGoals();
   unsigned int batch = settings_.batchSize;
   expanding_ = settings_.expansionFraction > 0.0 && reverseSearchStalled();
+  // Before a solution, stalled batches (batch_size_before_solution) and the others
+  // (first_batch_size, docs/planner.md, "First batches") follow schedules of their own.
   if (expanding_ && settings_.batchSizeBeforeSolution > 0) {
-    if (!(batchBeforeSolution_ > 0.0))
-      batchBeforeSolution_ = static_cast<double>(settings_.batchSizeBeforeSolution);
-    batch = std::min(batch, static_cast<unsigned int>(std::lround(batchBeforeSolution_)));
-    // Capped before it grows out of range (a run may take thousands of stalled batches).
-    batchBeforeSolution_ = std::min(batchBeforeSolution_ * settings_.batchGrowthBeforeSolution,
-                                    static_cast<double>(settings_.batchSize));
+    batch = nextScheduledSize(batchBeforeSolution_, settings_.batchSizeBeforeSolution,
+                              settings_.batchGrowthBeforeSolution, batch);
   }
   if (!expanding_ && !hasExactSolution() && settings_.firstBatchSize > 0) {
-    // The first batch, and each later one before a solution that is not stalled: small,
-    // then growing (docs/planner.md, "First batches").
-    if (!(firstBatches_ > 0.0)) firstBatches_ = static_cast<double>(settings_.firstBatchSize);
-    batch = std::min(batch, static_cast<unsigned int>(std::lround(firstBatches_)));
-    firstBatches_ = std::min(firstBatches_ * settings_.batchGrowthBeforeSolution,
-                             static_cast<double>(settings_.batchSize));
+    batch = nextScheduledSize(firstBatches_, settings_.firstBatchSize,
+                              settings_.batchGrowthBeforeSolution, batch);
   }
   unsigned int added = 0;
   if (expanding_) {
