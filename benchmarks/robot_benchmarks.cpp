@@ -203,12 +203,12 @@ void BM_DofScaling(benchmark::State& state) {
     request.timeLimit = 10.0;
     // As in campaigns: JIT* with the motion-performance module, JITstar-noMP without.
     jitstar::bench::addRobotMotionPerformance(request, std::make_shared<RobotModel>(robot),
-                                              p.checker, p.resolution);
+                                              p.checker, p.motionCheck);
     const auto checker = p.checker;
     const auto query = p.query;
-    const double res = p.resolution;
+    const auto check = p.motionCheck;
     const auto r = jitstar::bench::runPlanner(p.si, p.pdef, request, [&](const auto& path) {
-      const auto c = jitstar::validateRobotPath(*checker, query, path, res);
+      const auto c = jitstar::validateRobotPath(*checker, query, path, check);
       return c.valid ? std::string() : c.reason;
     });
     if (r.exact && r.initialTime) {

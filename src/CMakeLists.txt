@@ -46,6 +46,7 @@ add_library(jitstar_robot
   collision/CollisionChecker.cpp
   collision/FloatLanes.cpp
   collision/LaneChecker.cpp
+  collision/MotionCertificate.cpp
   collision/OmplCheckers.cpp
   collision/SceneGroups.cpp
   collision/SphereRobot.cpp
@@ -69,6 +70,7 @@ add_library(jitstar_robot
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp
   scene/PoseConstraints.cpp
+  scene/ReferenceCheck.cpp
   scene/RequestLoader.cpp
   scene/RobotProblem.cpp
   scene/SceneLoader.cpp)

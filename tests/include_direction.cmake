@@ -5,10 +5,11 @@
 cmake_minimum_required(VERSION 3.16)
 
 # Which library each public header and each source folder belongs to.
-set(core_headers BatchValidity DataFiles Files JITstar LengthBoundedObjective Problem)
+set(core_headers BatchValidity DataFiles Files JITstar LengthBoundedObjective MotionCertification
+                 Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
-                  MotionRequest OmplCheckers PoseGoal Robot RobotProblem Scene)
+                  MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotProblem Scene)
 set(bench_headers Bench Cluster GitCommit Plan RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)

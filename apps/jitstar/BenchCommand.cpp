@@ -32,6 +32,7 @@ struct BenchOptions {
   bool resume{false};
   bool noFigures{false};
   bool goalAsPose{false};
+  std::string motionCheck;
   std::vector<std::string> mergeInputs;
   std::string mergeOut;
 };
@@ -49,6 +50,7 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   if (app.count("--seed")) c.seed = o.seed;
   if (app.count("--warmup")) c.warmup = o.warmup;
   if (o.goalAsPose) c.goalAsPose = true;
+  if (app.count("--motion-check")) c.motionCheck = o.motionCheck;
   return bench::buildConfig(c);
 }
 
@@ -105,6 +107,10 @@ Command addBenchCommand(CLI::App& parent) {
   app->add_flag("--goal-as-pose", opts->goalAsPose,
                 "Robot problems: plan each joint-space request to the end-effector pose of its "
                 "goal (as plan --goal-as-pose; requests with pose goals as given)");
+  app->add_option("--motion-check", opts->motionCheck,
+                  "Robot problems: 'certified' (every planner's motions proven free, the "
+                  "default) or 'resolution' (states checked 0.03 rad apart, as OMPL, MoveIt "
+                  "and VAMP check them)");
   const auto slurm = addSlurmOptions(*app);
 
   CLI::App* merge = app->add_subcommand("merge", "Join shard folders into one report");

@@ -138,6 +138,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.motionPerformance = o.robot.motionPerformance;
   plan.allowUnspherized = o.robot.allowUnspherized;
   plan.goalAsPose = o.robot.goalAsPose;
+  plan.motionCheck = o.robot.motionCheck;
   plan.seed = o.seedText;
   plan.planner = o.planner;
   if (o.timeGiven) plan.time = o.time;

@@ -45,6 +45,11 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   auto* res = app.add_option("--resolution", o.resolution,
                              "Joint-space collision checking resolution in radians (default "
                              "0.03; 1e-4 to 0.5)");
+  auto* check = app.add_option(
+      "--motion-check", o.motionCheck,
+      "How motions are accepted: 'certified' (proven free between checked states too, the "
+      "default) or 'resolution' (states checked --resolution apart, as OMPL, MoveIt and "
+      "VAMP check them)");
   auto* noMp = app.add_flag_callback(
       "--no-motion-performance", [&o] { o.motionPerformance = false; },
       "JIT*: plan without the motion-performance module (manipulability in the keys, "
@@ -59,7 +64,9 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
       "motion-performance module, the null-space goal optimisation, never worse "
       "conditioned than the given goal");
-  for (auto* opt : {srdf, scene, request, res, noMp, unspherized, asPose}) opt->needs(robot);
+  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose}) {
+    opt->needs(robot);
+  }
   return robot;
 }
 
@@ -83,7 +90,8 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
   os << "planner:          " << planner << " (seed " << result.seed << "), time limit "
      << result.timeLimit << " s";
   if (result.maxIterations) os << ", at most " << *result.maxIterations << " iterations";
-  os << ", resolution " << res << " rad\n";
+  os << ", motions " << motionCheckName(details.instance.problem.motionCheck.mode)
+     << ", resolution " << res << " rad\n";
   if (field && (field->refittedWithin || field->refittedBetween)) {
     os << "danger field:     kappa refitted for this robot (kappa_links "
        << field->params.kappaLinks << ", kappa_arms " << field->params.kappaArms << "; "

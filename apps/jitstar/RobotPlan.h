@@ -18,6 +18,7 @@ struct RobotPlanOptions {
   std::string scene;
   std::string request;
   double resolution{0.03};
+  std::string motionCheck{"certified"};  ///< --motion-check
   std::string view;              ///< --view FILE.html (registered by the plan command)
   bool motionPerformance{true};  ///< off: --no-motion-performance
   bool allowUnspherized{false};  ///< --allow-unspherized (UrdfLoadOptions)

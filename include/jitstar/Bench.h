@@ -47,6 +47,10 @@ struct BenchConfig {
    *  effectors in (RobotPlanOptions::goalAsPose); requests with pose goals as given. An
    *  error for a campaign without robot problems. */
   bool goalAsPose{false};
+  /** Robot problems: how every planner's motions and the re-validation are checked,
+   *  "certified" (proven free, the default) or "resolution" (states 0.03 rad apart;
+   *  MotionCheckMode, OmplCheckers.h). Written to every campaign record. */
+  std::string motionCheck{"certified"};
   /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
    *  (and warm-up) of that planner, in name order (JSON objects have no order). */
   std::map<std::string, PlannerParams> params;
@@ -55,6 +59,9 @@ struct BenchConfig {
 /** The seed of run `run` of a campaign: seed + run, computed without wrapping; throws
  *  BenchError beyond 32 bits. */
 std::uint32_t runSeed(const BenchConfig& config, std::size_t run);
+
+/** Throws BenchError naming `what` unless name is "certified" or "resolution". */
+void checkMotionCheckName(const std::string& name, const std::string& what);
 
 /** Reads and parses a config file (a regular file of at most kMaxConfigFileBytes). */
 BenchConfig loadConfig(const std::string& path);
@@ -74,6 +81,7 @@ struct CampaignOptions {
   std::optional<std::int64_t> seed;
   std::optional<double> warmup;
   std::optional<bool> goalAsPose;
+  std::optional<std::string> motionCheck;  ///< "certified" or "resolution"
 };
 
 /** The campaign of the options, each checked (the messages name the CLI's options);

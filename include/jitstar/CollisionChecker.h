@@ -11,6 +11,23 @@
 
 namespace jitstar {
 
+/** Where a motion certificate (CollisionChecker::motionCertified) gives up and refuses
+ *  the motion. */
+struct MotionCertificateOptions {
+  /** Joint-space length (L2, rad) below which an interval that is not proven refuses the
+   *  motion: a motion that grazes a contact this closely is not certified. */
+  double minStep{1e-4};
+  /** Configurations evaluated per motion at most (the breadth-first proof keeps each
+   *  one's kinematics and clearances until it ends). */
+  std::size_t maxEvaluations{4096};
+};
+
+/** What one certificate did. */
+struct MotionCertificateStats {
+  std::size_t evaluations{0};  ///< configurations whose kinematics were computed
+  std::size_t intervals{0};    ///< intervals tested
+};
+
 /** Sphere-based collision checking of a robot against a scene and itself.
  *  A robot sphere collides with a primitive when their distance is <= 0 (touching counts
  *  as collision); two robot spheres when |c1 - c2| <= r1 + r2. Self checks cover link
@@ -43,6 +60,15 @@ class CollisionChecker {
   /** A description of the first contact found ("panda_link5 and object 'shelf'"), or an
    *  empty string when q is collision-free. For messages; slower than inCollision. */
   std::string describeCollision(const Eigen::VectorXd& q) const;
+  /** A proof that the straight motion a -> b (robot().dof() values each) is free: no
+   *  sphere touches a primitive and no self pair touches for any point of it, ends
+   *  included, and both ends are within the joint limits (collision/MotionCertificate.h:
+   *  two clearance balls per sphere against a bound on its travel, intervals halved where
+   *  that does not prove it). False when it collides or cannot be proven within the
+   *  options (a motion that grazes a contact). Thread-safe. */
+  bool motionCertified(const double* a, const double* b,
+                       const MotionCertificateOptions& options = {},
+                       MotionCertificateStats* stats = nullptr) const;
   /** Number of link pairs the self check covers. */
   std::size_t selfPairCount() const;
 

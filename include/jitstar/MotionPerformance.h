@@ -23,6 +23,7 @@ namespace jitstar {
 
 class RobotModel;
 class CollisionChecker;
+struct MotionCheck;
 class JITstar;
 
 /** How D_tanh of several arms combines into one penalty. */
@@ -135,10 +136,16 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
                                 const MotionValidityFn& motionValid,
                                 const PathRefinementOptions& options = {});
 
-/** Null-space refinement (refinePath) of a robot path under a
- *  problem's checker: a refined state must be collision-free and within the limits, and
- *  the motions to its neighbours collision-free at every segmentSteps point (OmplCheckers.h) of the
- *  resolution, as validateRobotPath checks them. Start and goal are kept. */
+/** Null-space refinement (refinePath) of a robot path under a problem's checker: a
+ *  refined state must be collision-free and within the limits, and the motions to its
+ *  neighbours pass the motion check (robotMotionValid, OmplCheckers.h: certified, or free
+ *  at every segmentSteps point of the resolution), as validateRobotPath checks them.
+ *  Start and goal are kept. */
+PathRefinementResult refineRobotPath(const CollisionChecker& checker,
+                                     const std::vector<std::vector<double>>& path,
+                                     const MotionCheck& motionCheck,
+                                     const PathRefinementOptions& options = {});
+/** The same in resolution mode at that resolution. */
 PathRefinementResult refineRobotPath(const CollisionChecker& checker,
                                      const std::vector<std::vector<double>>& path,
                                      double resolution, const PathRefinementOptions& options = {});

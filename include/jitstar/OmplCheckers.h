@@ -1,5 +1,5 @@
-// OMPL state validity checking and motion validation of a robot at a joint-space
-// resolution, through a CollisionChecker.
+// OMPL state validity checking and motion validation of a robot through a
+// CollisionChecker: motions certified free, or checked at a joint-space resolution.
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
@@ -8,10 +8,12 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "jitstar/BatchValidity.h"
 #include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionCertification.h"
 
 namespace jitstar {
 
@@ -49,20 +51,60 @@ enum class MotionCheckOrder {
  *  use (the CPU has AVX2 and FMA and JITSTAR_AVX2_LANES is not 0), Scalar otherwise. */
 MotionCheckOrder defaultMotionCheckOrder();
 
-/** OMPL motion validation of straight joint-space segments: ceil(|q2 - q1| / resolution)
- *  steps (like OMPL's discretisation); q2 and the interior points are checked coarse to
- *  fine, q1 is assumed valid (as in OMPL's DiscreteMotionValidator). The motion counters
- *  are incremented atomically (the validator may be shared by threads). */
-class RobotMotionValidator : public ompl::base::MotionValidator {
+/** How a robot motion is accepted. */
+enum class MotionCheckMode {
+  /** Proven free between its states too (CollisionChecker::motionCertified). */
+  Certified,
+  /** Its states checked `resolution` apart (ceil(|q2 - q1| / resolution) steps), as
+   *  OMPL's DiscreteMotionValidator, MoveIt and VAMP check motions: what lies between
+   *  two checked states is not seen. */
+  Resolution,
+};
+/** "certified" or "resolution". */
+const char* motionCheckName(MotionCheckMode mode);
+/** The mode of that name; throws std::invalid_argument naming the two otherwise. */
+MotionCheckMode parseMotionCheck(const std::string& name);
+
+/** A robot problem's rule for motions: the mode, the resolution (steps of the resolution
+ *  mode; in certified mode the steps of OMPL's checkMotion with a last valid state and the
+ *  spacing of the planners' sparse checks) and the certificate's limits. */
+struct MotionCheck {
+  MotionCheckMode mode{MotionCheckMode::Certified};
+  double resolution{0.03};
+  MotionCertificateOptions certificate;
+};
+
+/** The straight motion a -> b under the rule: certified, or every one of its
+ *  segmentSteps(|b - a|, resolution) points after a free (b within the joint limits too).
+ *  a itself is checked in certified mode only (the resolution mode assumes it valid, as
+ *  OMPL does). */
+bool robotMotionValid(const CollisionChecker& checker, const MotionCheck& check, const double* a,
+                      const double* b);
+
+/** OMPL motion validation of straight joint-space segments under a MotionCheck.
+ *  Resolution mode: ceil(|q2 - q1| / resolution) steps (like OMPL's discretisation); q2
+ *  and the interior points are checked coarse to fine, q1 is assumed valid (as in OMPL's
+ *  DiscreteMotionValidator). Certified mode: CollisionChecker::motionCertified; with a
+ *  last valid state, the motion is certified step by step at the resolution and the last
+ *  valid state is the end of the last certified step. The motion counters are
+ *  incremented atomically (the validator may be shared by threads). */
+class RobotMotionValidator : public ompl::base::MotionValidator,
+                             public CertifyingMotionValidator {
  public:
+  /** Resolution mode at that resolution. */
   RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
                        std::shared_ptr<const CollisionChecker> checker, double resolution,
+                       MotionCheckOrder order = defaultMotionCheckOrder());
+  RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,
+                       std::shared_ptr<const CollisionChecker> checker, const MotionCheck& check,
                        MotionCheckOrder order = defaultMotionCheckOrder());
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
-  double resolution() const { return resolution_; }
+  double resolution() const { return check_.resolution; }
   MotionCheckOrder order() const { return order_; }
+  const MotionCheck& motionCheck() const { return check_; }
+  bool certifiesMotions() const override { return check_.mode == MotionCheckMode::Certified; }
 
  private:
   bool checkScalar(const double* a, const double* b, std::size_t steps) const;
@@ -70,7 +112,7 @@ class RobotMotionValidator : public ompl::base::MotionValidator {
   void count(bool valid) const;
 
   std::shared_ptr<const CollisionChecker> checker_;
-  double resolution_;
+  MotionCheck check_;
   MotionCheckOrder order_;
 };
 

@@ -79,6 +79,8 @@ struct PlanOptions {
   std::string scene;
   std::string request;
   double resolution{0.03};  ///< joint-space checking resolution (rad)
+  /** "certified" (motions proven free, the default) or "resolution" (MotionCheckMode). */
+  std::string motionCheck{"certified"};
   bool motionPerformance{true};
   bool allowUnspherized{false};
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)

@@ -17,8 +17,9 @@
 namespace jitstar {
 
 /** The OMPL problem of a robot in a scene: RealVectorStateSpace bounded by the joint
- *  limits, validity checker, motion validator and the space's checking resolution set to
- *  `resolution` radians, start and goal, path-length objective. A pose goal becomes a
+ *  limits, validity checker, motion validator under the MotionCheck (certified by
+ *  default) and the space's checking resolution set to its resolution in radians, start
+ *  and goal, path-length objective. A pose goal becomes a
  *  PoseGoalRegion (IK solutions that are collision-free and within the limits, improved
  *  by x*_goal as poseGoalOptions say; IK starts from poseGoalSeeds, then from the start,
  *  then from random configurations). Throws SceneError when start or goal are outside the limits
@@ -30,7 +31,8 @@ struct RobotProblem {
   ompl::base::ProblemDefinitionPtr pdef;
   std::shared_ptr<const CollisionChecker> checker;
   RobotQuery query;
-  double resolution{0.0};
+  double resolution{0.0};  ///< motionCheck.resolution
+  MotionCheck motionCheck;
   std::shared_ptr<PoseGoalRegion> poseGoal;  ///< the goal region of a pose goal
 };
 /** Throws SceneError naming the object and frame when a primitive's frame is neither
@@ -38,6 +40,11 @@ struct RobotProblem {
  *  camera) would need transforms the scene does not carry. */
 void requireWorldFrame(const RobotModel& robot, const Scene& scene);
 constexpr double kDefaultJointResolution = 0.03;  ///< radians (L2 in joint space)
+RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
+                              const MotionCheck& motionCheck,
+                              const PoseGoalOptions& poseGoalOptions = {},
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds = {});
+/** The same with certified motions at that resolution. */
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               double resolution = kDefaultJointResolution,
                               const PoseGoalOptions& poseGoalOptions = {},
@@ -51,8 +58,14 @@ struct RobotPathCheck {
 };
 /** Checks the path starts at the start (within tol) and ends at the goal (within tol; for
  *  a pose goal, within every target's tolerances by poseError), every waypoint
- *  is within the joint limits, and every segment is collision-free at the resolution
- *  (all segmentSteps points, both ends included). */
+ *  is within the joint limits, and every segment passes the motion check: certified
+ *  free, or collision-free at the resolution (all segmentSteps points, both ends
+ *  included). A segment that fails names where it collides (sampled at a tenth of the
+ *  resolution) or, when no sample collides, that it is not proven free. */
+RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
+                                 const std::vector<std::vector<double>>& path,
+                                 const MotionCheck& motionCheck, double tol = 1e-9);
+/** The same in resolution mode at that resolution. */
 RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
                                  const std::vector<std::vector<double>>& path, double resolution,
                                  double tol = 1e-9);

@@ -29,12 +29,13 @@ bool usesMotionPerformance(const std::string& planner);
 /** Sets up a run of request.planner on a robot problem: for a planner that
  *  usesMotionPerformance (and with enabled), JIT*'s manipulability keys and danger-field
  *  sampling (applyMotionPerformance) and the null-space refinement of its solution
- *  within the budget (refineRobotPath at the problem's resolution); other JIT* variants
+ *  within the budget (refineRobotPath under the problem's motion check); other JIT* variants
  *  get the module switched off. Keeps a configure hook already in the request.
  *  dangerField: the sample filter's parameters (fitDangerField gives them for a robot). */
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
-                               std::shared_ptr<const CollisionChecker> checker, double resolution,
-                               bool enabled = true, const DangerFieldParams& dangerField = {});
+                               std::shared_ptr<const CollisionChecker> checker,
+                               const MotionCheck& motionCheck, bool enabled = true,
+                               const DangerFieldParams& dangerField = {});
 
 /** JIT*'s first batches on a robot problem (every JIT* variant that keeps the batch
  *  schedule before the first solution, i.e. batch_size_before_solution > 0, and has no
@@ -60,6 +61,9 @@ std::vector<PoseTarget> poseGoalOf(const RobotModel& robot, const Eigen::VectorX
 /** How a robot request is planned. */
 struct RobotPlanOptions {
   double resolution{kDefaultJointResolution};  ///< joint-space checking resolution (rad)
+  /** How motions are accepted, by every planner and by the re-validation: certified free
+   *  (the default) or checked at the resolution (MotionCheckMode, OmplCheckers.h). */
+  MotionCheckMode motionCheck{MotionCheckMode::Certified};
   /** JIT*'s motion-performance module, for the planners that usesMotionPerformance. */
   bool motionPerformance{true};
   /** The danger field's parameters (fitDangerField fits them to a robot) ... */
@@ -92,7 +96,7 @@ struct RobotInstance {
 };
 
 /** Resolves the request on a copy of robot (resolveRequest), builds its problem
- *  (makeRobotProblem at options.resolution) and fits the danger field if asked to. Throws
+ *  (makeRobotProblem under options.motionCheck at options.resolution) and fits the danger field if asked to. Throws
  * RobotError or SceneError for a request that cannot be planned (unknown joints, start or goal
  * invalid, an unreachable pose, ...). Each run on a pose goal restarts the goal region with
  * the run's seed and x*_goal as usesGoalOptimisation says (off without the module). */

@@ -266,8 +266,8 @@ void checkExclusions(const Keywords& k) {
   excludes("problem", "dim");
   for (const char* abstract : {"problem", "type", "dim"}) excludes("robot", abstract);
   for (const char* robotOnly :
-       {"srdf", "scene", "request", "resolution", "motion_performance", "allow_unspherized",
-        "goal_as_pose"}) {
+       {"srdf", "scene", "request", "resolution", "motion_check", "motion_performance",
+        "allow_unspherized", "goal_as_pose"}) {
     if (k.has(robotOnly) && !k.has("robot")) {
       throw InputError(std::string(k.function()) + "(): '" + robotOnly + "' needs 'robot'");
     }
@@ -278,6 +278,7 @@ py::dict plan(const py::kwargs& kwargs) {
   const Keywords k(
       "plan", kwargs,
       {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request", "resolution",
+       "motion_check",
        "motion_performance", "allow_unspherized", "goal_as_pose", "planner", "time",
        "max_iterations", "params"});
   checkExclusions(k);
@@ -298,6 +299,7 @@ py::dict plan(const py::kwargs& kwargs) {
   if (auto v = k.path("scene")) o.scene = *v;
   if (auto v = k.path("request")) o.request = *v;
   if (auto v = k.number("resolution")) o.resolution = *v;
+  if (auto v = k.text("motion_check")) o.motionCheck = *v;
   if (auto v = k.flag("motion_performance")) o.motionPerformance = *v;
   if (auto v = k.flag("allow_unspherized")) o.allowUnspherized = *v;
   if (auto v = k.flag("goal_as_pose")) o.goalAsPose = *v;
@@ -338,8 +340,8 @@ std::string bench(const py::kwargs& kwargs) {
   const Keywords k(
       "bench", kwargs,
       {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
-       "log_frequency", "seed", "warmup", "goal_as_pose", "out", "jobs", "shard", "resume",
-       "figures"});
+       "log_frequency", "seed", "warmup", "goal_as_pose", "motion_check", "out", "jobs", "shard",
+       "resume", "figures"});
   jitstar::bench::CampaignOptions c;
   if (k.has("config")) {
     const py::object v = k.get("config");
@@ -359,6 +361,7 @@ std::string bench(const py::kwargs& kwargs) {
   c.seed = k.integer("seed");
   c.warmup = k.number("warmup");
   c.goalAsPose = k.flag("goal_as_pose");
+  c.motionCheck = k.text("motion_check");
   const jitstar::bench::BenchConfig config = jitstar::bench::buildConfig(c);
   const std::optional<std::string> out = k.path("out");
   if (out && out->empty()) throw jitstar::bench::BenchError("--out: the folder name is empty");

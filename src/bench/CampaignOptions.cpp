@@ -100,6 +100,10 @@ BenchConfig buildConfig(const CampaignOptions& o) {
   }
   if (o.warmup) c.warmupTime = *o.warmup;
   if (o.goalAsPose) c.goalAsPose = *o.goalAsPose;
+  if (o.motionCheck) {
+    checkMotionCheckName(*o.motionCheck, "--motion-check");
+    c.motionCheck = *o.motionCheck;
+  }
   return c;
 }
 

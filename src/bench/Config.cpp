@@ -201,13 +201,14 @@ BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
   static const std::set<std::string> kKeys = {
       "preset",         "problems",      "planners", "runs",        "time",        "params",
-      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose"};
+      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose",
+      "motion_check"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
       throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
                        "planners, params, runs, time, max_iterations, log_frequency, seed, " +
-                       "warmup_time, goal_as_pose, preset)");
+                       "warmup_time, goal_as_pose, motion_check, preset)");
     }
   }
   BenchConfig c;
@@ -237,7 +238,17 @@ BenchConfig configFromJson(const nlohmann::json& j) {
     c.warmupTime = fieldAs<double>(j, "warmup_time", "a number of seconds");
   }
   if (j.contains("goal_as_pose")) c.goalAsPose = fieldAs<bool>(j, "goal_as_pose", "true or false");
+  if (j.contains("motion_check")) {
+    c.motionCheck = fieldAs<std::string>(j, "motion_check", "\"certified\" or \"resolution\"");
+    checkMotionCheckName(c.motionCheck, "motion_check");
+  }
   return c;
+}
+
+void checkMotionCheckName(const std::string& name, const std::string& what) {
+  if (name != "certified" && name != "resolution") {
+    throw BenchError(what + " must be 'certified' or 'resolution' (got '" + printable(name) + "')");
+  }
 }
 
 std::uint32_t runSeed(const BenchConfig& c, std::size_t run) {
@@ -281,6 +292,7 @@ nlohmann::ordered_json toJson(const BenchConfig& c) {
   j["seed"] = c.seed;
   j["warmup_time"] = c.warmupTime;
   if (c.goalAsPose) j["goal_as_pose"] = true;  // absent when off: older configs read the same
+  j["motion_check"] = c.motionCheck;
   if (!c.params.empty()) {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& [planner, list] : c.params) {

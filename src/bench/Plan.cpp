@@ -63,6 +63,7 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
   p["scene"] = o.scene;
   p["request"] = o.request;
   p["resolution"] = d.instance.problem.resolution;
+  p["motion_check"] = motionCheckName(d.instance.problem.motionCheck.mode);
   p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
   if (query.hasPoseGoal()) {
     const Eigen::VectorXd& given = d.instance.jointGoal;  // the joint goal --goal-as-pose took
@@ -155,6 +156,10 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
                     formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
                     ")");
   }
+  if (o.motionCheck != "certified" && o.motionCheck != "resolution") {
+    throw PlanError("--motion-check must be 'certified' or 'resolution' (got '" +
+                    printable(o.motionCheck) + "')");
+  }
   RobotPlanDetails d;
   MotionRequest motion;
   try {
@@ -171,6 +176,7 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
   }
   RobotPlanOptions options;
   options.resolution = o.resolution;
+  options.motionCheck = parseMotionCheck(o.motionCheck);
   options.motionPerformance = o.motionPerformance;
   options.goalAsPose = o.goalAsPose;
   // The danger field fitted to the robot (only when the module runs: it costs a few

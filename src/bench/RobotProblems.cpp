@@ -130,6 +130,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   np.timeLimit = config.time ? *config.time : defaultRobotBudget(robot->numArms());
   RobotPlanOptions options;
   options.dangerField = field;
+  options.motionCheck = config.motionCheck == "resolution" ? MotionCheckMode::Resolution
+                                                           : MotionCheckMode::Certified;
   const bool goalAsPose = config.goalAsPose;
   np.make = [robot, loaded, options, goalAsPose](std::size_t index) {
     const Loaded& l = loaded->at(index);

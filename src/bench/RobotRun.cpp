@@ -127,8 +127,9 @@ void addRobotPlannerDefaults(RunRequest& request) {
 }
 
 void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotModel> model,
-                               std::shared_ptr<const CollisionChecker> checker, double resolution,
-                               bool enabled, const DangerFieldParams& dangerField) {
+                               std::shared_ptr<const CollisionChecker> checker,
+                               const MotionCheck& motionCheck, bool enabled,
+                               const DangerFieldParams& dangerField) {
   MotionPerformanceOptions options;
   options.enabled = enabled && usesMotionPerformance(request.planner);
   options.dangerField = dangerField;
@@ -143,11 +144,11 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
   // The paper's refinement moves every interior state.
   if (request.planner == "JITstar-paper" || request.planner == "JITstar-refineAll")
     refinement.belowEnds = false;
-  request.refine = [checker, resolution, refinement](const RunRequest::Path& path,
-                                                     const std::function<bool()>& stop) {
+  request.refine = [checker, motionCheck, refinement](const RunRequest::Path& path,
+                                                      const std::function<bool()>& stop) {
     PathRefinementOptions o = refinement;
     o.stop = stop;
-    const PathRefinementResult result = refineRobotPath(*checker, path, resolution, o);
+    const PathRefinementResult result = refineRobotPath(*checker, path, motionCheck, o);
     RunRequest::Path out;
     out.reserve(result.path.size());
     for (const auto& q : result.path) out.emplace_back(q.data(), q.data() + q.size());
@@ -195,7 +196,10 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
   RobotInstance out;
   out.robot = model;
   out.jointGoal = options.goalAsPose ? seeds.front() : query.goal;
-  out.problem = makeRobotProblem(*model, scene, query, options.resolution, poseGoal, seeds);
+  MotionCheck motionCheck;
+  motionCheck.mode = options.motionCheck;
+  motionCheck.resolution = options.resolution;
+  out.problem = makeRobotProblem(*model, scene, query, motionCheck, poseGoal, seeds);
   out.options = options;
   if (options.fitDangerField) {
     out.dangerFieldFit = jitstar::fitDangerField(*model);
@@ -206,8 +210,8 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
   instance.pdef = out.problem.pdef;
   const auto checker = out.problem.checker;
   const double resolution = out.problem.resolution;
-  instance.validate = [checker, query, resolution](const std::vector<std::vector<double>>& path) {
-    const RobotPathCheck c = validateRobotPath(*checker, query, path, resolution);
+  instance.validate = [checker, query, motionCheck](const std::vector<std::vector<double>>& path) {
+    const RobotPathCheck c = validateRobotPath(*checker, query, path, motionCheck);
     return c.valid ? std::string() : c.reason;
   };
   instance.metrics = [model, query, resolution](const std::vector<std::vector<double>>& path) {
@@ -215,10 +219,10 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
     m.update(poseGoalMetrics(*model, query, path));
     return m;
   };
-  instance.prepare = [model, checker, resolution, options = out.options,
+  instance.prepare = [model, checker, motionCheck, options = out.options,
                       region = out.problem.poseGoal](RunRequest& run) {
     addRobotPlannerDefaults(run);
-    addRobotMotionPerformance(run, model, checker, resolution, options.motionPerformance,
+    addRobotMotionPerformance(run, model, checker, motionCheck, options.motionPerformance,
                               options.dangerField);
     if (region) {
       region->restart(options.motionPerformance && usesGoalOptimisation(run.planner), run.seed);
@@ -235,7 +239,7 @@ RobotRun runRobotPlanner(const RobotInstance& instance, const RunRequest& reques
   const RunRecord& r = out.record;
   if (!r.path.empty()) {
     const RobotProblem& p = instance.problem;
-    out.check = validateRobotPath(*p.checker, p.query, r.path, p.resolution);
+    out.check = validateRobotPath(*p.checker, p.query, r.path, p.motionCheck);
     out.minSigmaMin = minSigmaMinPerArm(*instance.robot, toVectors(r.path), p.resolution);
     measureGoal(*instance.robot, p.query, r.path, out.goalPoseError, out.goalSigmaMin);
   }

@@ -11,6 +11,7 @@
 #include "collision/Culling.h"
 #include "collision/FloatLanes.h"
 #include "collision/LaneChecker.h"
+#include "collision/MotionCertificate.h"
 #include "collision/Primitives.h"
 #include "collision/SceneGroups.h"
 #include "collision/SphereRobot.h"
@@ -120,6 +121,8 @@ struct CollisionChecker::Impl {
     fixedHit = check(std::vector<double>(robot.dof(), 0.0).data(), kScene | kFixedOnly);
     floats = std::make_unique<collision::FloatLanes>(robot, spheres, prims, candidates,
                                                      candidateBegin, sceneGroups, fixedHit.found);
+    certifier = std::make_unique<collision::MotionCertifier>(robot, spheres, prims, candidates,
+                                                             candidateBegin, fixedHit.found);
   }
 
   RobotModel robot;
@@ -137,6 +140,8 @@ struct CollisionChecker::Impl {
   collision::LaneChecker lanes;
   /** The AVX2 filter's data (used where collision::avx2LanesActive()). */
   std::unique_ptr<collision::FloatLanes> floats;
+  /** Motion certificates on the same spheres and candidate lists. */
+  std::unique_ptr<collision::MotionCertifier> certifier;
 
   /** anyInCollision on the AVX2 path: groups of 8 states through the float filter; the
    *  states it cannot clear are decided by the scalar check, so every verdict is the
@@ -435,6 +440,12 @@ std::string CollisionChecker::describeCollision(const Eigen::VectorXd& q) const 
     os << linkName(h.slot) << " touches object '" << p.object << "'";
   }
   return os.str();
+}
+
+bool CollisionChecker::motionCertified(const double* a, const double* b,
+                                       const MotionCertificateOptions& options,
+                                       MotionCertificateStats* stats) const {
+  return impl_->certifier->certify(a, b, options, stats);
 }
 
 std::size_t CollisionChecker::selfPairCount() const { return impl_->spheres.selfPairs.size(); }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <stdexcept>
 
 #include "collision/FloatLanes.h"
 #include "jitstar/CollisionChecker.h"
@@ -60,6 +61,34 @@ void coarseToFine(std::size_t length, std::vector<std::size_t>& out) {
 
 }  // namespace
 
+const char* motionCheckName(MotionCheckMode mode) {
+  return mode == MotionCheckMode::Certified ? "certified" : "resolution";
+}
+
+MotionCheckMode parseMotionCheck(const std::string& name) {
+  if (name == "certified") return MotionCheckMode::Certified;
+  if (name == "resolution") return MotionCheckMode::Resolution;
+  throw std::invalid_argument("motion check must be 'certified' or 'resolution' (got '" + name +
+                              "')");
+}
+
+bool robotMotionValid(const CollisionChecker& checker, const MotionCheck& check, const double* a,
+                      const double* b) {
+  if (check.mode == MotionCheckMode::Certified) {
+    return checker.motionCertified(a, b, check.certificate);
+  }
+  const std::size_t n = checker.robot().dof();
+  if (!withinLimits(checker.robot(), b)) return false;
+  const std::size_t steps = segmentSteps(distance(a, b, n), check.resolution);
+  thread_local std::vector<double> q;
+  q.resize(n);
+  for (std::size_t s = 1; s <= steps; ++s) {
+    interpolate(a, b, n, static_cast<double>(s) / static_cast<double>(steps), q.data());
+    if (checker.inCollision(s == steps ? b : q.data())) return false;
+  }
+  return true;
+}
+
 MotionCheckOrder defaultMotionCheckOrder() {
   return collision::avx2LanesActive() ? MotionCheckOrder::Rake : MotionCheckOrder::Scalar;
 }
@@ -97,12 +126,21 @@ bool RobotValidityChecker::allValid(const ob::State* const* states, std::size_t 
 RobotMotionValidator::RobotMotionValidator(const ob::SpaceInformationPtr& si,
                                            std::shared_ptr<const CollisionChecker> checker,
                                            double resolution, MotionCheckOrder order)
-    : ob::MotionValidator(si),
-      checker_(std::move(checker)),
-      resolution_(resolution),
-      order_(order) {
-  if (!(std::isfinite(resolution) && resolution > 0.0)) {
+    : RobotMotionValidator(si, std::move(checker),
+                           MotionCheck{MotionCheckMode::Resolution, resolution, {}}, order) {}
+
+RobotMotionValidator::RobotMotionValidator(const ob::SpaceInformationPtr& si,
+                                           std::shared_ptr<const CollisionChecker> checker,
+                                           const MotionCheck& check, MotionCheckOrder order)
+    : ob::MotionValidator(si), checker_(std::move(checker)), check_(check), order_(order) {
+  if (!(std::isfinite(check.resolution) && check.resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
+  }
+  if (!(std::isfinite(check.certificate.minStep) && check.certificate.minStep > 0.0) ||
+      check.certificate.maxEvaluations < 3) {
+    throw SceneError(
+        "motion certificate: the minimum step must be a positive number of radians and at "
+        "least 3 evaluations allowed");
   }
 }
 
@@ -116,7 +154,12 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
   const std::size_t n = checker_->robot().dof();
   const double* a = values(s1);
   const double* b = values(s2);
-  const std::size_t steps = segmentSteps(distance(a, b, n), resolution_);
+  if (check_.mode == MotionCheckMode::Certified) {
+    const bool valid = checker_->motionCertified(a, b, check_.certificate);
+    count(valid);
+    return valid;
+  }
+  const std::size_t steps = segmentSteps(distance(a, b, n), check_.resolution);
   const bool valid =
       order_ == MotionCheckOrder::Rake ? checkRake(a, b, steps) : checkScalar(a, b, steps);
   count(valid);
@@ -180,13 +223,19 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   const std::size_t n = checker_->robot().dof();
   const double* a = values(s1);
   const double* b = values(s2);
-  const std::size_t steps = segmentSteps(distance(a, b, n), resolution_);
-  thread_local std::vector<double> q;
+  const std::size_t steps = segmentSteps(distance(a, b, n), check_.resolution);
+  const bool certified = check_.mode == MotionCheckMode::Certified;
+  thread_local std::vector<double> q, from;
   q.resize(n);
+  from.assign(a, a + n);
   for (std::size_t i = 1; i <= steps; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(steps);
     interpolate(a, b, n, t, q.data());
-    const bool ok = i == steps ? checker_->isValid(b) : !checker_->inCollision(q.data());
+    const double* to = i == steps ? b : q.data();
+    const bool ok = certified ? checker_->motionCertified(from.data(), to, check_.certificate)
+                    : i == steps ? checker_->isValid(b)
+                                 : !checker_->inCollision(q.data());
+    std::copy(q.begin(), q.end(), from.begin());
     if (!ok) {
       const double last = static_cast<double>(i - 1) / static_cast<double>(steps);
       if (lastValid.first) si_->getStateSpace()->interpolate(s1, s2, last, lastValid.first);

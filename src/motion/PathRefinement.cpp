@@ -169,7 +169,19 @@ PathRefinementResult refinePath(const RobotModel& model, const std::vector<Eigen
 PathRefinementResult refineRobotPath(const CollisionChecker& checker,
                                      const std::vector<std::vector<double>>& path,
                                      double resolution, const PathRefinementOptions& options) {
-  if (!(resolution > 0.0)) throw std::invalid_argument("refineRobotPath: resolution must be > 0");
+  MotionCheck check;
+  check.mode = MotionCheckMode::Resolution;
+  check.resolution = resolution;
+  return refineRobotPath(checker, path, check, options);
+}
+
+PathRefinementResult refineRobotPath(const CollisionChecker& checker,
+                                     const std::vector<std::vector<double>>& path,
+                                     const MotionCheck& motionCheck,
+                                     const PathRefinementOptions& options) {
+  if (!(motionCheck.resolution > 0.0)) {
+    throw std::invalid_argument("refineRobotPath: resolution must be > 0");
+  }
   const RobotModel& robot = checker.robot();
   std::vector<Eigen::VectorXd> q;
   q.reserve(path.size());
@@ -179,14 +191,9 @@ PathRefinementResult refineRobotPath(const CollisionChecker& checker,
         Eigen::Map<const Eigen::VectorXd>(p.data(), static_cast<Eigen::Index>(p.size())));
   }
   const auto valid = [&checker](const Eigen::VectorXd& x) { return checker.isValid(x); };
-  const auto motionValid = [&checker, resolution](const Eigen::VectorXd& a,
-                                                  const Eigen::VectorXd& b) {
-    const std::size_t steps = segmentSteps((b - a).norm(), resolution);
-    for (std::size_t s = 0; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / static_cast<double>(steps);
-      if (!checker.isValid(Eigen::VectorXd(a + t * (b - a)))) return false;
-    }
-    return true;
+  const auto motionValid = [&checker, &motionCheck](const Eigen::VectorXd& a,
+                                                    const Eigen::VectorXd& b) {
+    return checker.isValid(a) && robotMotionValid(checker, motionCheck, a.data(), b.data());
   };
   return refinePath(robot, q, valid, motionValid, options);
 }

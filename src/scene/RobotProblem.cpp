@@ -52,6 +52,16 @@ void requireWorldFrame(const RobotModel& robot, const Scene& scene) {
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               double resolution, const PoseGoalOptions& poseGoalOptions,
                               const std::vector<Eigen::VectorXd>& poseGoalSeeds) {
+  MotionCheck check;
+  check.resolution = resolution;
+  return makeRobotProblem(robot, scene, query, check, poseGoalOptions, poseGoalSeeds);
+}
+
+RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
+                              const MotionCheck& motionCheck,
+                              const PoseGoalOptions& poseGoalOptions,
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds) {
+  const double resolution = motionCheck.resolution;
   if (!(std::isfinite(resolution) && resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
   }
@@ -60,6 +70,7 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   p.checker = std::make_shared<const CollisionChecker>(robot, scene);
   p.query = query;
   p.resolution = resolution;
+  p.motionCheck = motionCheck;
   requireValid(*p.checker, query.start, "start state");
   if (!query.hasPoseGoal()) requireValid(*p.checker, query.goal, "goal state");
 
@@ -73,7 +84,7 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   space->setBounds(bounds);
   p.si = std::make_shared<ob::SpaceInformation>(space);
   p.si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(p.si, p.checker));
-  p.si->setMotionValidator(std::make_shared<RobotMotionValidator>(p.si, p.checker, resolution));
+  p.si->setMotionValidator(std::make_shared<RobotMotionValidator>(p.si, p.checker, motionCheck));
   // Planners that discretise edges themselves use the space's resolution: the same steps.
   p.si->setStateValidityCheckingResolution(resolution / space->getMaximumExtent());
   p.si->setup();
@@ -108,6 +119,16 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
 RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
                                  const std::vector<std::vector<double>>& path, double resolution,
                                  double tol) {
+  MotionCheck check;
+  check.mode = MotionCheckMode::Resolution;
+  check.resolution = resolution;
+  return validateRobotPath(checker, query, path, check, tol);
+}
+
+RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQuery& query,
+                                 const std::vector<std::vector<double>>& path,
+                                 const MotionCheck& motionCheck, double tol) {
+  const double resolution = motionCheck.resolution;
   RobotPathCheck out;
   const RobotModel& robot = checker.robot();
   const std::size_t n = robot.dof();
@@ -161,7 +182,11 @@ RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQue
     for (std::size_t k = 0; k < n; ++k) d2 += (b[k] - a[k]) * (b[k] - a[k]);
     const double len = std::sqrt(d2);
     out.length += len;
-    const std::size_t steps = segmentSteps(len, resolution);
+    const bool certified = motionCheck.mode == MotionCheckMode::Certified;
+    if (certified && checker.motionCertified(a.data(), b.data(), motionCheck.certificate)) continue;
+    // Resolution mode: these points are the check. Certified mode: the motion was not
+    // proven free; ten times finer points name a contact if they find one.
+    const std::size_t steps = segmentSteps(len, certified ? 0.1 * resolution : resolution);
     for (std::size_t s = 1; s <= steps; ++s) {
       const double t = static_cast<double>(s) / static_cast<double>(steps);
       for (std::size_t k = 0; k < n; ++k) q[k] = a[k] + t * (b[k] - a[k]);
@@ -172,6 +197,11 @@ RobotPathCheck validateRobotPath(const CollisionChecker& checker, const RobotQue
                   Eigen::Map<Eigen::VectorXd>(q.data(), static_cast<Eigen::Index>(n)));
         return fail(os.str());
       }
+    }
+    if (certified) {
+      return fail("segment " + std::to_string(i) +
+                  " is not proven free: no sampled point collides, but it passes too close to "
+                  "a contact for the motion certificate");
     }
   }
   out.valid = true;

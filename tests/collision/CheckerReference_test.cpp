@@ -1,6 +1,6 @@
-// The collision checker against a reference written from the model alone: every sphere
-// placed by RobotModel::linkPoses, every primitive by its pose, every link pair that the
-// model does not disable. Covers what the checker precomputes (fixed joints folded into
+// The collision checker against a reference written from the model alone
+// (referenceClearance, ReferenceCheck.h: every sphere placed by RobotModel::linkPoses,
+// every primitive by its pose, every link pair that the model does not disable). Covers what the checker precomputes (fixed joints folded into
 // their parents, revolute frames turned onto z, joints held at a fixed value, bounding
 // spheres and reach culling) on robots with oblique axes, prismatic joints and rpy
 // origins, and on the Panda and Baxter in MotionBenchMaker scenes.
@@ -13,61 +13,13 @@
 
 #include "collision/SinCos.h"
 #include "jitstar/CollisionChecker.h"
+#include "jitstar/ReferenceCheck.h"
 #include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 
 namespace jitstar {
 namespace {
-
-/** Smallest signed clearance of the robot at q: distance minus radii over all sphere-
- *  primitive and non-disabled sphere-sphere pairs (<= 0 is a collision). */
-double referenceClearance(const RobotModel& robot, const Scene& scene, const Eigen::VectorXd& q) {
-  const auto poses = robot.linkPoses(q);
-  const auto& links = robot.links();
-  struct Placed {
-    std::size_t link;
-    Eigen::Vector3d c;
-    double r;
-  };
-  std::vector<Placed> spheres;
-  for (std::size_t i = 0; i < links.size(); ++i) {
-    for (const auto& s : links[i].spheres) spheres.push_back({i, poses[i] * s.center, s.radius});
-  }
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const Placed& s : spheres) {
-    for (const ScenePrimitive& p : scene.primitives) {
-      const Eigen::Vector3d l = p.pose.inverse() * s.c;
-      double d = 0.0;
-      switch (p.type) {
-        case ScenePrimitive::Type::Box: {
-          const Eigen::Vector3d h(0.5 * p.dimensions[0], 0.5 * p.dimensions[1],
-                                  0.5 * p.dimensions[2]);
-          d = (l.cwiseAbs() - h).cwiseMax(0.0).norm();
-          break;
-        }
-        case ScenePrimitive::Type::Cylinder: {
-          const double radial = std::max(std::hypot(l.x(), l.y()) - p.dimensions[1], 0.0);
-          const double axial = std::max(std::abs(l.z()) - 0.5 * p.dimensions[0], 0.0);
-          d = std::hypot(radial, axial);
-          break;
-        }
-        case ScenePrimitive::Type::Sphere:
-          d = std::max(l.norm() - p.dimensions[0], 0.0);
-          break;
-      }
-      clearance = std::min(clearance, d - s.r);
-    }
-  }
-  for (std::size_t a = 0; a < spheres.size(); ++a) {
-    for (std::size_t b = a + 1; b < spheres.size(); ++b) {
-      if (robot.collisionDisabled(spheres[a].link, spheres[b].link)) continue;
-      clearance =
-          std::min(clearance, (spheres[a].c - spheres[b].c).norm() - spheres[a].r - spheres[b].r);
-    }
-  }
-  return clearance;
-}
 
 /** Compares checker and reference on n uniform states; states within 1e-9 of contact are
  *  skipped (rounding may fall either way there). Returns the collision fraction. */

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "jitstar/BatchValidity.h"
+#include "jitstar/MotionCertification.h"
 
 namespace jitstar::planner {
 
@@ -53,6 +54,20 @@ const BatchValidityChecker* EdgeValidator::batchChecker() {
     batch_ = dynamic_cast<const BatchValidityChecker*>(checker.get());
   }
   return batch_;
+}
+
+bool EdgeValidator::certified() {
+  const ompl::base::MotionValidatorPtr& mv = si_->getMotionValidator();
+  if (mv != motionSeen_) {
+    motionSeen_ = mv;
+    certifier_ = dynamic_cast<const CertifyingMotionValidator*>(mv.get());
+  }
+  return certifier_ != nullptr && certifier_->certifiesMotions();
+}
+
+bool EdgeValidator::certifiedMotion(const ompl::base::State* a, const ompl::base::State* b) {
+  ++counters_.edgeChecks;
+  return si_->checkMotion(a, b);
 }
 
 template <typename Generate>
@@ -140,9 +155,13 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
   Record& r = records_[undirectedKey(a, b)];
   if (r.invalid) return false;
   if (r.valid) return true;
-  ++counters_.edgeChecks;
   const auto* sa = graph_[std::min(a, b)].state;
   const auto* sb = graph_[std::max(a, b)].state;
+  if (certified()) {
+    (certifiedMotion(sa, sb) ? r.valid : r.invalid) = true;
+    return r.valid;
+  }
+  ++counters_.edgeChecks;
   // Exactly the points of OMPL's discretisation (ceil(length / resolution) segments), so
   // that a path this planner returns passes any checker of the same resolution; a point
   // that coincides with one of the sparse check's points was checked already.
@@ -160,6 +179,7 @@ bool EdgeValidator::fullValid(VertexId a, VertexId b) {
 }
 
 bool EdgeValidator::motionValid(const ompl::base::State* a, const ompl::base::State* b) {
+  if (certified()) return certifiedMotion(a, b);
   ++counters_.edgeChecks;
   const std::uint64_t n = segments(a, b);
   return checkGenerated(a, b, [n](auto&& emit) { return bisectionPoints(n, 0, emit); });

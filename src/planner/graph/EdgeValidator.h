@@ -4,6 +4,9 @@
 // Sparse checks are nested: level L checks the L interior points at i/(L+1); levels grow
 // as L -> 2L+1, so the points of a lower level are reused. A full check visits the
 // segment's points coarse-to-fine (bisection order) and skips the sparse points done.
+// Where the space's motion validator certifies motions (MotionCertification.h), full
+// checks and motion checks are its checkMotion instead: the sparse points still reject
+// early, acceptance is the certificate's.
 #pragma once
 
 #include <ompl/base/SpaceInformation.h>
@@ -16,6 +19,7 @@
 
 namespace jitstar {
 class BatchValidityChecker;
+class CertifyingMotionValidator;
 }
 
 namespace jitstar::planner {
@@ -93,6 +97,11 @@ class EdgeValidator {
   bool checkGenerated(const ompl::base::State* a, const ompl::base::State* b, Generate&& generate);
   /** The batch checker of the current validity checker (null if it is none). */
   const BatchValidityChecker* batchChecker();
+  /** True when the current motion validator certifies motions (then full checks are its
+   *  checkMotion). */
+  bool certified();
+  /** The certified check of a motion (counted as an edge check). */
+  bool certifiedMotion(const ompl::base::State* a, const ompl::base::State* b);
 
   ompl::base::SpaceInformationPtr si_;
   Graph& graph_;
@@ -104,6 +113,9 @@ class EdgeValidator {
    *  and it as a BatchValidityChecker (or null). */
   ompl::base::StateValidityCheckerPtr checkerSeen_;
   const BatchValidityChecker* batch_{nullptr};
+  /** The same for the motion validator, as a CertifyingMotionValidator (or null). */
+  ompl::base::MotionValidatorPtr motionSeen_;
+  const CertifyingMotionValidator* certifier_{nullptr};
   Counters counters_;
 };
 
