@@ -7,6 +7,8 @@
 // per 0.3 rad motion, for the Panda, two Pandas and Baxter in one run (read the CPU time;
 // items are states or motions):
 //   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter='Lanes|Rake'
+// Certified against resolution motion checks (Panda, Baxter; free space and a scene):
+//   taskset -c 0 build/benchmarks/jitstar_benchmarks --benchmark_filter=MotionCheckMode
 #include <benchmark/benchmark.h>
 #include <ompl/base/ScopedState.h>
 
@@ -81,7 +83,9 @@ void BM_PandaMotionCheck(benchmark::State& state) {
   static const Setup s =
       load(jitstar::RobotModel::panda(), "/mbm/panda/bookshelf_tall/scene0001.yaml");
   jitstar::RobotQuery query{states(s, true)[0], states(s, true)[1]};
-  const auto problem = jitstar::makeRobotProblem(s.robot, s.scene, query, 0.03);
+  jitstar::MotionCheck check;
+  check.mode = jitstar::MotionCheckMode::Resolution;
+  const auto problem = jitstar::makeRobotProblem(s.robot, s.scene, query, check);
   const auto starts = states(s, true, 2);
   std::mt19937 rng(3);
   std::vector<ompl::base::ScopedState<>> a, b;
@@ -218,5 +222,66 @@ void BM_MotionCheckRake(benchmark::State& state) {
       static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_MotionCheckRake)->ArgNames({"robot", "rake"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+
+/** Motions checked by the resolution rule (mode 0: 0.03 rad, the faster order on this
+ *  machine) or certified (mode 1), per radian of motion (the rate "rad/s"): 1024
+ *  motions of 0.3 rad between free states, in free space (scene 0: no obstacles, so
+ *  that every motion is free unless the robot meets itself) or in the robot's
+ *  MotionBenchMaker scene (scene 1: near contact, many motions collide). Robot 0: Panda
+ *  (bookshelf_tall 0001), 1: Baxter (bookshelf_tall_both_arms_easy 0001). */
+void BM_MotionCheckMode(benchmark::State& state) {
+  static const Setup pandaFree{jitstar::RobotModel::panda(), jitstar::Scene{}, {}};
+  static const Setup baxterFree{jitstar::RobotModel::baxter(), jitstar::Scene{}, {}};
+  const bool baxter = state.range(0) == 1, inScene = state.range(2) == 1;
+  const Setup& withScene = robotSetup(baxter ? 2 : 0);
+  const Setup& base = inScene ? withScene : baxter ? baxterFree : pandaFree;
+  const jitstar::CollisionChecker checker(base.robot, base.scene);
+  jitstar::MotionCheck check;
+  check.mode = state.range(1) == 1 ? jitstar::MotionCheckMode::Certified
+                                   : jitstar::MotionCheckMode::Resolution;
+  const auto free = states(withScene, true);  // free in the scene, so free without it too
+  const auto dof = static_cast<Eigen::Index>(base.robot.dof());
+  std::mt19937 rng(3);
+  std::vector<Eigen::VectorXd> a, b;
+  for (const auto& q : free) {
+    Eigen::VectorXd dir =
+        Eigen::VectorXd::NullaryExpr(dof, [&] { return std::normal_distribution<double>()(rng); });
+    a.push_back(q);
+    b.push_back((q + 0.3 * dir.normalized())
+                    .cwiseMax(base.robot.lowerLimits())
+                    .cwiseMin(base.robot.upperLimits()));
+  }
+  jitstar::RobotQuery query{a[0], a[1]};
+  const auto problem = jitstar::makeRobotProblem(base.robot, base.scene, query, check);
+  const jitstar::RobotMotionValidator validator(problem.si, problem.checker, check);
+  std::vector<ompl::base::ScopedState<>> sa, sb;
+  double radians = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    sa.emplace_back(problem.si);
+    sb.emplace_back(problem.si);
+    for (unsigned d = 0; d < base.robot.dof(); ++d) {
+      sa.back()[d] = a[k][d];
+      sb.back()[d] = b[k][d];
+    }
+    radians += (b[k] - a[k]).norm();
+  }
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & 1023;
+    const bool ok = validator.checkMotion(sa[k].get(), sb[k].get());
+    valid += ok;
+    benchmark::DoNotOptimize(ok);
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["rad"] = benchmark::Counter(
+      radians / 1024.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.SetLabel(std::string(baxter ? "baxter" : "panda") + (inScene ? " scene" : " free space") +
+                 (state.range(1) == 1 ? " certified" : " resolution"));
+  state.counters["valid_fraction"] =
+      static_cast<double>(valid) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_MotionCheckMode)
+    ->ArgNames({"robot", "certified", "scene"})
+    ->ArgsProduct({{0, 1}, {0, 1}, {0, 1}});
 
 }  // namespace

@@ -32,6 +32,9 @@ constexpr std::size_t kMaxScheduledRuns = 1000000;
 constexpr std::uint64_t kMaxIterations = 4294967295u;
 constexpr std::uint32_t kMaxSeed = 4000000000u;
 constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
+/** Campaigns check every exact robot path independently every this many radians
+ *  (RobotPlanOptions::fineCheckStep) and report the paths with a colliding state. */
+constexpr double kCampaignFineCheckStep = 1e-3;
 
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {

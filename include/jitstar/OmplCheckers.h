@@ -72,6 +72,10 @@ struct MotionCheck {
   MotionCheckMode mode{MotionCheckMode::Certified};
   double resolution{0.03};
   MotionCertificateOptions certificate;
+  /** Certified mode: the motion validator checks the states at the resolution first (in
+   *  SIMD lanes where they pay) and certifies only motions that pass them: a fast
+   *  rejection of most colliding motions. Acceptance is the certificate's either way. */
+  bool prefilter{false};
 };
 
 /** The straight motion a -> b under the rule: certified, or every one of its

@@ -64,6 +64,10 @@ struct RobotPlanOptions {
   /** How motions are accepted, by every planner and by the re-validation: certified free
    *  (the default) or checked at the resolution (MotionCheckMode, OmplCheckers.h). */
   MotionCheckMode motionCheck{MotionCheckMode::Certified};
+  /** When positive, the metrics of every exact path add an independent fine check
+   *  (finePathCheck, ReferenceCheck.h) at this step (rad): fine_colliding_states and
+   *  fine_min_clearance (m). Campaigns set 0.001. */
+  double fineCheckStep{0.0};
   /** JIT*'s motion-performance module, for the planners that usesMotionPerformance. */
   bool motionPerformance{true};
   /** The danger field's parameters (fitDangerField fits them to a robot) ... */

@@ -228,17 +228,29 @@ std::string metricsMarkdown(const std::vector<RunRecord>& records,
      << "Medians over the solved runs (with [min, max]): the smallest sigma_min of each "
         "arm's Jacobian along the path (interpolated at 0.03 rad; higher is farther from "
         "singularities) and the largest self-collision danger-field risk along it (lower "
-        "is better; samples are rejected at 0.018).\n\n"
-     << "| problem | planner | solved | min sigma_min per arm | max self-collision risk |\n"
-     << "|---|---|---|---|---|\n";
+        "is better; samples are rejected at 0.018); and how many of the solved runs' paths "
+        "hold a colliding state when checked independently every 0.001 rad (the model's "
+        "spheres placed by its own kinematics against the scene and each other, "
+        "ReferenceCheck.h), with the deepest penetration among them.\n\n"
+     << "| problem | planner | solved | min sigma_min per arm | max self-collision risk | "
+        "paths colliding at 0.001 rad | deepest [mm] |\n"
+     << "|---|---|---|---|---|---|---|\n";
   for (const auto& problem : problems) {
     for (const auto& planner : planners) {
       std::vector<std::vector<double>> sigma;
       std::vector<double> risk;
-      std::size_t runs = 0;
+      std::size_t runs = 0, fineChecked = 0, fineColliding = 0;
+      double deepest = 0.0;
       for (const RunRecord* r : select(records, problem, planner)) {
         ++runs;
         if (!r->exact || r->metrics.empty()) continue;
+        if (r->metrics.contains("fine_colliding_states")) {
+          ++fineChecked;
+          if (r->metrics.at("fine_colliding_states").get<std::size_t>() > 0) {
+            ++fineColliding;
+            deepest = std::max(deepest, -r->metrics.at("fine_min_clearance").get<double>());
+          }
+        }
         const auto& s = r->metrics.at("min_sigma_min");
         if (sigma.size() < s.size()) sigma.resize(s.size());
         for (std::size_t a = 0; a < s.size(); ++a) sigma[a].push_back(s.at(a).get<double>());
@@ -247,7 +259,7 @@ std::string metricsMarkdown(const std::vector<RunRecord>& records,
       if (runs == 0) continue;
       os << "| " << problem << " | " << planner << " | " << risk.size() << "/" << runs << " |";
       if (risk.empty()) {
-        os << " n/a | n/a |\n";
+        os << " n/a | n/a | n/a | n/a |\n";
         continue;
       }
       for (std::size_t a = 0; a < sigma.size(); ++a) {
@@ -256,7 +268,13 @@ std::string metricsMarkdown(const std::vector<RunRecord>& records,
            << "]";
       }
       const Spread rs = spreadOf(risk);
-      os << " | " << num(rs.median) << " [" << num(rs.min) << ", " << num(rs.max) << "] |\n";
+      os << " | " << num(rs.median) << " [" << num(rs.min) << ", " << num(rs.max) << "] | ";
+      if (fineChecked == 0) {
+        os << "n/a | n/a |\n";
+      } else {
+        os << fineColliding << "/" << fineChecked << " | "
+           << (fineColliding > 0 ? num(1000.0 * deepest) : std::string("-")) << " |\n";
+      }
     }
   }
   return os.str();

@@ -132,6 +132,7 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   options.dangerField = field;
   options.motionCheck = config.motionCheck == "resolution" ? MotionCheckMode::Resolution
                                                            : MotionCheckMode::Certified;
+  options.fineCheckStep = kCampaignFineCheckStep;
   const bool goalAsPose = config.goalAsPose;
   np.make = [robot, loaded, options, goalAsPose](std::size_t index) {
     const Loaded& l = loaded->at(index);

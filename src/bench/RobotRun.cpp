@@ -8,6 +8,7 @@
 
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionPerformance.h"
+#include "jitstar/ReferenceCheck.h"
 
 namespace jitstar::bench {
 namespace {
@@ -214,9 +215,18 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
     const RobotPathCheck c = validateRobotPath(*checker, query, path, motionCheck);
     return c.valid ? std::string() : c.reason;
   };
-  instance.metrics = [model, query, resolution](const std::vector<std::vector<double>>& path) {
+  const auto world = std::make_shared<const Scene>(scene);
+  const double fine = options.fineCheckStep;
+  instance.metrics = [model, query, resolution, world,
+                      fine](const std::vector<std::vector<double>>& path) {
     nlohmann::json m = robotPathMetrics(*model, path, resolution);
     m.update(poseGoalMetrics(*model, query, path));
+    if (fine > 0.0) {
+      const FinePathCheck c = finePathCheck(*model, *world, path, fine);
+      m["fine_check_step"] = fine;
+      m["fine_colliding_states"] = c.colliding;
+      m["fine_min_clearance"] = c.minClearance;
+    }
     return m;
   };
   instance.prepare = [model, checker, motionCheck, options = out.options,

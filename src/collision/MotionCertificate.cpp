@@ -11,6 +11,8 @@ namespace {
 constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
 constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
 
+inline double square(double x) { return x * x; }
+
 /** Lower bound on the clearance of a sphere (centre x, y, z, radius r) from the candidate
  *  primitives [c, end), capped at `cap`: min(distance - r, cap), or -infinity when the
  *  sphere touches one (distance <= r, the collision checker's contact). Each primitive's
@@ -57,7 +59,7 @@ struct MotionCertifier::Config {
 };
 
 struct MotionCertifier::Item {
-  enum Kind : std::uint32_t { SlotScene, SphereScene, PairSelf, SphereSlotSelf, SpherePairSelf };
+  enum Kind : std::uint32_t { SlotScene, SphereScene, PairSelf, SpherePairSelf };
   Kind kind{SlotScene};
   std::uint32_t index{0};  ///< slot (scene kinds) or self pair
   std::uint32_t i{0}, j{0};  ///< spheres
@@ -70,19 +72,18 @@ struct MotionCertifier::Interval {
   std::uint32_t begin, end;  ///< its items
 };
 
-namespace {
-
-/** Per-thread scratch of certify(): configurations, items and intervals of one motion. */
-template <typename Config, typename Item, typename Interval>
-struct Work {
+/** Per-thread scratch of certify(): configurations, items and intervals of one motion,
+ *  and its travel sums. */
+struct MotionCertifier::Work {
   std::vector<Config> configs;
   std::size_t used{0};
   std::vector<Item> items;
   std::vector<Interval> intervals;
-  std::vector<double> absDq, q;
+  std::vector<double> absDq;
+  std::vector<double> slotSuffix, sphereSuffix;
+  std::vector<std::uint32_t> leftA, leftB;  ///< a self pair's spheres not yet proven
+  std::vector<unsigned char> spheresDone;    ///< per slot: its spheres' travel sums made
 };
-
-}  // namespace
 
 MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& spheres,
                                  const Primitives& prims, const std::vector<Candidate>& candidates,
@@ -101,12 +102,13 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
   rhoSphere_.assign(count * dof_, 0.0);
   sphereSlot_.assign(count, 0);
 
-  // Levers of a point p fixed in frame f about every joint above it. Frame g is made by
-  // steps[g - 1] from its parent h: p_h = t0 + R0 M(q) p_g. About g's own axis (its z, or
-  // along it for a prismatic joint) the distance is exact for g = f; above, the triangle
-  // inequality bounds |p_h| by |t0| + |p_g| (+ prismatic travel) and its distance from
-  // h's z axis by the lateral part of t0 plus the same.
-  const auto levers = [&](std::int32_t f, const Eigen::Vector3d& p, double* rho) {
+  // Levers of a point p fixed in frame f about every joint above it, root first. Frame g
+  // is made by steps[g - 1] from its parent h: p_h = t0 + R0 M(q) p_g. About g's own axis
+  // (its z, or along it for a prismatic joint) the distance is exact for g = f; above, the
+  // triangle inequality bounds |p_h| by |t0| + |p_g| (+ prismatic travel) and its distance
+  // from h's z axis by the lateral part of t0 plus the same.
+  const auto levers = [&](std::int32_t f, const Eigen::Vector3d& p) {
+    std::vector<double> out;
     double norm = p.norm();
     double lateral = std::hypot(p.x(), p.y());
     for (std::int32_t g = f; g > 0;) {
@@ -114,51 +116,96 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
       const auto coord = static_cast<std::size_t>(s.coordinate);
       double travel = 0.0;
       if (s.prismatic) {
-        rho[coord] += 1.0;
+        out.push_back(1.0);
         travel = std::max(std::abs(lower_[coord]), std::abs(upper_[coord]));
       } else {
-        rho[coord] += lateral;
+        out.push_back(lateral);
       }
       lateral = std::hypot(s.t0.x(), s.t0.y()) + norm + travel;
       norm = s.t0.norm() + norm + travel;
       g = s.parent;
     }
+    std::reverse(out.begin(), out.end());
+    return out;
   };
+  // The steps of a frame's chain, root first.
+  const auto chain = [&](std::int32_t f) {
+    std::vector<std::uint32_t> out;
+    for (std::int32_t g = f; g > 0; g = spheres.steps[static_cast<std::size_t>(g - 1)].parent) {
+      out.push_back(static_cast<std::uint32_t>(g - 1));
+    }
+    std::reverse(out.begin(), out.end());
+    return out;
+  };
+  const auto coordinate = [&](std::uint32_t step) {
+    return static_cast<std::uint32_t>(spheres.steps[step].coordinate);
+  };
+  std::vector<std::vector<std::uint32_t>> steps(slots);
+  slotChain_.push_back(0);
+  sphereChain_.assign(count + 1, 0);
   for (std::size_t k = 0; k < slots; ++k) {
     const std::int32_t f = spheres.slotFrame[k];
-    levers(f, spheres.slotCenter[k], &rhoSlot_[k * dof_]);
+    steps[k] = chain(f);
+    for (const std::uint32_t step : steps[k]) chainCoord_.push_back(coordinate(step));
+    const auto lk = levers(f, spheres.slotCenter[k]);
+    slotLevers_.insert(slotLevers_.end(), lk.begin(), lk.end());
+    slotChain_.push_back(static_cast<std::uint32_t>(chainCoord_.size()));
+    for (std::size_t m = 0; m < lk.size(); ++m) rhoSlot_[k * dof_ + coordinate(steps[k][m])] += lk[m];
     for (std::uint32_t i = spheres.slotBegin[k]; i < spheres.slotEnd[k]; ++i) {
-      levers(f, Eigen::Vector3d(spheres.cx[i], spheres.cy[i], spheres.cz[i]),
-             &rhoSphere_[i * dof_]);
+      const auto li = levers(f, Eigen::Vector3d(spheres.cx[i], spheres.cy[i], spheres.cz[i]));
+      sphereChain_[i] = static_cast<std::uint32_t>(sphereLevers_.size());
+      sphereLevers_.insert(sphereLevers_.end(), li.begin(), li.end());
+      for (std::size_t m = 0; m < li.size(); ++m) {
+        rhoSphere_[i * dof_ + coordinate(steps[k][m])] += li[m];
+      }
       sphereSlot_[i] = static_cast<std::uint32_t>(k);
     }
     if (f != 0) movingSlots_.push_back(static_cast<std::uint32_t>(k));
   }
-  // Self pairs: the coordinates of the steps above one slot's frame and not the other's.
-  const auto chain = [&](std::int32_t f) {
-    std::vector<std::int32_t> out;
-    for (std::int32_t g = f; g > 0; g = spheres.steps[static_cast<std::size_t>(g - 1)].parent) {
-      out.push_back(g - 1);
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-  };
-  unsharedBegin_.push_back(0);
+  sphereChain_[count] = static_cast<std::uint32_t>(sphereLevers_.size());
+  // Self pairs: the joints both chains share come first in both (a tree); they move both
+  // spheres rigidly and count for neither.
   for (const auto& [a, b] : spheres.selfPairs) {
-    const auto ca = chain(spheres.slotFrame[a]);
-    const auto cb = chain(spheres.slotFrame[b]);
-    std::vector<std::int32_t> only;
-    std::set_symmetric_difference(ca.begin(), ca.end(), cb.begin(), cb.end(),
-                                  std::back_inserter(only));
-    std::vector<std::uint32_t> coords;
-    for (const std::int32_t step : only) {
-      coords.push_back(
-          static_cast<std::uint32_t>(spheres.steps[static_cast<std::size_t>(step)].coordinate));
+    const auto& ca = steps[a];
+    const auto& cb = steps[b];
+    std::uint32_t shared = 0;
+    while (shared < ca.size() && shared < cb.size() && ca[shared] == cb[shared]) ++shared;
+    // Every step after the shared ones counts (suffix sums), even one whose coordinate
+    // also drives a shared step.
+    pairShared_.push_back(shared);
+  }
+}
+
+void MotionCertifier::startMotion(const double* absDq, Work& w) const {
+  // Suffix sums of |dq| * lever along each slot's chain: entry m is the travel from the
+  // joints at chain positions m and after.
+  const std::size_t slots = spheres_.slotLink.size();
+  w.slotSuffix.resize(slotChain_.back() + slots);
+  for (std::size_t k = 0; k < slots; ++k) {
+    const std::uint32_t begin = slotChain_[k], depth = slotChain_[k + 1] - begin;
+    double* out = &w.slotSuffix[begin + k];
+    out[depth] = 0.0;
+    for (std::uint32_t m = depth; m-- > 0;) {
+      out[m] = out[m + 1] + absDq[chainCoord_[begin + m]] * slotLevers_[begin + m];
     }
-    std::sort(coords.begin(), coords.end());
-    coords.erase(std::unique(coords.begin(), coords.end()), coords.end());
-    unsharedCoords_.insert(unsharedCoords_.end(), coords.begin(), coords.end());
-    unsharedBegin_.push_back(static_cast<std::uint32_t>(unsharedCoords_.size()));
+  }
+  w.sphereSuffix.resize(sphereLevers_.size() + spheres_.r.size());
+  w.spheresDone.assign(slots, 0);
+}
+
+void MotionCertifier::sphereTravels(std::size_t slot, Work& w) const {
+  if (w.spheresDone[slot]) return;
+  w.spheresDone[slot] = 1;
+  const double* absDq = w.absDq.data();
+  const std::uint32_t begin = slotChain_[slot], depth = slotChain_[slot + 1] - begin;
+  for (std::uint32_t sphere = spheres_.slotBegin[slot]; sphere < spheres_.slotEnd[slot];
+       ++sphere) {
+    const double* lever = &sphereLevers_[sphereChain_[sphere]];
+    double* out = &w.sphereSuffix[sphereChain_[sphere] + sphere];
+    out[depth] = 0.0;
+    for (std::uint32_t m = depth; m-- > 0;) {
+      out[m] = out[m + 1] + absDq[chainCoord_[begin + m]] * lever[m];
+    }
   }
 }
 
@@ -233,35 +280,22 @@ double MotionCertifier::sphereSceneEta(Config& c, std::size_t slot, std::size_t 
   return e;
 }
 
-double MotionCertifier::unshared(const double* rhoA, const double* rhoB, std::size_t pair,
-                                 const double* absDq) const {
-  double sum = 0.0;
-  for (std::uint32_t k = unsharedBegin_[pair]; k < unsharedBegin_[pair + 1]; ++k) {
-    const std::uint32_t i = unsharedCoords_[k];
-    sum += absDq[i] * (rhoA[i] + rhoB[i]);
-  }
-  return sum;
-}
-
-bool MotionCertifier::test(const Item& it, Config& c0, Config& c1, double fraction,
-                           const double* absDq, std::vector<Item>& out) const {
+bool MotionCertifier::test(const Item& it, Config& c0, Config& c1, double fraction, Work& w,
+                           std::vector<Item>& out) const {
+  const auto slotSuffix = [&](std::size_t k) { return &w.slotSuffix[slotChain_[k] + k]; };
   const double lambda = fraction * it.travel;
   const double needed = lambda * (1.0 + kCertificateMargin) + kCertificateMargin;
   const auto proven = [needed](double e0, double e1) { return e0 + e1 > needed; };
   // Clearances beyond this are not needed: a capped end and a free one prove it.
   const double cap = needed + kCertificateMargin;
-  const auto travel = [&](const double* rho) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < dof_; ++i) sum += absDq[i] * rho[i];
-    return sum;
-  };
   switch (it.kind) {
     case Item::SlotScene: {
       const std::size_t k = it.index;
       if (proven(slotSceneEta(c0, k, cap), slotSceneEta(c1, k, cap))) return true;
+      sphereTravels(k, w);
       for (std::uint32_t s = spheres_.slotBegin[k]; s < spheres_.slotEnd[k]; ++s) {
-        const Item sub{Item::SphereScene, it.index, s, 0, travel(&rhoSphere_[s * dof_])};
-        if (!test(sub, c0, c1, fraction, absDq, out)) return false;
+        const Item sub{Item::SphereScene, it.index, s, 0, w.sphereSuffix[sphereChain_[s] + s]};
+        if (!test(sub, c0, c1, fraction, w, out)) return false;
       }
       return true;
     }
@@ -278,28 +312,44 @@ bool MotionCertifier::test(const Item& it, Config& c0, Config& c1, double fracti
       const double rr = spheres_.slotRadius[a] + spheres_.slotRadius[b];
       if (proven((c0.bound[a] - c0.bound[b]).norm() - rr, (c1.bound[a] - c1.bound[b]).norm() - rr))
         return true;
-      const double* rhoB = &rhoSlot_[b * dof_];
-      for (std::uint32_t s = spheres_.slotBegin[a]; s < spheres_.slotEnd[a]; ++s) {
-        const Item sub{Item::SphereSlotSelf, it.index, s, 0,
-                       unshared(&rhoSphere_[s * dof_], rhoB, it.index, absDq)};
-        if (!test(sub, c0, c1, fraction, absDq, out)) return false;
-      }
-      return true;
-    }
-    case Item::SphereSlotSelf: {
-      const auto [a, b] = spheres_.selfPairs[it.index];
-      place(c0, a);
-      place(c1, a);
-      const std::uint32_t s = it.i;
-      const double rr = spheres_.r[s] + spheres_.slotRadius[b];
-      const double e0 = (Eigen::Vector3d(c0.x[s], c0.y[s], c0.z[s]) - c0.bound[b]).norm() - rr;
-      const double e1 = (Eigen::Vector3d(c1.x[s], c1.y[s], c1.z[s]) - c1.bound[b]).norm() - rr;
-      if (proven(e0, e1)) return true;
-      const double* rhoS = &rhoSphere_[s * dof_];
-      for (std::uint32_t u = spheres_.slotBegin[b]; u < spheres_.slotEnd[b]; ++u) {
-        const Item sub{Item::SpherePairSelf, it.index, s, u,
-                       unshared(rhoS, &rhoSphere_[u * dof_], it.index, absDq)};
-        if (!test(sub, c0, c1, fraction, absDq, out)) return false;
+      // Each side's spheres against the other's bounding sphere: a sphere proven free of
+      // it is free of all its spheres. The pairs of the rest are tested one by one.
+      const std::uint32_t shared = pairShared_[it.index];
+      sphereTravels(a, w);
+      sphereTravels(b, w);
+      const auto survivors = [&](std::uint32_t side, std::uint32_t other,
+                                 std::vector<std::uint32_t>& left) {
+        place(c0, side);
+        place(c1, side);
+        left.clear();
+        const double travelOther = slotSuffix(other)[shared];
+        const Eigen::Vector3d& o0 = c0.bound[other];
+        const Eigen::Vector3d& o1 = c1.bound[other];
+        for (std::uint32_t s = spheres_.slotBegin[side]; s < spheres_.slotEnd[side]; ++s) {
+          const double rs = spheres_.r[s] + spheres_.slotRadius[other];
+          const double e0 = std::sqrt(square(c0.x[s] - o0.x()) + square(c0.y[s] - o0.y()) +
+                                      square(c0.z[s] - o0.z())) - rs;
+          const double e1 = std::sqrt(square(c1.x[s] - o1.x()) + square(c1.y[s] - o1.y()) +
+                                      square(c1.z[s] - o1.z())) - rs;
+          const double need =
+              fraction * (w.sphereSuffix[sphereChain_[s] + s + shared] + travelOther);
+          if (!(e0 + e1 > need * (1.0 + kCertificateMargin) + kCertificateMargin)) {
+            left.push_back(s);
+          }
+        }
+      };
+      survivors(a, b, w.leftA);
+      if (w.leftA.empty()) return true;
+      survivors(b, a, w.leftB);
+      if (w.leftB.empty()) return true;
+      // (SpherePairSelf items do not use leftA and leftB.)
+      for (const std::uint32_t s : w.leftA) {
+        for (const std::uint32_t u : w.leftB) {
+          const Item sub{Item::SpherePairSelf, it.index, s, u,
+                         w.sphereSuffix[sphereChain_[s] + s + shared] +
+                             w.sphereSuffix[sphereChain_[u] + u + shared]};
+          if (!test(sub, c0, c1, fraction, w, out)) return false;
+        }
       }
       return true;
     }
@@ -330,7 +380,7 @@ bool MotionCertifier::test(const Item& it, Config& c0, Config& c1, double fracti
 
 bool MotionCertifier::certify(const double* a, const double* b, const CertificateLimits& limits,
                               CertificateStats* stats) const {
-  thread_local Work<Config, Item, Interval> w;
+  thread_local Work w;
   CertificateStats local;
   CertificateStats& st = stats != nullptr ? *stats : local;
   st = {};
@@ -356,16 +406,16 @@ bool MotionCertifier::certify(const double* a, const double* b, const Certificat
   w.intervals.clear();
   const std::uint32_t c0 = acquire(0.0);
   const std::uint32_t c1 = acquire(1.0);
-  const double* absDq = w.absDq.data();
+  startMotion(w.absDq.data(), w);
   for (const std::uint32_t k : movingSlots_) {
-    double travel = 0.0;
-    for (std::size_t i = 0; i < dof_; ++i) travel += absDq[i] * rhoSlot_[k * dof_ + i];
-    w.items.push_back({Item::SlotScene, k, 0, 0, travel});
+    w.items.push_back({Item::SlotScene, k, 0, 0, w.slotSuffix[slotChain_[k] + k]});
   }
   for (std::uint32_t p = 0; p < spheres_.selfPairs.size(); ++p) {
     const auto [sa, sb] = spheres_.selfPairs[p];
-    w.items.push_back(
-        {Item::PairSelf, p, 0, 0, unshared(&rhoSlot_[sa * dof_], &rhoSlot_[sb * dof_], p, absDq)});
+    const std::uint32_t shared = pairShared_[p];
+    w.items.push_back({Item::PairSelf, p, 0, 0,
+                       w.slotSuffix[slotChain_[sa] + sa + shared] +
+                           w.slotSuffix[slotChain_[sb] + sb + shared]});
   }
   w.intervals.push_back({c0, c1, 0.0, 1.0, 0, static_cast<std::uint32_t>(w.items.size())});
   for (std::size_t head = 0; head < w.intervals.size(); ++head) {
@@ -375,7 +425,7 @@ bool MotionCertifier::certify(const double* a, const double* b, const Certificat
     const double fraction = iv.t1 - iv.t0;
     for (std::uint32_t k = iv.begin; k < iv.end; ++k) {
       const Item it = w.items[k];  // a copy: test appends to w.items
-      if (!test(it, w.configs[iv.c0], w.configs[iv.c1], fraction, absDq, w.items)) return false;
+      if (!test(it, w.configs[iv.c0], w.configs[iv.c1], fraction, w, w.items)) return false;
     }
     const auto end = static_cast<std::uint32_t>(w.items.size());
     if (begin == end) continue;

@@ -15,8 +15,8 @@
 // sphere in contact at an evaluated configuration, is refused.
 //
 // Levels of the proof: a slot's (link's) bounding sphere first, then its spheres; a self
-// pair's two bounding spheres, then each sphere of one against the other's bounding
-// sphere, then sphere pairs. An interval re-tests only what its parent could not prove.
+// pair's two bounding spheres, then each side's spheres against the other side's bounding
+// sphere, then the pairs of the spheres neither of those proved. An interval re-tests only what its parent could not prove.
 #pragma once
 
 #include <cstddef>
@@ -67,17 +67,23 @@ class MotionCertifier {
   struct Config;
   struct Item;
   struct Interval;
+  struct Work;
 
   void evaluate(const double* a, const double* b, double t, Config& c) const;
   double slotSceneEta(Config& c, std::size_t slot, double cap) const;
   /** The sphere's clearance bound; -infinity when it touches (the state collides). */
   double sphereSceneEta(Config& c, std::size_t slot, std::size_t sphere, double cap) const;
   void place(Config& c, std::size_t slot) const;
-  double unshared(const double* rhoA, const double* rhoB, std::size_t pair,
-                  const double* absDq) const;
+  /** Per motion: the travel sums of every slot's bounding-sphere centre along its chain
+   *  (Work::slotSuffix): entry m is the travel owed to the joints at chain positions m
+   *  and after. */
+  void startMotion(const double* absDq, Work& w) const;
+  /** The same for the spheres of a slot (Work::sphereSuffix), once per motion. */
+  void sphereTravels(std::size_t slot, Work& w) const;
+
   /** Tests one item on an interval; appends what it cannot prove to `out`. Returns false
    *  when a sphere touches at an end (the motion collides). */
-  bool test(const Item& item, Config& c0, Config& c1, double fraction, const double* absDq,
+  bool test(const Item& item, Config& c0, Config& c1, double fraction, Work& w,
             std::vector<Item>& out) const;
 
   const SphereRobot& spheres_;
@@ -87,11 +93,16 @@ class MotionCertifier {
   bool fixedHit_;
   std::size_t dof_;
   std::vector<double> lower_, upper_;
-  std::vector<double> rhoSlot_, rhoSphere_;  ///< rows of dof_ levers
+  std::vector<double> rhoSlot_, rhoSphere_;  ///< rows of dof_ levers (by coordinate)
   std::vector<std::uint32_t> sphereSlot_;    ///< slot of each sphere
-  /** Per self pair (SphereRobot::selfPairs), the coordinates in one chain only:
-   *  unsharedCoords_[unsharedBegin_[p] .. unsharedBegin_[p + 1]). */
-  std::vector<std::uint32_t> unsharedCoords_, unsharedBegin_;
+  /** Each slot's chain, root first: coordinates chainCoord_[slotChain_[k] ..
+   *  slotChain_[k + 1]) with the levers of its bounding-sphere centre at the same
+   *  positions of slotLevers_; a sphere's levers at sphereLevers_[sphereChain_[s] ..]
+   *  (its slot's depth). */
+  std::vector<std::uint32_t> chainCoord_, slotChain_, sphereChain_;
+  std::vector<double> slotLevers_, sphereLevers_;
+  /** Per self pair (SphereRobot::selfPairs): how many chain positions the two share. */
+  std::vector<std::uint32_t> pairShared_;
   /** Slots that move (not fixed in the world): the scene items of a motion. */
   std::vector<std::uint32_t> movingSlots_;
 };

@@ -154,14 +154,14 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2)
   const std::size_t n = checker_->robot().dof();
   const double* a = values(s1);
   const double* b = values(s2);
-  if (check_.mode == MotionCheckMode::Certified) {
-    const bool valid = checker_->motionCertified(a, b, check_.certificate);
-    count(valid);
-    return valid;
-  }
   const std::size_t steps = segmentSteps(distance(a, b, n), check_.resolution);
-  const bool valid =
-      order_ == MotionCheckOrder::Rake ? checkRake(a, b, steps) : checkScalar(a, b, steps);
+  const bool certified = check_.mode == MotionCheckMode::Certified;
+  // Certified: the states at the resolution first, when asked, as a fast rejection.
+  bool valid = true;
+  if (!certified || check_.prefilter) {
+    valid = order_ == MotionCheckOrder::Rake ? checkRake(a, b, steps) : checkScalar(a, b, steps);
+  }
+  if (valid && certified) valid = checker_->motionCertified(a, b, check_.certificate);
   count(valid);
   return valid;
 }

@@ -127,7 +127,7 @@ TEST(MotionCertificate, RefusesAMotionThatClipsAThinPlateBetweenItsStates) {
   const double far[] = {0.98};
   MotionCertificateStats stats;
   EXPECT_TRUE(free.motionCertified(a, far, {}, &stats));
-  EXPECT_GT(stats.evaluations, 2u);  // 0.98 m of travel, 0.86 m of clearance: halved
+  EXPECT_GT(stats.intervals, 1u);  // 0.98 m of travel, 0.86 m of clearance: halved
   // A long motion through the plate is refused, with a last valid state before it.
   const double through[] = {1.5};
   EXPECT_FALSE(free.motionCertified(a, through));

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/RobotPathAssertions.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
@@ -57,9 +58,10 @@ TEST(CliRobotPlan, PlansAPandaProblemAndWritesJson) {
   const RobotQuery q = resolveRequest(panda, loadRequest(mbm("box/request0001.yaml")));
   const CollisionChecker checker(panda, scene);
   const auto path = j["path"].get<std::vector<std::vector<double>>>();
-  const RobotPathCheck check = validateRobotPath(checker, q, path, kDefaultJointResolution);
-  EXPECT_TRUE(check.valid) << check.reason;
-  EXPECT_NEAR(check.length, j["final_cost"].get<double>(), 1e-9);
+  double length = 0.0;
+  EXPECT_TRUE(testing::robotPathIsFree(checker, scene, q, path, &length));
+  EXPECT_NEAR(length, j["final_cost"].get<double>(), 1e-9);
+  EXPECT_EQ(j["problem"]["motion_check"], "certified");
   // The smallest sigma_min along the path is at most the one at any waypoint.
   for (const auto& w : path) {
     EXPECT_LE(j["min_sigma_min"].get<double>(),

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 
+#include "support/RobotPathAssertions.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
@@ -56,10 +57,10 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
     const double* v = s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     points.emplace_back(v, v + robot.dof());
   }
-  const RobotPathCheck check = validateRobotPath(*p.checker, query, points, p.resolution);
-  EXPECT_TRUE(check.valid) << check.reason;
-  EXPECT_NEAR(check.length, planner.statistics().bestCost, 1e-6);
-  EXPECT_GE(check.length, (query.goal - query.start).norm() - 1e-9);
+  double length = 0.0;
+  EXPECT_TRUE(testing::robotPathIsFree(*p.checker, scene, query, points, &length));
+  EXPECT_NEAR(length, planner.statistics().bestCost, 1e-6);
+  EXPECT_GE(length, (query.goal - query.start).norm() - 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(

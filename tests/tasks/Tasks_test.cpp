@@ -12,6 +12,7 @@
 #include <ostream>
 #include <string>
 
+#include "support/RobotPathAssertions.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
@@ -116,13 +117,13 @@ TEST_P(TaskStage, JitStarFindsAPathThatRevalidates) {
     const double* v = st->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     points.emplace_back(v, v + robot.dof());
   }
-  const RobotPathCheck check = validateRobotPath(*p.checker, query, points, p.resolution);
-  EXPECT_TRUE(check.valid) << check.reason;
-  EXPECT_NEAR(check.length, planner.statistics().bestCost, 1e-6);
+  double length = 0.0;
+  EXPECT_TRUE(testing::robotPathIsFree(*p.checker, scene, query, points, &length));
+  EXPECT_NEAR(length, planner.statistics().bestCost, 1e-6);
   // The straight line is blocked, so the path is strictly longer.
   const Eigen::VectorXd end = Eigen::Map<const Eigen::VectorXd>(
       points.back().data(), static_cast<Eigen::Index>(robot.dof()));
-  EXPECT_GT(check.length, (end - query.start).norm() + 1e-6);
+  EXPECT_GT(length, (end - query.start).norm() + 1e-6);
   if (query.hasPoseGoal()) {
     EXPECT_TRUE(p.poseGoal->isSatisfied(path->getStates().back()));
   }
