@@ -113,6 +113,20 @@ def test_robot_plan_without_motion_performance(tasks, panda):
     assert result["exact"] is True
 
 
+def test_robot_plan_motion_check(tasks, panda):
+    args = dict(robot=panda, scene=tasks / "gpit" / "scene.yaml",
+                request=tasks / "gpit" / "request.yaml", max_iterations=800,
+                motion_performance=False)
+    assert jitstar.plan(**args)["problem"]["motion_check"] == "certified"
+    result = jitstar.plan(motion_check="resolution", **args)
+    assert result["problem"]["motion_check"] == "resolution"
+    assert result["exact"] is True
+    with pytest.raises(ValueError, match="motion-check must be 'certified' or 'resolution'"):
+        jitstar.plan(motion_check="fine", **args)
+    with pytest.raises(ValueError, match="'motion_check' needs 'robot'"):
+        jitstar.plan(type="rr", dim=2, motion_check="certified")
+
+
 def test_robot_plan_to_the_goal_pose_equals_cli(cli, tmp_path, panda):
     # A MotionBenchMaker request (a joint goal) from the shared data, planned to the pose
     # its goal reaches.

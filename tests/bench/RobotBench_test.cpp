@@ -69,6 +69,11 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
       EXPECT_GE(s.get<double>(), m.at("min_sigma_min").at(0).get<double>() - 1e-9);
     }
     EXPECT_NEAR(m.at("path_length").get<double>(), run.at("final_cost").get<double>(), 1e-6);
+    // Every planner's motions are certified: checked independently every 0.001 rad, no
+    // path of any planner holds a colliding state.
+    EXPECT_EQ(m.at("fine_check_step").get<double>(), 1e-3);
+    EXPECT_EQ(m.at("fine_colliding_states").get<std::size_t>(), 0u) << run.at("planner");
+    EXPECT_GT(m.at("fine_min_clearance").get<double>(), 0.0) << run.at("planner");
     // Only JIT* with the motion-performance module refines its path (within the budget).
     const bool mp = run.at("planner") == "JITstar";
     EXPECT_EQ(run.contains("refine_time"), mp) << run.at("planner");
@@ -76,6 +81,32 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
   }
   EXPECT_GE(solved, 4u);
   EXPECT_NE(readFile(out + "/kpi.md").find("min sigma_min"), std::string::npos);
+  EXPECT_NE(readFile(out + "/kpi.md").find("paths colliding at 0.001 rad"), std::string::npos);
+  const auto record = nlohmann::json::parse(readFile(out + "/benchmark.json"));
+  EXPECT_EQ(record.at("config").at("motion_check"), "certified");
+}
+
+TEST(RobotBench, CampaignsRecordTheirMotionCheckAndRefuseAnUnknownOne) {
+  if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
+  TempDir dir;
+  const auto out = dir.file("out");
+  const auto r = runCli(
+      "bench --problems mbm:panda/box --planners RRTConnect --runs 1 --max-iterations 2000 "
+      "--time 20 --warmup 0 --no-figures --motion-check resolution --out " +
+      out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto record = nlohmann::json::parse(readFile(out + "/benchmark.json"));
+  EXPECT_EQ(record.at("config").at("motion_check"), "resolution");
+  const auto bad = runCli("bench --problems mbm:panda/box --planners RRTConnect --runs 1 "
+                          "--motion-check exact --out " + dir.file("bad"));
+  EXPECT_EQ(bad.status, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("--motion-check must be 'certified' or 'resolution'"), std::string::npos)
+      << bad.err;
+  EXPECT_THROW(bench::configFromJson(nlohmann::json::parse(R"({"motion_check": "fine"})")),
+               bench::BenchError);
+  EXPECT_EQ(bench::configFromJson(nlohmann::json::parse(R"({"motion_check": "resolution"})"))
+                .motionCheck,
+            "resolution");
 }
 
 TEST(RobotBench, JitStarOnRobotsStartsWithSmallBatchesUnlessTheVariantOrTheRequestSaysOtherwise) {

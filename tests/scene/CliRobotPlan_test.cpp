@@ -170,6 +170,10 @@ TEST(CliRobotPlan, BadInputExitsWithStatusTwo) {
   expect2(
       runCli("plan --robot panda --scene " + scene + " --request " + request + " --resolution -1"),
       "--resolution");
+  expect2(runCli("plan --robot panda --scene " + scene + " --request " + request +
+                 " --motion-check exact"),
+          "--motion-check must be 'certified' or 'resolution'");
+  expect2(runCli("plan --type rr --dim 2 --motion-check resolution"), "--motion-check");
   // A start state inside an obstacle.
   const std::string blocked = dir.file("blocked.yaml");
   writeFile(blocked,
