@@ -123,8 +123,7 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
       os << "pose goal:        ";
       for (std::size_t i = 0; i < run.goalPoseError.size(); ++i) {
         os << (i ? "; " : "") << printable(query.poseGoal[i].link) << " off by "
-           << run.goalPoseError[i].position << " m, " << run.goalPoseError[i].orientation
-           << " rad";
+           << run.goalPoseError[i].position << " m, " << run.goalPoseError[i].orientation << " rad";
       }
       os << " (sigma_min there:";
       for (const double s : run.goalSigmaMin) os << " " << s;

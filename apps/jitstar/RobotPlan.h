@@ -19,10 +19,10 @@ struct RobotPlanOptions {
   std::string request;
   double resolution{0.03};
   std::string motionCheck{"certified"};  ///< --motion-check
-  std::string view;              ///< --view FILE.html (registered by the plan command)
-  bool motionPerformance{true};  ///< off: --no-motion-performance
-  bool allowUnspherized{false};  ///< --allow-unspherized (UrdfLoadOptions)
-  bool goalAsPose{false};        ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
+  std::string view;                      ///< --view FILE.html (registered by the plan command)
+  bool motionPerformance{true};          ///< off: --no-motion-performance
+  bool allowUnspherized{false};          ///< --allow-unspherized (UrdfLoadOptions)
+  bool goalAsPose{false};                ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
   bool given() const { return !robot.empty(); }
 };
 

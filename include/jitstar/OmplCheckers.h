@@ -92,8 +92,7 @@ bool robotMotionValid(const CollisionChecker& checker, const MotionCheck& check,
  *  last valid state, the motion is certified step by step at the resolution and the last
  *  valid state is the end of the last certified step. The motion counters are
  *  incremented atomically (the validator may be shared by threads). */
-class RobotMotionValidator : public ompl::base::MotionValidator,
-                             public CertifyingMotionValidator {
+class RobotMotionValidator : public ompl::base::MotionValidator, public CertifyingMotionValidator {
  public:
   /** Resolution mode at that resolution. */
   RobotMotionValidator(const ompl::base::SpaceInformationPtr& si,

@@ -100,10 +100,10 @@ struct RobotInstance {
 };
 
 /** Resolves the request on a copy of robot (resolveRequest), builds its problem
- *  (makeRobotProblem under options.motionCheck at options.resolution) and fits the danger field if asked to. Throws
- * RobotError or SceneError for a request that cannot be planned (unknown joints, start or goal
- * invalid, an unreachable pose, ...). Each run on a pose goal restarts the goal region with
- * the run's seed and x*_goal as usesGoalOptimisation says (off without the module). */
+ *  (makeRobotProblem under options.motionCheck at options.resolution) and fits the danger field if
+ * asked to. Throws RobotError or SceneError for a request that cannot be planned (unknown joints,
+ * start or goal invalid, an unreachable pose, ...). Each run on a pose goal restarts the goal
+ * region with the run's seed and x*_goal as usesGoalOptimisation says (off without the module). */
 RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
                                 const MotionRequest& request, const RobotPlanOptions& options = {});
 

@@ -34,8 +34,9 @@ def plan(**options):
     Abstract problems: ``type`` ("np", "rr", "rr-pdt"), ``dim``, ``seed``, or ``problem``
     (a problem JSON file, or a dict in that format). Robots: ``robot`` (a URDF file or a
     preset: "panda", "baxter", "two-pandas"), ``srdf``, ``scene``, ``request``,
-    ``resolution``, ``motion_performance`` (bool), ``allow_unspherized`` (bool),
-    ``goal_as_pose`` (bool). Both:
+    ``resolution``, ``motion_check`` ("certified", the default: every motion proven
+    free; or "resolution": states checked ``resolution`` apart), ``motion_performance``
+    (bool), ``allow_unspherized`` (bool), ``goal_as_pose`` (bool). Both:
     ``planner``, ``time``, ``max_iterations``, ``params`` (a dict of planner parameters).
     """
     return _jitstar.plan(**options)
@@ -65,7 +66,8 @@ def bench(**options):
 
     ``config`` (a config file or a dict in that format), ``preset``, ``problems`` and
     ``planners`` (a comma list or a list of str), ``runs``, ``time``, ``max_iterations``,
-    ``log_frequency``, ``seed``, ``warmup``, ``goal_as_pose`` (bool), ``out`` (the output
+    ``log_frequency``, ``seed``, ``warmup``, ``goal_as_pose`` (bool), ``motion_check``
+    ("certified" or "resolution", robot problems), ``out`` (the output
     folder, required), ``jobs``, ``shard`` ("K/N"), ``resume`` (bool), ``figures`` (bool,
     default True).
     """

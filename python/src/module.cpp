@@ -265,9 +265,8 @@ void checkExclusions(const Keywords& k) {
   excludes("problem", "type");
   excludes("problem", "dim");
   for (const char* abstract : {"problem", "type", "dim"}) excludes("robot", abstract);
-  for (const char* robotOnly :
-       {"srdf", "scene", "request", "resolution", "motion_check", "motion_performance",
-        "allow_unspherized", "goal_as_pose"}) {
+  for (const char* robotOnly : {"srdf", "scene", "request", "resolution", "motion_check",
+                                "motion_performance", "allow_unspherized", "goal_as_pose"}) {
     if (k.has(robotOnly) && !k.has("robot")) {
       throw InputError(std::string(k.function()) + "(): '" + robotOnly + "' needs 'robot'");
     }
@@ -275,12 +274,10 @@ void checkExclusions(const Keywords& k) {
 }
 
 py::dict plan(const py::kwargs& kwargs) {
-  const Keywords k(
-      "plan", kwargs,
-      {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request", "resolution",
-       "motion_check",
-       "motion_performance", "allow_unspherized", "goal_as_pose", "planner", "time",
-       "max_iterations", "params"});
+  const Keywords k("plan", kwargs,
+                   {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request",
+                    "resolution", "motion_check", "motion_performance", "allow_unspherized",
+                    "goal_as_pose", "planner", "time", "max_iterations", "params"});
   checkExclusions(k);
   jitstar::bench::PlanOptions o;
   if (k.has("problem")) {
@@ -337,11 +334,10 @@ py::dict problem(const py::kwargs& kwargs) {
 
 /** Runs a campaign; returns the output folder (the Python side reads its kpi.csv). */
 std::string bench(const py::kwargs& kwargs) {
-  const Keywords k(
-      "bench", kwargs,
-      {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
-       "log_frequency", "seed", "warmup", "goal_as_pose", "motion_check", "out", "jobs", "shard",
-       "resume", "figures"});
+  const Keywords k("bench", kwargs,
+                   {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
+                    "log_frequency", "seed", "warmup", "goal_as_pose", "motion_check", "out",
+                    "jobs", "shard", "resume", "figures"});
   jitstar::bench::CampaignOptions c;
   if (k.has("config")) {
     const py::object v = k.get("config");

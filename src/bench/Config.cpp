@@ -200,9 +200,8 @@ BenchConfig preset(const std::string& name) {
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
   static const std::set<std::string> kKeys = {
-      "preset",         "problems",      "planners", "runs",        "time",        "params",
-      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose",
-      "motion_check"};
+      "preset",         "problems",      "planners", "runs",        "time",         "params",
+      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose", "motion_check"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {

@@ -130,8 +130,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   np.timeLimit = config.time ? *config.time : defaultRobotBudget(robot->numArms());
   RobotPlanOptions options;
   options.dangerField = field;
-  options.motionCheck = config.motionCheck == "resolution" ? MotionCheckMode::Resolution
-                                                           : MotionCheckMode::Certified;
+  options.motionCheck =
+      config.motionCheck == "resolution" ? MotionCheckMode::Resolution : MotionCheckMode::Certified;
   options.fineCheckStep = kCampaignFineCheckStep;
   const bool goalAsPose = config.goalAsPose;
   np.make = [robot, loaded, options, goalAsPose](std::size_t index) {

@@ -61,7 +61,7 @@ struct MotionCertifier::Config {
 struct MotionCertifier::Item {
   enum Kind : std::uint32_t { SlotScene, SphereScene, PairSelf, SpherePairSelf };
   Kind kind{SlotScene};
-  std::uint32_t index{0};  ///< slot (scene kinds) or self pair
+  std::uint32_t index{0};    ///< slot (scene kinds) or self pair
   std::uint32_t i{0}, j{0};  ///< spheres
   double travel{0.0};        ///< lambda over the whole motion
 };
@@ -82,7 +82,7 @@ struct MotionCertifier::Work {
   std::vector<double> absDq;
   std::vector<double> slotSuffix, sphereSuffix;
   std::vector<std::uint32_t> leftA, leftB;  ///< a self pair's spheres not yet proven
-  std::vector<unsigned char> spheresDone;    ///< per slot: its spheres' travel sums made
+  std::vector<unsigned char> spheresDone;   ///< per slot: its spheres' travel sums made
 };
 
 MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& spheres,
@@ -150,7 +150,8 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
     const auto lk = levers(f, spheres.slotCenter[k]);
     slotLevers_.insert(slotLevers_.end(), lk.begin(), lk.end());
     slotChain_.push_back(static_cast<std::uint32_t>(chainCoord_.size()));
-    for (std::size_t m = 0; m < lk.size(); ++m) rhoSlot_[k * dof_ + coordinate(steps[k][m])] += lk[m];
+    for (std::size_t m = 0; m < lk.size(); ++m)
+      rhoSlot_[k * dof_ + coordinate(steps[k][m])] += lk[m];
     for (std::uint32_t i = spheres.slotBegin[k]; i < spheres.slotEnd[k]; ++i) {
       const auto li = levers(f, Eigen::Vector3d(spheres.cx[i], spheres.cy[i], spheres.cz[i]));
       sphereChain_[i] = static_cast<std::uint32_t>(sphereLevers_.size());
@@ -198,8 +199,7 @@ void MotionCertifier::sphereTravels(std::size_t slot, Work& w) const {
   w.spheresDone[slot] = 1;
   const double* absDq = w.absDq.data();
   const std::uint32_t begin = slotChain_[slot], depth = slotChain_[slot + 1] - begin;
-  for (std::uint32_t sphere = spheres_.slotBegin[slot]; sphere < spheres_.slotEnd[slot];
-       ++sphere) {
+  for (std::uint32_t sphere = spheres_.slotBegin[slot]; sphere < spheres_.slotEnd[slot]; ++sphere) {
     const double* lever = &sphereLevers_[sphereChain_[sphere]];
     double* out = &w.sphereSuffix[sphereChain_[sphere] + sphere];
     out[depth] = 0.0;
@@ -328,9 +328,11 @@ bool MotionCertifier::test(const Item& it, Config& c0, Config& c1, double fracti
         for (std::uint32_t s = spheres_.slotBegin[side]; s < spheres_.slotEnd[side]; ++s) {
           const double rs = spheres_.r[s] + spheres_.slotRadius[other];
           const double e0 = std::sqrt(square(c0.x[s] - o0.x()) + square(c0.y[s] - o0.y()) +
-                                      square(c0.z[s] - o0.z())) - rs;
+                                      square(c0.z[s] - o0.z())) -
+                            rs;
           const double e1 = std::sqrt(square(c1.x[s] - o1.x()) + square(c1.y[s] - o1.y()) +
-                                      square(c1.z[s] - o1.z())) - rs;
+                                      square(c1.z[s] - o1.z())) -
+                            rs;
           const double need =
               fraction * (w.sphereSuffix[sphereChain_[s] + s + shared] + travelOther);
           if (!(e0 + e1 > need * (1.0 + kCertificateMargin) + kCertificateMargin)) {
@@ -413,9 +415,9 @@ bool MotionCertifier::certify(const double* a, const double* b, const Certificat
   for (std::uint32_t p = 0; p < spheres_.selfPairs.size(); ++p) {
     const auto [sa, sb] = spheres_.selfPairs[p];
     const std::uint32_t shared = pairShared_[p];
-    w.items.push_back({Item::PairSelf, p, 0, 0,
-                       w.slotSuffix[slotChain_[sa] + sa + shared] +
-                           w.slotSuffix[slotChain_[sb] + sb + shared]});
+    w.items.push_back(
+        {Item::PairSelf, p, 0, 0,
+         w.slotSuffix[slotChain_[sa] + sa + shared] + w.slotSuffix[slotChain_[sb] + sb + shared]});
   }
   w.intervals.push_back({c0, c1, 0.0, 1.0, 0, static_cast<std::uint32_t>(w.items.size())});
   for (std::size_t head = 0; head < w.intervals.size(); ++head) {

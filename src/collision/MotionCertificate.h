@@ -16,7 +16,8 @@
 //
 // Levels of the proof: a slot's (link's) bounding sphere first, then its spheres; a self
 // pair's two bounding spheres, then each side's spheres against the other side's bounding
-// sphere, then the pairs of the spheres neither of those proved. An interval re-tests only what its parent could not prove.
+// sphere, then the pairs of the spheres neither of those proved. An interval re-tests only what its
+// parent could not prove.
 #pragma once
 
 #include <cstddef>

@@ -232,7 +232,7 @@ bool RobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
     const double t = static_cast<double>(i) / static_cast<double>(steps);
     interpolate(a, b, n, t, q.data());
     const double* to = i == steps ? b : q.data();
-    const bool ok = certified ? checker_->motionCertified(from.data(), to, check_.certificate)
+    const bool ok = certified    ? checker_->motionCertified(from.data(), to, check_.certificate)
                     : i == steps ? checker_->isValid(b)
                                  : !checker_->inCollision(q.data());
     std::copy(q.begin(), q.end(), from.begin());

@@ -97,16 +97,18 @@ TEST(RobotBench, CampaignsRecordTheirMotionCheckAndRefuseAnUnknownOne) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto record = nlohmann::json::parse(readFile(out + "/benchmark.json"));
   EXPECT_EQ(record.at("config").at("motion_check"), "resolution");
-  const auto bad = runCli("bench --problems mbm:panda/box --planners RRTConnect --runs 1 "
-                          "--motion-check exact --out " + dir.file("bad"));
+  const auto bad = runCli(
+      "bench --problems mbm:panda/box --planners RRTConnect --runs 1 "
+      "--motion-check exact --out " +
+      dir.file("bad"));
   EXPECT_EQ(bad.status, 2) << bad.out << bad.err;
   EXPECT_NE(bad.err.find("--motion-check must be 'certified' or 'resolution'"), std::string::npos)
       << bad.err;
   EXPECT_THROW(bench::configFromJson(nlohmann::json::parse(R"({"motion_check": "fine"})")),
                bench::BenchError);
-  EXPECT_EQ(bench::configFromJson(nlohmann::json::parse(R"({"motion_check": "resolution"})"))
-                .motionCheck,
-            "resolution");
+  EXPECT_EQ(
+      bench::configFromJson(nlohmann::json::parse(R"({"motion_check": "resolution"})")).motionCheck,
+      "resolution");
 }
 
 TEST(RobotBench, JitStarOnRobotsStartsWithSmallBatchesUnlessTheVariantOrTheRequestSaysOtherwise) {

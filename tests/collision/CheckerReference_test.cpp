@@ -1,9 +1,9 @@
 // The collision checker against a reference written from the model alone
 // (referenceClearance, ReferenceCheck.h: every sphere placed by RobotModel::linkPoses,
-// every primitive by its pose, every link pair that the model does not disable). Covers what the checker precomputes (fixed joints folded into
-// their parents, revolute frames turned onto z, joints held at a fixed value, bounding
-// spheres and reach culling) on robots with oblique axes, prismatic joints and rpy
-// origins, and on the Panda and Baxter in MotionBenchMaker scenes.
+// every primitive by its pose, every link pair that the model does not disable). Covers what the
+// checker precomputes (fixed joints folded into their parents, revolute frames turned onto z,
+// joints held at a fixed value, bounding spheres and reach culling) on robots with oblique axes,
+// prismatic joints and rpy origins, and on the Panda and Baxter in MotionBenchMaker scenes.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -2,6 +2,8 @@
 // clips a thin plate or another link between them is refused when certified and accepted
 // at the resolution; the travel bounds hold; and no motion certified free has a colliding
 // state when sampled finely (10,000 random Panda motions, Baxter's self pairs).
+#include "collision/MotionCertificate.h"
+
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -12,7 +14,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "collision/MotionCertificate.h"
+#include "LaneCases.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
 #include "jitstar/CollisionChecker.h"
@@ -21,7 +23,6 @@
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
-#include "LaneCases.h"
 #include "robot/RobotData.h"
 
 namespace jitstar {
@@ -48,7 +49,8 @@ std::string foldingUrdf() {
   std::ofstream(path) << R"(<?xml version="1.0"?>
 <robot name="folding">
   <link name="base"><collision><origin xyz=")"
-                      << x << " " << y << R"( 0"/><geometry><sphere radius="0.002"/></geometry></collision></link>
+                      << x << " " << y
+                      << R"( 0"/><geometry><sphere radius="0.002"/></geometry></collision></link>
   <link name="l1"/>
   <link name="l2"><collision><origin xyz="0.4 0 0"/><geometry><sphere radius="0.002"/></geometry></collision></link>
   <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/>
@@ -96,7 +98,8 @@ TEST(MotionCertificate, RefusesAMotionThatClipsAThinPlateBetweenItsStates) {
   query.start = Eigen::VectorXd::Constant(1, 0.0);
   query.goal = Eigen::VectorXd::Constant(1, 0.03);
   EXPECT_TRUE(validateRobotPath(checker, query, {{0.0}, {0.03}}, 0.03).valid);
-  const RobotPathCheck certified = validateRobotPath(checker, query, {{0.0}, {0.03}}, MotionCheck{});
+  const RobotPathCheck certified =
+      validateRobotPath(checker, query, {{0.0}, {0.03}}, MotionCheck{});
   EXPECT_FALSE(certified.valid);
   EXPECT_NE(certified.reason.find("segment 0 collides"), std::string::npos) << certified.reason;
 

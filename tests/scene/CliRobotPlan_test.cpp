@@ -3,7 +3,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "support/RobotPathAssertions.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
@@ -11,6 +10,7 @@
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 #include "support/CliRunner.h"
+#include "support/RobotPathAssertions.h"
 
 namespace jitstar {
 namespace {

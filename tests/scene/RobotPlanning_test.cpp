@@ -7,13 +7,13 @@
 
 #include <cstdio>
 
-#include "support/RobotPathAssertions.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
+#include "support/RobotPathAssertions.h"
 
 namespace jitstar {
 namespace {

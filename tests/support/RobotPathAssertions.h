@@ -26,8 +26,8 @@ inline ::testing::AssertionResult robotPathIsFree(const CollisionChecker& checke
   if (fine.colliding > 0) {
     return ::testing::AssertionFailure()
            << fine.colliding << " of " << fine.samples << " samples at 0.001 rad collide (first "
-           << "on segment " << fine.firstSegment << " at t = " << fine.firstT
-           << ", deepest " << -fine.minClearance << " m)";
+           << "on segment " << fine.firstSegment << " at t = " << fine.firstT << ", deepest "
+           << -fine.minClearance << " m)";
   }
   return ::testing::AssertionSuccess() << "length " << check.length << ", " << fine.samples
                                        << " fine samples, min clearance " << fine.minClearance;

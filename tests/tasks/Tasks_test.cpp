@@ -12,7 +12,6 @@
 #include <ostream>
 #include <string>
 
-#include "support/RobotPathAssertions.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
@@ -22,6 +21,7 @@
 #include "jitstar/RobotProblem.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
+#include "support/RobotPathAssertions.h"
 
 namespace jitstar {
 namespace {

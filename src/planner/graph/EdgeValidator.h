@@ -20,7 +20,7 @@
 namespace jitstar {
 class BatchValidityChecker;
 class CertifyingMotionValidator;
-}
+}  // namespace jitstar
 
 namespace jitstar::planner {
 
