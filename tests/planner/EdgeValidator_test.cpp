@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 
+#include <cmath>
 #include <numeric>
 #include <random>
 
 #include "PlannerHarness.h"
 #include "graph/Graph.h"
 #include "jitstar/BatchValidity.h"
+#include "jitstar/MotionCertification.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -203,6 +205,73 @@ TEST(EdgeValidator, APlannerWithABatchCheckerFindsTheSamePaths) {
   EXPECT_EQ(batched.path, plain.path);
   EXPECT_EQ(batched.cost, plain.cost);
   EXPECT_GT(recorder->groups, 0u);
+}
+
+/** A motion validator that knows a wall the state checker does not: x = 0 for y < 0.5,
+ *  infinitely thin, so that no state lies in it and only motions can cross it. It
+ *  certifies motions (or claims not to, for the counter-test). */
+class HiddenWallValidator : public ompl::base::MotionValidator, public CertifyingMotionValidator {
+ public:
+  HiddenWallValidator(const ompl::base::SpaceInformationPtr& si, bool certifies)
+      : ompl::base::MotionValidator(si), certifies_(certifies) {}
+  static bool crosses(const double* a, const double* b) {
+    if ((a[0] < 0.0) == (b[0] < 0.0)) return false;
+    const double t = a[0] / (a[0] - b[0]);
+    return a[1] + t * (b[1] - a[1]) < 0.5;
+  }
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override {
+    ++calls;
+    const double* a = s1->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    const double* b = s2->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+    return si_->isValid(s2) && !crosses(a, b);
+  }
+  bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>& last) const override {
+    last.second = 0.0;
+    return checkMotion(s1, s2);
+  }
+  bool certifiesMotions() const override { return certifies_; }
+  mutable std::uint64_t calls{0};
+
+ private:
+  bool certifies_;
+};
+
+TEST(EdgeValidator, JitStarAcceptsEveryMotionThroughACertifyingMotionValidator) {
+  // JIT* (with shortcutting, whose box-problem motions the clearance certificate would
+  // otherwise accept) on an empty square (the reverse search's sparse state checks never
+  // see the wall, so the forward search's refusals must lead it round: 20,000 iterations): with a
+  // certifying validator every segment of its path avoids the wall only that validator knows; with
+  // one that does not certify, JIT* checks states itself and goes straight through it.
+  Problem problem;
+  problem.bounds = {{-1.0, 1.0}, {-1.0, 1.0}};
+  problem.start = {-0.9, -0.9};
+  problem.goal = {0.9, -0.9};
+  problem.resolution = 1e-3;
+  for (const bool certifies : {true, false}) {
+    auto setup = makeSetup(problem);
+    auto wall = std::make_shared<HiddenWallValidator>(setup.si, certifies);
+    setup.si->setMotionValidator(wall);
+    JITstar planner(setup.si);
+    planner.setSeed(2);
+    planner.setProblemDefinition(setup.pdef);
+    planner.setup();
+    const auto status = planner.solve(ompl::base::IterationTerminationCondition(20000));
+    const auto run = testing::collect(planner, setup, status, 2);
+    ASSERT_EQ(run.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << certifies;
+    std::size_t crossings = 0;
+    for (std::size_t i = 0; i + 1 < run.path.size(); ++i) {
+      crossings += HiddenWallValidator::crosses(run.path[i].data(), run.path[i + 1].data());
+    }
+    if (certifies) {
+      EXPECT_EQ(crossings, 0u);
+      EXPECT_GT(wall->calls, 0u);
+      EXPECT_GT(run.cost, 2.0 * std::hypot(0.9, 1.4) - 1e-9);  // around the wall's end
+    } else {
+      EXPECT_EQ(crossings, 1u);
+      EXPECT_NEAR(run.cost, 1.8, 1e-6);
+    }
+  }
 }
 
 }  // namespace

@@ -53,6 +53,9 @@ class EdgeValidator {
   /** Sparse check of a straight motion between raw states (not recorded). */
   bool sparseMotionValid(const ompl::base::State* a, const ompl::base::State* b,
                          std::uint32_t level);
+  /** True when the current motion validator certifies motions (then full checks and
+   *  motion checks are its checkMotion). */
+  bool certified();
   /** Records that the edge passed the sparse check at this level. */
   void markSparse(VertexId a, VertexId b, std::uint32_t level);
 
@@ -97,9 +100,6 @@ class EdgeValidator {
   bool checkGenerated(const ompl::base::State* a, const ompl::base::State* b, Generate&& generate);
   /** The batch checker of the current validity checker (null if it is none). */
   const BatchValidityChecker* batchChecker();
-  /** True when the current motion validator certifies motions (then full checks are its
-   *  checkMotion). */
-  bool certified();
   /** The certified check of a motion (counted as an edge check). */
   bool certifiedMotion(const ompl::base::State* a, const ompl::base::State* b);
 

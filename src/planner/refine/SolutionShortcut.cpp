@@ -1,7 +1,8 @@
 // Shortcutting of JIT*'s best solution (refine/PathShortcut.h): on every new solution and
 // once per batch, so that the bound both searches and the informed set work with is the
 // shortened path's cost. Its motions are certified by clearance
-// (refine/ClearanceCertificate.h) where the validity checker's clearance is exact.
+// (refine/ClearanceCertificate.h) where the validity checker's clearance is exact, unless
+// the motion validator certifies them itself.
 #include <ompl/base/StateValidityChecker.h>
 
 #include "JITstarImpl.h"
@@ -37,7 +38,9 @@ void JITstar::Impl::makeShortcut() {
 }
 
 bool JITstar::Impl::shortcutMotionValid(const ompl::base::State* a, const ompl::base::State* b) {
-  if (!certificateScratch_) return validator_.motionValid(a, b);
+  // A motion validator that certifies motions has the last word over the clearance
+  // certificate too (MotionCertification.h).
+  if (!certificateScratch_ || validator_.certified()) return validator_.motionValid(a, b);
   validator_.countEdgeCheck();
   refine::CertificateLimits limits;
   limits.minClearance = kMinRelativeClearance * si_->getMaximumExtent();
