@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """Pooled table of a robot campaign's results.json: per planner over all problems, the
 number solved, median time to first solution, median first and final cost (a run without
-an exact solution counts as infinity) and the median over solved runs of each run's
-smallest min sigma_min over its arms. Medians as in kpi.md (no averaging of the two
-middle values). Prints Markdown.
+an exact solution counts as infinity), the median over solved runs of each run's
+smallest min sigma_min over its arms, and how many solved runs' paths hold a state that
+collides when checked independently every 0.001 rad (fine_colliding_states; "n/a" for
+campaigns without that check), with the deepest penetration among them. Medians as in
+kpi.md (no averaging of the two middle values). Prints Markdown.
 
 Usage: scripts/robot_summary.py RESULTS.json [--per-problem]
 """
@@ -47,9 +49,15 @@ def summarise(runs):
             for r in solved
             if r.get("metrics") and r["metrics"].get("min_sigma_min")
         ]
+        fine = [r["metrics"] for r in solved
+                if r.get("metrics") and "fine_colliding_states" in r["metrics"]]
+        colliding = [m for m in fine if m["fine_colliding_states"] > 0]
+        deepest = max((-m["fine_min_clearance"] for m in colliding), default=0.0)
         rows.append(
             (planner, f"{len(solved)}/{len(rs)}", fmt_time(median(t_init)), fmt(median(c_init)),
-             fmt(median(c_final)), fmt(median(sigma)))
+             fmt(median(c_final)), fmt(median(sigma)),
+             f"{len(colliding)}/{len(fine)}" if fine else "n/a",
+             f"{deepest * 1e3:.2f}" if colliding else "-")
         )
     return rows
 
@@ -66,8 +74,9 @@ def main():
             groups.setdefault(r["problem"], []).append(r)
     for name, rs in groups.items():
         print(f"\n{name}:\n")
-        print("| planner | solved | t_init | c_init | c_final | min sigma_min |")
-        print("| --- | --- | --- | --- | --- | --- |")
+        print("| planner | solved | t_init | c_init | c_final | min sigma_min "
+              "| colliding at 0.001 rad | deepest [mm] |")
+        print("| --- | --- | --- | --- | --- | --- | --- | --- |")
         for row in summarise(rs):
             print("| " + " | ".join(row) + " |")
 
