@@ -17,6 +17,7 @@
 #include "LaneCases.h"
 #include "collision/Primitives.h"
 #include "collision/SphereRobot.h"
+#include "hardening/Sanitizers.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/OmplCheckers.h"
 #include "jitstar/ReferenceCheck.h"
@@ -260,10 +261,13 @@ void expectCertifiedMotionsFree(const RobotModel& robot, const Scene& scene, int
 TEST(MotionCertificate, RandomPandaMotionsCertifiedFreeHaveNoCollidingFineSample) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/cage/scene0001.yaml");
   const RobotModel robot = RobotModel::panda();
+  // 10,000 motions in all (a fifth under the sanitizers, where each costs 30x).
+  const int scale = testing::kUnderSanitizer ? 5 : 1;
   expectCertifiedMotionsFree(robot, loadScene(testing::sharedData("mbm/panda/cage/scene0001.yaml")),
-                             6000, 11);
+                             6000 / scale, 11);
   expectCertifiedMotionsFree(
-      robot, loadScene(testing::sharedData("mbm/panda/bookshelf_thin/scene0001.yaml")), 4000, 12);
+      robot, loadScene(testing::sharedData("mbm/panda/bookshelf_thin/scene0001.yaml")),
+      4000 / scale, 12);
 }
 
 TEST(MotionCertificate, RandomBaxterMotionsCertifiedFreeHaveNoCollidingFineSample) {
@@ -273,7 +277,7 @@ TEST(MotionCertificate, RandomBaxterMotionsCertifiedFreeHaveNoCollidingFineSampl
   expectCertifiedMotionsFree(
       RobotModel::baxter(),
       loadScene(testing::sharedData("mbm/baxter/bookshelf_tall_both_arms_medium/scene0001.yaml")),
-      1500, 13);
+      testing::kUnderSanitizer ? 300 : 1500, 13);
 }
 
 TEST(MotionCertificate, CertifiesMotionsThatLeaveSomeLinksStill) {

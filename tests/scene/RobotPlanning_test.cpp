@@ -5,8 +5,10 @@
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <cmath>
 #include <cstdio>
 
+#include "hardening/Sanitizers.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
@@ -48,7 +50,14 @@ TEST_P(RobotPlanning, JitStarFindsAValidPath) {
   planner.setShortcutAttempts(100);
   planner.setProblemDefinition(p.pdef);
   planner.setup();
-  const auto status = planner.solve(ompl::base::IterationTerminationCondition(c.iterations));
+  // Under the sanitizers (certified motions are several times dearer there) the run stops
+  // at its first solution, whose path is shortened and certified as well; elsewhere it
+  // runs the whole budget, so that the path checked is the converged, taut one.
+  const JITstar* pl = &planner;
+  const ompl::base::PlannerTerminationCondition solved(
+      [pl] { return testing::kUnderSanitizer && std::isfinite(pl->bestCost()); });
+  const auto status = planner.solve(ompl::base::plannerOrTerminationCondition(
+      solved, ompl::base::IterationTerminationCondition(c.iterations)));
   ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION) << c.dir << " " << c.problem;
 
   auto* path = p.pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
