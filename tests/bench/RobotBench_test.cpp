@@ -40,14 +40,20 @@ TEST(RobotBench, MbmFamilyIsAFamilyOfInstances) {
   ASSERT_TRUE(instance.metrics);
 }
 
+/** A campaign on mbm:panda/box through the CLI into out: iteration budgets, no warm-up,
+ *  no figures, and the extra options given. */
+testing::CliResult boxCampaign(const std::string& out, const std::string& planners, int runs,
+                               int iterations, const std::string& extra = "") {
+  return runCli("bench --problems mbm:panda/box --planners " + planners + " --runs " +
+                std::to_string(runs) + " --max-iterations " + std::to_string(iterations) +
+                " --time 20 --warmup 0 --no-figures " + extra + " --out " + out);
+}
+
 TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
   if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
   TempDir dir;
   const auto out = dir.file("out");
-  const auto r = runCli(
-      "bench --problems mbm:panda/box --planners JITstar,JITstar-noMP,RRTConnect --runs 2 "
-      "--max-iterations 3000 --time 20 --warmup 0 --no-figures --out " +
-      out);
+  const auto r = boxCampaign(out, "JITstar,JITstar-noMP,RRTConnect", 2, 3000);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto results = nlohmann::json::parse(readFile(out + "/results.json"));
   ASSERT_EQ(results.at("runs").size(), 6u);
@@ -90,10 +96,7 @@ TEST(RobotBench, CampaignsRecordTheirMotionCheckAndRefuseAnUnknownOne) {
   if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
   TempDir dir;
   const auto out = dir.file("out");
-  const auto r = runCli(
-      "bench --problems mbm:panda/box --planners RRTConnect --runs 1 --max-iterations 2000 "
-      "--time 20 --warmup 0 --no-figures --motion-check resolution --out " +
-      out);
+  const auto r = boxCampaign(out, "RRTConnect", 1, 2000, "--motion-check resolution");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto record = nlohmann::json::parse(readFile(out + "/benchmark.json"));
   EXPECT_EQ(record.at("config").at("motion_check"), "resolution");
