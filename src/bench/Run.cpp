@@ -211,6 +211,14 @@ void setPlannerParams(ob::Planner& planner, const std::string& name, const Plann
     return list.empty() ? std::string("it has none") : "valid parameters: " + list;
   };
   for (const auto& [key, value] : params) {
+    // A run's seed is its own setting (recorded with it); as a parameter it would change
+    // the run while the record kept the other seed.
+    if (key == "seed") {
+      throw BenchError("planner " + name +
+                       ": 'seed' is not a planner parameter here; give it as the run's seed "
+                       "(--seed, a bench config's \"seed\", Python's seed=), which the record "
+                       "keeps");
+    }
     if (!set.hasParam(key)) {
       throw BenchError("planner " + name + " has no parameter '" + key + "' (" + valid() + ")");
     }

@@ -61,6 +61,10 @@ TEST(BenchParams, BadParamsNameTheParameterAndThePlanner) {
   EXPECT_NE(invalid.find("invalid value '0' for parameter 'batch_size' of planner JITstar"),
             std::string::npos)
       << invalid;
+  const std::string seed = resolveError({{"RRTConnect", {{"seed", 77}}}});
+  EXPECT_NE(seed.find("planner RRTConnect: 'seed' is not a planner parameter here"),
+            std::string::npos)
+      << seed;
   const std::string format = resolveError({{"RRTConnect", {{"range", "far"}}}});
   EXPECT_NE(format.find("parameter 'range' of planner RRTConnect"), std::string::npos) << format;
   const std::string absent = resolveError({{"BITstar", {{"samples_per_batch", 10}}}});

@@ -61,6 +61,15 @@ TEST(CliParam, UnknownNameListsTheValidOnes) {
   EXPECT_NE(rrt.err.find("range"), std::string::npos) << rrt.err;
 }
 
+TEST(CliParam, SeedIsTheRunsOwnSettingNotAParameter) {
+  // As a parameter it changed the run while the result recorded --seed's value.
+  const auto r = runCli("plan --type np --dim 2 --max-iterations 100 --param seed=77");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("'seed' is not a planner parameter here"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+}
+
 TEST(CliParam, InvalidValueNamesTheParameterAndThePlanner) {
   for (const char* bad : {"batch_size=many", "batch_size=0", "rewire_factor=x"}) {
     const auto r = runCli(std::string("plan --type np --dim 2 --time 5 --param ") + bad);
