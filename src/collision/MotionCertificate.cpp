@@ -98,8 +98,6 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
   upper_.assign(robot.upperLimits().data(), robot.upperLimits().data() + dof_);
   const std::size_t slots = spheres.slotLink.size();
   const std::size_t count = spheres.r.size();
-  rhoSlot_.assign(slots * dof_, 0.0);
-  rhoSphere_.assign(count * dof_, 0.0);
   sphereSlot_.assign(count, 0);
 
   // Levers of a point p fixed in frame f about every joint above it, root first. Frame g
@@ -150,15 +148,10 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
     const auto lk = levers(f, spheres.slotCenter[k]);
     slotLevers_.insert(slotLevers_.end(), lk.begin(), lk.end());
     slotChain_.push_back(static_cast<std::uint32_t>(chainCoord_.size()));
-    for (std::size_t m = 0; m < lk.size(); ++m)
-      rhoSlot_[k * dof_ + coordinate(steps[k][m])] += lk[m];
     for (std::uint32_t i = spheres.slotBegin[k]; i < spheres.slotEnd[k]; ++i) {
       const auto li = levers(f, Eigen::Vector3d(spheres.cx[i], spheres.cy[i], spheres.cz[i]));
       sphereChain_[i] = static_cast<std::uint32_t>(sphereLevers_.size());
       sphereLevers_.insert(sphereLevers_.end(), li.begin(), li.end());
-      for (std::size_t m = 0; m < li.size(); ++m) {
-        rhoSphere_[i * dof_ + coordinate(steps[k][m])] += li[m];
-      }
       sphereSlot_[i] = static_cast<std::uint32_t>(k);
     }
     if (f != 0) movingSlots_.push_back(static_cast<std::uint32_t>(k));
@@ -175,6 +168,16 @@ MotionCertifier::MotionCertifier(const RobotModel& robot, const SphereRobot& sph
     // also drives a shared step.
     pairShared_.push_back(shared);
   }
+}
+
+double MotionCertifier::sphereLever(std::size_t sphere, std::size_t coordinate) const {
+  const std::uint32_t slot = sphereSlot_[sphere];
+  const std::uint32_t begin = slotChain_[slot], depth = slotChain_[slot + 1] - begin;
+  double sum = 0.0;
+  for (std::uint32_t m = 0; m < depth; ++m) {
+    if (chainCoord_[begin + m] == coordinate) sum += sphereLevers_[sphereChain_[sphere] + m];
+  }
+  return sum;
 }
 
 void MotionCertifier::startMotion(const double* absDq, Work& w) const {

@@ -55,14 +55,9 @@ class MotionCertifier {
   bool certify(const double* a, const double* b, const CertificateLimits& limits,
                CertificateStats* stats = nullptr) const;
 
-  /** The travel bounds, for tests: rho of slot k's bounding-sphere centre and of sphere
-   *  s's centre about coordinate i (0 for joints not in their chain). */
-  double slotLever(std::size_t slot, std::size_t coordinate) const {
-    return rhoSlot_[slot * dof_ + coordinate];
-  }
-  double sphereLever(std::size_t sphere, std::size_t coordinate) const {
-    return rhoSphere_[sphere * dof_ + coordinate];
-  }
+  /** The travel bound, for tests: rho of sphere s's centre about coordinate i (the sum
+   *  over the joints of its chain that the coordinate drives; 0 for none). */
+  double sphereLever(std::size_t sphere, std::size_t coordinate) const;
 
  private:
   struct Config;
@@ -94,8 +89,7 @@ class MotionCertifier {
   bool fixedHit_;
   std::size_t dof_;
   std::vector<double> lower_, upper_;
-  std::vector<double> rhoSlot_, rhoSphere_;  ///< rows of dof_ levers (by coordinate)
-  std::vector<std::uint32_t> sphereSlot_;    ///< slot of each sphere
+  std::vector<std::uint32_t> sphereSlot_;  ///< slot of each sphere
   /** Each slot's chain, root first: coordinates chainCoord_[slotChain_[k] ..
    *  slotChain_[k + 1]) with the levers of its bounding-sphere centre at the same
    *  positions of slotLevers_; a sphere's levers at sphereLevers_[sphereChain_[s] ..]
