@@ -100,6 +100,7 @@ add_library(jitstar_bench
   bench/Runner.cpp
   bench/Slurm.cpp
   bench/Statistics.cpp
+  bench/StopRule.cpp
   bench/Storage.cpp
   bench/Version.cpp)
 target_link_libraries(jitstar_bench PUBLIC jitstar_core jitstar_planners jitstar_robot)

@@ -9,6 +9,7 @@
 
 #include "Commands.h"
 #include "SlurmCommand.h"
+#include "StopOptions.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 
@@ -33,6 +34,7 @@ struct BenchOptions {
   bool noFigures{false};
   bool goalAsPose{false};
   std::string motionCheck;
+  StopOptions stop;
   std::vector<std::string> mergeInputs;
   std::string mergeOut;
 };
@@ -51,6 +53,10 @@ bench::BenchConfig buildConfig(const BenchOptions& o, const CLI::App& app) {
   if (app.count("--warmup")) c.warmup = o.warmup;
   if (o.goalAsPose) c.goalAsPose = true;
   if (app.count("--motion-check")) c.motionCheck = o.motionCheck;
+  c.stop = o.stop.stopGiven();
+  c.costThreshold = o.stop.thresholdGiven();
+  c.convergeFraction = o.stop.fractionGiven();
+  c.convergeWindow = o.stop.windowGiven();
   return bench::buildConfig(c);
 }
 
@@ -111,6 +117,7 @@ Command addBenchCommand(CLI::App& parent) {
                   "Robot problems: 'certified' (every planner's motions proven free, the "
                   "default) or 'resolution' (states checked 0.03 rad apart, as OMPL, MoveIt "
                   "and VAMP check them)");
+  addStopOptions(*app, opts->stop);
   const auto slurm = addSlurmOptions(*app);
 
   CLI::App* merge = app->add_subcommand("merge", "Join shard folders into one report");

@@ -21,6 +21,7 @@
 #include "Commands.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
+#include "StopOptions.h"
 #include "jitstar/Files.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/Plan.h"
@@ -47,6 +48,7 @@ struct PlanOptions {
   bool verbose{false};
   std::vector<std::string> paramTexts;  ///< --param name=value, repeated
   RobotPlanOptions robot;               ///< --robot ...: a robot in a MoveIt scene instead
+  StopOptions stop;
   // Set after parsing.
   bool timeGiven{false};
   bool iterationsGiven{false};
@@ -81,6 +83,8 @@ void printSummary(std::ostream& os, const Problem& problem, const PlanOptions& o
   os << "samples:          " << countString(r.samples) << "\n";
   if (r.path.empty()) {
     os << "path:             none\n";
+  } else if (r.approximate) {
+    os << "path:             " << r.path.size() << " waypoints, approximate (not a solution)\n";
   } else {
     const PathCheck check = validatePath(problem, r.path);
     os << "path:             " << r.path.size() << " waypoints, ";
@@ -144,6 +148,10 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.timeGiven) plan.time = o.time;
   if (o.iterationsGiven) plan.maxIterations = o.maxIterations;
   plan.params = o.paramTexts;
+  if (const auto stop = o.stop.stopGiven()) plan.stop = *stop;
+  plan.costThreshold = o.stop.thresholdGiven();
+  plan.convergeFraction = o.stop.fractionGiven();
+  plan.convergeWindow = o.stop.windowGiven();
 
   const std::string& view = o.robot.view;
   bench::PlanHooks hooks;
@@ -189,11 +197,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
     const std::vector<std::vector<double>> none;
     writeProblemView(problem, bench::solved(r) ? r.path : none, trees, view, options);
   }
-  if (bench::plannerFailed(r)) {
-    std::cerr << "error: the planner returned status '" << r.status << "'\n";
-    return 1;
-  }
-  return 0;
+  return planExitStatus(std::cerr, r);
 }
 
 }  // namespace
@@ -225,6 +229,7 @@ Command addPlanCommand(CLI::App& parent) {
                   "parameters, e.g. batch_size=200 for JITstar)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  addStopOptions(*app, opts->stop);
   app->add_flag("--verbose", opts->verbose, "Show OMPL's informational messages");
 
   Command cmd;

@@ -111,8 +111,9 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
     os << "path:             none\n";
   } else {
     os << "path:             " << r.path.size() << " waypoints, "
-       << (check->valid ? "VALID (length " + formatNumber(check->length) + ")"
-                        : "INVALID: " + check->reason)
+       << (check->valid    ? "VALID (length " + formatNumber(check->length) + ")"
+           : r.approximate ? "approximate (not a solution): " + check->reason
+                           : "INVALID: " + check->reason)
        << "\n";
     os << "min sigma_min:   ";
     for (const double s : sigma) os << " " << s;
@@ -143,11 +144,7 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
   } else if (!o.view.empty()) {
     std::cerr << "note: no path, so no view written to '" << printable(o.view) << "'\n";
   }
-  if (bench::plannerFailed(r)) {
-    std::cerr << "error: the planner returned status '" << r.status << "'\n";
-    return 1;
-  }
-  return 0;
+  return planExitStatus(std::cerr, r);
 }
 
 }  // namespace jitstar::cli

@@ -57,6 +57,9 @@ struct BenchConfig {
   /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
    *  (and warm-up) of that planner, in name order (JSON objects have no order). */
   std::map<std::string, PlannerParams> params;
+  /** When every run stops before its budget ("stop", "cost_threshold",
+   *  "converge_fraction", "converge_window"; StopCriteria, Run.h). */
+  StopCriteria stop;
 };
 
 /** The seed of run `run` of a campaign: seed + run, computed without wrapping; throws
@@ -85,6 +88,10 @@ struct CampaignOptions {
   std::optional<double> warmup;
   std::optional<bool> goalAsPose;
   std::optional<std::string> motionCheck;  ///< "certified" or "resolution"
+  std::optional<std::string> stop;         ///< a stop rule's name (StopRule)
+  std::optional<double> costThreshold;
+  std::optional<double> convergeFraction;
+  std::optional<double> convergeWindow;
 };
 
 /** The campaign of the options, each checked (the messages name the CLI's options);

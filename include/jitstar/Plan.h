@@ -90,6 +90,10 @@ struct PlanOptions {
   std::optional<double> time;                 ///< seconds (default 0.3)
   std::optional<std::int64_t> maxIterations;  ///< at least 1
   std::vector<std::string> params;            ///< planner parameters as NAME=VALUE, in order
+  std::string stop{"budget"};                 ///< a stop rule's name (StopRule, Run.h)
+  std::optional<double> costThreshold;        ///< stop at a solution this short
+  std::optional<double> convergeFraction;     ///< StopRule::Converged (default 0.01)
+  std::optional<double> convergeWindow;       ///< StopRule::Converged (default 0.1)
   bool robotGiven() const { return !robot.empty(); }
 };
 
@@ -116,6 +120,7 @@ struct RobotPlanDetails {
 struct PlanResult {
   std::uint32_t seed{1};
   double timeLimit{0.3};
+  StopCriteria stop;
   std::optional<std::uint64_t> maxIterations;
   Problem problem;  ///< the abstract problem (for robots the default problem, unused)
   RunRecord record;

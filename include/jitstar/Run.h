@@ -28,6 +28,34 @@ class BenchError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/** When a run stops before its budget is spent (the budget and the iteration limit always
+ *  hold). */
+enum class StopRule {
+  Budget,     ///< at the end of the budget (anytime planners improve until then)
+  First,      ///< at the first exact solution
+  Converged,  ///< when the best cost improved by less than convergeFraction (relative)
+              ///< over the last convergeWindow of the budget, after a first solution
+};
+/** The stop rule's name in options, configs and records: "budget", "first", "converged". */
+const char* stopRuleName(StopRule rule);
+/** Reads a stop rule's name; throws BenchError naming the valid names (and the field as
+ *  a config spells it, "stop", or with optionNames as the CLI does, "--stop"). */
+StopRule parseStopRule(const std::string& name, bool optionNames = false);
+
+/** What ends a run besides its budget. Costs are the reported path lengths. */
+struct StopCriteria {
+  StopRule rule{StopRule::Budget};
+  /** Also stop once an exact solution of at most this cost is found (OMPL's objective
+   *  cost threshold, applied to every planner alike). */
+  std::optional<double> costThreshold;
+  double convergeFraction{0.01};  ///< StopRule::Converged: relative improvement, in (0, 1)
+  double convergeWindow{0.1};     ///< StopRule::Converged: share of the budget, in (0, 1]
+};
+/** Checks the criteria's numbers (a finite positive threshold, fraction in (0, 1), window
+ *  in (0, 1]); throws BenchError naming the field as a config spells it
+ *  ("cost_threshold"), or with optionNames as the CLI does ("--cost-threshold"). */
+void checkStopCriteria(const StopCriteria& stop, bool optionNames = false);
+
 /** What one run does. */
 struct RunRequest {
   std::string planner;                         ///< a name of plannerNames()
@@ -35,6 +63,7 @@ struct RunRequest {
   double timeLimit{1.0};                       ///< seconds, setup included
   std::optional<std::uint64_t> maxIterations;  ///< also stop after this many iterations
   double logFrequency{1000.0};                 ///< best-cost polling rate in Hz
+  StopCriteria stop;                           ///< stopping before the budget
   /** Called on the new planner before the clock starts (e.g. to attach a robot's
    *  motion-performance model to JIT*); optional. */
   std::function<void(ompl::base::Planner&)> configure;
@@ -77,6 +106,13 @@ struct RunRecord {
   std::uint32_t seed{1};
   std::string status;  ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
   bool exact{false};   ///< an exact solution whose path re-validated
+  /** A path that does not reach the goal (OMPL's approximate solution): not a solution. */
+  bool approximate{false};
+  std::optional<double> goalDistance;  ///< an approximate path's distance to the goal
+  /** What ended the search: "budget", "iterations", "first solution", "cost threshold",
+   *  "converged", or "planner" (it returned on its own: a non-anytime planner's first
+   *  solution, an exhausted search, a failure). Empty in records of older versions. */
+  std::string stoppedBy;
   double timeLimit{0.0};
   double elapsed{0.0};  ///< wall time of setup + solve
   /** CPU time of the planning thread over setup + solve: elapsed minus this is time the
@@ -100,7 +136,8 @@ nlohmann::json toJson(const RunRecord& record, bool withPath = false);
 RunRecord runRecordFromJson(const nlohmann::json& j);
 
 /** The fields of a run's outcome that run files and `jitstar plan --out` share, in this
- *  order: exact, time_limit, elapsed, cpu_time, initial_solution_time,
+ *  order: solved, outcome, exit_status, exact, approximate, goal_distance, stopped_by,
+ *  time_limit, elapsed, cpu_time, initial_solution_time,
  *  initial_solution_cost, final_cost, cost_history, then (withPath) path, then
  *  state_collision_checks, edge_collision_checks, samples. Missing values are null, and so
  *  is an empty path. */
@@ -111,10 +148,28 @@ void addOutcomeFields(nlohmann::ordered_json& j, const RunRecord& record, bool w
  *  path, for reports to say where it fails); statuses "invalid path: ..." and "invalid
  *  path after refinement: ...". */
 bool pathRejected(const RunRecord& record);
-/** A path that counts as a solution: exact, or approximate; never a rejected one. */
+/** A solution: an exact path that passed the independent re-validation (record.exact).
+ *  Approximate and rejected paths are not. */
 bool solved(const RunRecord& record);
-/** The planner could not work on the problem: a status other than an exact or
- *  approximate solution or a timeout (a rejected path included). */
+/** How a run ended, as exit statuses and result records say it. */
+enum class Outcome {
+  Solved,     ///< an exact, re-validated path
+  NotSolved,  ///< the planner worked but returned no solution: out of time or
+              ///< iterations, an approximate path, or a path that failed re-validation
+  Failed,     ///< the planner could not work on the problem (invalid start or goal, a
+              ///< crash, a status other than a solution or a timeout)
+};
+Outcome outcome(const RunRecord& record);
+/** "solved", "not solved", "failed". */
+const char* outcomeName(Outcome outcome);
+/** Exit statuses of `jitstar plan` (and Python's result "exit_status"): 0 solved, 1 the
+ *  planner failed, 2 bad input (refused before planning), 3 not solved. */
+constexpr int kExitSolved = 0;
+constexpr int kExitPlannerFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNotSolved = 3;
+int exitStatus(Outcome outcome);
+/** The planner could not work on the problem (outcome Failed). */
 bool plannerFailed(const RunRecord& record);
 
 /** Checks a returned path independently of the planner; empty string when valid. */

@@ -275,9 +275,27 @@ void checkExclusions(const Keywords& k) {
 
 py::dict plan(const py::kwargs& kwargs) {
   const Keywords k("plan", kwargs,
-                   {"type", "dim", "seed", "problem", "robot", "srdf", "scene", "request",
-                    "resolution", "motion_check", "motion_performance", "allow_unspherized",
-                    "goal_as_pose", "planner", "time", "max_iterations", "params"});
+                   {"type",
+                    "dim",
+                    "seed",
+                    "problem",
+                    "robot",
+                    "srdf",
+                    "scene",
+                    "request",
+                    "resolution",
+                    "motion_check",
+                    "motion_performance",
+                    "allow_unspherized",
+                    "goal_as_pose",
+                    "planner",
+                    "time",
+                    "max_iterations",
+                    "params",
+                    "stop",
+                    "cost_threshold",
+                    "converge_fraction",
+                    "converge_window"});
   checkExclusions(k);
   jitstar::bench::PlanOptions o;
   if (k.has("problem")) {
@@ -304,6 +322,10 @@ py::dict plan(const py::kwargs& kwargs) {
   o.time = k.number("time");
   o.maxIterations = k.integer("max_iterations");
   o.params = paramTexts(k);
+  if (auto v = k.text("stop")) o.stop = *v;
+  o.costThreshold = k.number("cost_threshold");
+  o.convergeFraction = k.number("converge_fraction");
+  o.convergeWindow = k.number("converge_window");
   // As the CLI: an empty file name is no file (CLI11 keeps an empty value).
   if (k.has("robot") && o.robot.empty()) throw InputError("plan(): 'robot' is empty");
 
@@ -334,10 +356,13 @@ py::dict problem(const py::kwargs& kwargs) {
 
 /** Runs a campaign; returns the output folder (the Python side reads its kpi.csv). */
 std::string bench(const py::kwargs& kwargs) {
-  const Keywords k("bench", kwargs,
-                   {"config", "preset", "problems", "planners", "runs", "time", "max_iterations",
-                    "log_frequency", "seed", "warmup", "goal_as_pose", "motion_check", "out",
-                    "jobs", "shard", "resume", "figures"});
+  const Keywords k(
+      "bench", kwargs,
+      {"config",         "preset",         "problems",      "planners",       "runs",
+       "time",           "max_iterations", "log_frequency", "seed",           "warmup",
+       "goal_as_pose",   "motion_check",   "out",           "jobs",           "shard",
+       "resume",         "figures",        "stop",          "cost_threshold", "converge_fraction",
+       "converge_window"});
   jitstar::bench::CampaignOptions c;
   if (k.has("config")) {
     const py::object v = k.get("config");
@@ -358,6 +383,10 @@ std::string bench(const py::kwargs& kwargs) {
   c.warmup = k.number("warmup");
   c.goalAsPose = k.flag("goal_as_pose");
   c.motionCheck = k.text("motion_check");
+  c.stop = k.text("stop");
+  c.costThreshold = k.number("cost_threshold");
+  c.convergeFraction = k.number("converge_fraction");
+  c.convergeWindow = k.number("converge_window");
   const jitstar::bench::BenchConfig config = jitstar::bench::buildConfig(c);
   const std::optional<std::string> out = k.path("out");
   if (out && out->empty()) throw jitstar::bench::BenchError("--out: the folder name is empty");

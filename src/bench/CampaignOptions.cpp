@@ -104,6 +104,11 @@ BenchConfig buildConfig(const CampaignOptions& o) {
     checkMotionCheckName(*o.motionCheck, "--motion-check");
     c.motionCheck = *o.motionCheck;
   }
+  if (o.stop) c.stop.rule = parseStopRule(*o.stop, true);
+  if (o.costThreshold) c.stop.costThreshold = *o.costThreshold;
+  if (o.convergeFraction) c.stop.convergeFraction = *o.convergeFraction;
+  if (o.convergeWindow) c.stop.convergeWindow = *o.convergeWindow;
+  checkStopCriteria(c.stop, true);
   return c;
 }
 

@@ -200,14 +200,17 @@ BenchConfig preset(const std::string& name) {
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
   static const std::set<std::string> kKeys = {
-      "preset",         "problems",      "planners", "runs",        "time",         "params",
-      "max_iterations", "log_frequency", "seed",     "warmup_time", "goal_as_pose", "motion_check"};
+      "preset", "problems",       "planners",          "runs",
+      "time",   "params",         "max_iterations",    "log_frequency",
+      "seed",   "warmup_time",    "goal_as_pose",      "motion_check",
+      "stop",   "cost_threshold", "converge_fraction", "converge_window"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
       throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
                        "planners, params, runs, time, max_iterations, log_frequency, seed, " +
-                       "warmup_time, goal_as_pose, motion_check, preset)");
+                       "warmup_time, goal_as_pose, motion_check, stop, cost_threshold, " +
+                       "converge_fraction, converge_window, preset)");
     }
   }
   BenchConfig c;
@@ -241,6 +244,20 @@ BenchConfig configFromJson(const nlohmann::json& j) {
     c.motionCheck = fieldAs<std::string>(j, "motion_check", "\"certified\" or \"resolution\"");
     checkMotionCheckName(c.motionCheck, "motion_check");
   }
+  if (j.contains("stop")) {
+    c.stop.rule =
+        parseStopRule(fieldAs<std::string>(j, "stop", "\"budget\", \"first\" or \"converged\""));
+  }
+  if (j.contains("cost_threshold") && !j.at("cost_threshold").is_null()) {
+    c.stop.costThreshold = fieldAs<double>(j, "cost_threshold", "a cost");
+  }
+  if (j.contains("converge_fraction")) {
+    c.stop.convergeFraction = fieldAs<double>(j, "converge_fraction", "a fraction");
+  }
+  if (j.contains("converge_window")) {
+    c.stop.convergeWindow = fieldAs<double>(j, "converge_window", "a share of the budget");
+  }
+  checkStopCriteria(c.stop);
   return c;
 }
 
@@ -292,6 +309,11 @@ nlohmann::ordered_json toJson(const BenchConfig& c) {
   j["warmup_time"] = c.warmupTime;
   if (c.goalAsPose) j["goal_as_pose"] = true;  // absent when off: older configs read the same
   j["motion_check"] = c.motionCheck;
+  j["stop"] = stopRuleName(c.stop.rule);
+  j["cost_threshold"] = c.stop.costThreshold ? nlohmann::ordered_json(*c.stop.costThreshold)
+                                             : nlohmann::ordered_json(nullptr);
+  j["converge_fraction"] = c.stop.convergeFraction;
+  j["converge_window"] = c.stop.convergeWindow;
   if (!c.params.empty()) {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& [planner, list] : c.params) {

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <string>
@@ -39,6 +40,22 @@ void CostHistory::recordAt(double t, double cost, bool exact) {
 std::vector<std::pair<double, double>> CostHistory::points() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return points_;
+}
+
+std::optional<double> CostHistory::bestAt(double t) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Times never decrease: the last point at or before t holds the best cost then.
+  const auto after = std::upper_bound(
+      points_.begin(), points_.end(), t,
+      [](double time, const std::pair<double, double>& p) { return time < p.first; });
+  if (after == points_.begin()) return std::nullopt;
+  return std::prev(after)->second;
+}
+
+std::optional<double> CostHistory::firstTime() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (points_.empty()) return std::nullopt;
+  return points_.front().first;
 }
 
 BestCostReader bestCostReader(const ompl::base::PlannerPtr& planner) {

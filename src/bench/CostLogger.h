@@ -9,6 +9,7 @@
 #include <chrono>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -27,6 +28,11 @@ class CostHistory {
   void record(double cost, bool exact) { recordAt(now(), cost, exact); }
   void recordAt(double t, double cost, bool exact);
   std::vector<std::pair<double, double>> points() const;
+  /** Whether a cost is recorded, and the best one recorded at or before time t (the
+   *  newest when t is infinite). */
+  std::optional<double> bestAt(double t) const;
+  /** The time of the first recorded cost. */
+  std::optional<double> firstTime() const;
 
  private:
   std::chrono::steady_clock::time_point t0_;

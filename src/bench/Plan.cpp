@@ -31,24 +31,36 @@ nlohmann::ordered_json orNull(const std::optional<T>& v) {
 }
 
 /** The result fields that abstract and robot problems share (after "problem" and
- *  "seed"): "solved", then the outcome with the path. */
-void addRunFields(nlohmann::ordered_json& j, const RunRecord& r) {
-  j["solved"] = solved(r);
-  addOutcomeFields(j, r, true);
+ *  "seed"): the outcome with the path. */
+void addRunFields(nlohmann::ordered_json& j, const RunRecord& r) { addOutcomeFields(j, r, true); }
+
+/** The stop criteria as the result records them. */
+nlohmann::ordered_json stopJson(const StopCriteria& stop) {
+  nlohmann::ordered_json j;
+  j["rule"] = stopRuleName(stop.rule);
+  j["cost_threshold"] = orNull(stop.costThreshold);
+  if (stop.rule == StopRule::Converged) {
+    j["converge_fraction"] = stop.convergeFraction;
+    j["converge_window"] = stop.convergeWindow;
+  }
+  return j;
 }
 
 nlohmann::ordered_json abstractJson(const Problem& problem, const std::string& planner,
-                                    std::uint32_t seed, const RunRecord& r) {
+                                    std::uint32_t seed, const StopCriteria& stop,
+                                    const RunRecord& r) {
   nlohmann::ordered_json j;
   j["planner"] = planner;
   j["problem"] = toOrderedJson(problem);
   j["seed"] = seed;
+  j["stop"] = stopJson(stop);
   addRunFields(j, r);
   return j;
 }
 
 nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planner,
-                                 std::uint32_t seed, const RobotPlanDetails& d) {
+                                 std::uint32_t seed, const StopCriteria& stop,
+                                 const RobotPlanDetails& d) {
   using nlohmann::ordered_json;
   const RunRecord& r = d.run.record;
   const RobotQuery& query = d.instance.problem.query;
@@ -92,6 +104,7 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
   }
   j["problem"] = p;
   j["seed"] = seed;
+  j["stop"] = stopJson(stop);
   addRunFields(j, r);
   j["motion_performance"] = d.run.motionPerformance;
   if (field) {
@@ -259,6 +272,18 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
                     std::to_string(*o.maxIterations) + ")");
   }
   result.timeLimit = o.time ? *o.time : o.maxIterations ? kIterationsOnlyTimeLimit : 0.3;
+  try {
+    result.stop.rule = parseStopRule(o.stop, true);
+    result.stop.costThreshold = o.costThreshold;
+    if (o.convergeFraction) result.stop.convergeFraction = *o.convergeFraction;
+    if (o.convergeWindow) result.stop.convergeWindow = *o.convergeWindow;
+    checkStopCriteria(result.stop, true);
+  } catch (const BenchError& e) {
+    throw PlanError(e.what());
+  }
+  if ((o.convergeFraction || o.convergeWindow) && result.stop.rule != StopRule::Converged) {
+    throw PlanError("--converge-fraction and --converge-window go with --stop converged");
+  }
   if (o.maxIterations) result.maxIterations = static_cast<std::uint64_t>(*o.maxIterations);
 
   if (o.problem) {
@@ -292,17 +317,18 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   request.timeLimit = result.timeLimit;
   request.maxIterations = result.maxIterations;
   request.params = params;
+  request.stop = result.stop;
   if (o.robotGiven()) {
     RobotPlanDetails d = prepareRobot(o, o.planner, hooks);
     d.run = runRobotPlanner(d.instance, request);
     result.record = d.run.record;
-    result.json = robotJson(o, o.planner, result.seed, d);
+    result.json = robotJson(o, o.planner, result.seed, result.stop, d);
     result.robot = std::move(d);
     return result;
   }
   request.inspect = hooks.inspect;
   result.record = runPlanner(result.problem, request);
-  result.json = abstractJson(result.problem, o.planner, result.seed, result.record);
+  result.json = abstractJson(result.problem, o.planner, result.seed, result.stop, result.record);
   return result;
 }
 

@@ -1,6 +1,7 @@
 // One timed planning run (see include/jitstar/Run.h).
 #include "jitstar/Run.h"
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -11,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -18,6 +20,7 @@
 #include <string>
 
 #include "bench/CostLogger.h"
+#include "bench/StopRule.h"
 #include "jitstar/BatchValidity.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
@@ -125,10 +128,9 @@ std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
  *  failed run: refinement must keep paths valid). */
 void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                     const RunRequest& request, const PathValidator& validate,
-                    const CostHistory& history, RunRecord& r) {
+                    const CostHistory& history, RunRecord& r, double end) {
   const double start = history.now();
   const double cpuStart = threadCpuTime();
-  const double end = request.timeLimit;
   RunRequest::Path refined =
       request.refine(r.path, [&history, end] { return history.now() >= end; });
   r.refineTime = history.now() - start;
@@ -162,7 +164,7 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
 void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInformationPtr& si,
                            const ob::ProblemDefinitionPtr& pdef, const RunRequest& request,
                            const PathValidator& validate, CostHistory& history, RunRecord& r,
-                           ob::IterationTerminationCondition* iterations) {
+                           ob::IterationTerminationCondition* iterations, StopWatcher& watcher) {
   constexpr double kResumeReserve = 0.01;
   const double reserve =
       std::max(2.0 * r.refineTime.value_or(0.0), kResumeReserve * request.timeLimit);
@@ -171,6 +173,7 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
   const double cpuStart = threadCpuTime();
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(searchTime);
   if (iterations != nullptr) ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
+  if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
   {
     CostPoller poller(history, {bestCostReader(planner), solutionReader(pdef)},
                       request.logFrequency);
@@ -193,7 +196,7 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
   history.recordAt(history.now(), cost, true);
   candidate.finalCost = cost;
   const double firstRefinement = r.refineTime.value_or(0.0);
-  refineSolution(si, pdef, request, validate, history, candidate);
+  refineSolution(si, pdef, request, validate, history, candidate, request.timeLimit);
   if (!candidate.exact) return;  // its refinement failed validation: the first path stays
   candidate.refineTime = firstRefinement + candidate.refineTime.value_or(0.0);
   r = std::move(candidate);
@@ -301,6 +304,15 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
     iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
     ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
   }
+  StopWatcher watcher(history, request.stop, request.timeLimit);
+  if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
+  // The cost threshold is also the objective's, for planners that stop on it themselves.
+  const ob::OptimizationObjectivePtr objective = pdef->getOptimizationObjective();
+  const std::optional<ob::Cost> objectiveThreshold =
+      objective ? std::optional<ob::Cost>(objective->getCostThreshold()) : std::nullopt;
+  if (objective && request.stop.costThreshold) {
+    objective->setCostThreshold(ob::Cost(*request.stop.costThreshold));
+  }
   planner->setup();
 
   ob::PlannerStatus status;
@@ -312,6 +324,22 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   r.elapsed = history.now();
   r.cpuTime = threadCpuTime() - cpu0;
   r.status = status.asString();
+  if (objective && request.stop.costThreshold) objective->setCostThreshold(*objectiveThreshold);
+  const bool budgetSpent =
+      status == ob::PlannerStatus::TIMEOUT || r.elapsed >= request.timeLimit * (1.0 - share);
+  const bool iterationsSpent = iterations && iterations->getTimesCalled() >= *request.maxIterations;
+  // A planner that returned on its own may have met the criteria itself (OMPL's planners
+  // stop at the objective's cost threshold; RRT-Connect at its first solution).
+  if (watcher.reason() != nullptr ||
+      (watcher.active() && !budgetSpent && !iterationsSpent && watcher.check())) {
+    r.stoppedBy = watcher.reason();
+  } else if (iterationsSpent) {
+    r.stoppedBy = "iterations";
+  } else if (budgetSpent) {
+    r.stoppedBy = "budget";
+  } else {
+    r.stoppedBy = "planner";
+  }
 
   // Success is judged by the exact solution the problem definition holds, not by the
   // returned status: AORRTC returns "Invalid goal" for some problems it has solved.
@@ -330,15 +358,29 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
           r.finalCost = pg->cost(pdef->getOptimizationObjective()).value();
           history.recordAt(r.elapsed, *r.finalCost, true);
           if (request.refine) {
-            refineSolution(si, pdef, request, validate, history, r);
-            if (r.exact)
+            // A run stopped by its criteria refines for at most its refinement share and
+            // does not resume the search.
+            const double end =
+                watcher.reason() != nullptr
+                    ? std::min(request.timeLimit, history.now() + share * request.timeLimit)
+                    : request.timeLimit;
+            refineSolution(si, pdef, request, validate, history, r, end);
+            if (r.exact && watcher.reason() == nullptr)
               resumeAfterRefinement(planner, si, pdef, request, validate, history, r,
-                                    iterations ? &*iterations : nullptr);
+                                    iterations ? &*iterations : nullptr, watcher);
+            if (watcher.reason() != nullptr) r.stoppedBy = watcher.reason();
           }
         } else {
           r.status = "invalid path: " + problem;
         }
       }
+    }
+    // A path that does not reach the goal: kept for reports (where it ends), never a
+    // solution.
+    if (!exactSolution && !r.path.empty()) {
+      r.approximate = true;
+      const double difference = pdef->getSolutionDifference();
+      if (std::isfinite(difference) && difference >= 0.0) r.goalDistance = difference;
     }
   }
   if (r.exact) {
@@ -386,7 +428,14 @@ namespace {
 template <typename Json>
 void putOutcome(Json& j, const RunRecord& r, bool withPath) {
   const auto orNullJ = [](const auto& v) { return v ? Json(*v) : Json(nullptr); };
+  const Outcome o = outcome(r);
+  j["solved"] = o == Outcome::Solved;
+  j["outcome"] = outcomeName(o);
+  j["exit_status"] = exitStatus(o);
   j["exact"] = r.exact;
+  j["approximate"] = r.approximate;
+  j["goal_distance"] = orNullJ(r.goalDistance);
+  j["stopped_by"] = r.stoppedBy.empty() ? Json(nullptr) : Json(r.stoppedBy);
   j["time_limit"] = r.timeLimit;
   j["elapsed"] = r.elapsed;
   j["cpu_time"] = orNullJ(r.cpuTime);
@@ -414,14 +463,43 @@ void addOutcomeFields(nlohmann::ordered_json& j, const RunRecord& r, bool withPa
 
 bool pathRejected(const RunRecord& r) { return r.status.rfind("invalid path", 0) == 0; }
 
-bool solved(const RunRecord& r) { return !r.path.empty() && !pathRejected(r); }
+bool solved(const RunRecord& r) { return r.exact; }
 
-bool plannerFailed(const RunRecord& r) {
-  namespace ob = ompl::base;
-  return r.status != ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() &&
-         r.status != ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() &&
-         r.status != ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
+Outcome outcome(const RunRecord& r) {
+  if (r.exact) return Outcome::Solved;
+  if (pathRejected(r) || r.approximate) return Outcome::NotSolved;
+  const bool worked =
+      r.status == ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString() ||
+      r.status == ob::PlannerStatus(ob::PlannerStatus::APPROXIMATE_SOLUTION).asString() ||
+      r.status == ob::PlannerStatus(ob::PlannerStatus::TIMEOUT).asString();
+  return worked ? Outcome::NotSolved : Outcome::Failed;
 }
+
+const char* outcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::Solved:
+      return "solved";
+    case Outcome::NotSolved:
+      return "not solved";
+    case Outcome::Failed:
+      return "failed";
+  }
+  return "failed";
+}
+
+int exitStatus(Outcome o) {
+  switch (o) {
+    case Outcome::Solved:
+      return kExitSolved;
+    case Outcome::NotSolved:
+      return kExitNotSolved;
+    case Outcome::Failed:
+      return kExitPlannerFailed;
+  }
+  return kExitPlannerFailed;
+}
+
+bool plannerFailed(const RunRecord& r) { return outcome(r) == Outcome::Failed; }
 
 nlohmann::json toJson(const RunRecord& r, bool withPath) {
   nlohmann::json j;
@@ -448,6 +526,13 @@ RunRecord runRecordFromJson(const nlohmann::json& j) {
     r.seed = j.at("seed").get<std::uint32_t>();
     r.status = j.at("status").get<std::string>();
     r.exact = j.at("exact").get<bool>();
+    if (const auto it = j.find("approximate"); it != j.end() && it->is_boolean()) {
+      r.approximate = it->get<bool>();
+    }
+    r.goalDistance = optionalField<double>(j, "goal_distance");
+    if (const auto it = j.find("stopped_by"); it != j.end() && it->is_string()) {
+      r.stoppedBy = it->get<std::string>();
+    }
     r.timeLimit = j.at("time_limit").get<double>();
     r.elapsed = j.at("elapsed").get<double>();
     r.cpuTime = optionalField<double>(j, "cpu_time");

@@ -69,6 +69,7 @@ RunRequest requestFor(const BenchConfig& c, const NamedProblem& p, const RunKey&
   r.timeLimit = p.timeLimit;
   r.maxIterations = c.maxIterations;
   r.logFrequency = c.logFrequency;
+  r.stop = c.stop;
   if (const auto it = c.params.find(key.planner); it != c.params.end()) r.params = it->second;
   return r;
 }

@@ -29,8 +29,14 @@ using nlohmann::json;
 const std::set<std::string> kResultFields = {"planner",
                                              "problem",
                                              "seed",
+                                             "stop",
                                              "solved",
+                                             "outcome",
+                                             "exit_status",
                                              "exact",
+                                             "approximate",
+                                             "goal_distance",
+                                             "stopped_by",
                                              "time_limit",
                                              "elapsed",
                                              "cpu_time",
@@ -246,8 +252,10 @@ TEST_P(CliEveryPlanner, RunsAndReportsValidPath) {
   const std::string out = dir.file("r.json");
   const CliResult r = runCli("plan --type np --dim 4 --time 0.3 --planner " + GetParam() +
                              " --out " + shellQuote(out));
-  ASSERT_EQ(r.status, 0) << r.out << r.err;
   const json j = json::parse(readFile(out));
+  // Solved exits 0, not solved 3; the result says the same.
+  EXPECT_EQ(r.status, j["exit_status"].get<int>()) << r.out << r.err;
+  EXPECT_EQ(r.status, j["exact"].get<bool>() ? 0 : 3) << r.out << r.err;
   EXPECT_EQ(keys(j), kResultFields);
   EXPECT_EQ(j["planner"], GetParam());
   if (j["exact"].get<bool>()) {

@@ -33,12 +33,14 @@ void expectUsageError(const CliResult& r, const std::string& needle) {
 }
 
 /** Runs `jitstar plan ARGS --out FILE` and returns the result file (exit status 0). */
-json planResult(const TempDir& dir, const std::string& args) {
+json planResult(const TempDir& dir, const std::string& args, int status = 0) {
   const std::string out = dir.file("result.json");
   const CliResult r = runCli("plan " + args + " --out " + shellQuote(out));
-  EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "");
-  if (r.status != 0) return json::object();
+  EXPECT_EQ(r.status, status) << r.err;
+  if (status == 0) {
+    EXPECT_EQ(r.err, "");
+  }
+  if (r.status != status) return json::object();
   return json::parse(readFile(out));
 }
 
@@ -77,11 +79,16 @@ TEST(CliEdgeCases, WalledOffGoalEndsAtTheBudgetWithoutAnExactPath) {
   const Problem p = walledOff(4);
   for (const std::string budget : {"--time 0.2", "--max-iterations 5000"}) {
     SCOPED_TRACE(budget);
-    const json r = planResult(dir, "--problem " + problemFile(dir, p) + " " + budget);
+    // Not solved: exit 3, and the result says so.
+    const json r = planResult(dir, "--problem " + problemFile(dir, p) + " " + budget, 3);
     EXPECT_FALSE(r.value("exact", true)) << r.dump();
+    EXPECT_FALSE(r.value("solved", true)) << r.dump();
+    EXPECT_EQ(r.value("outcome", ""), "not solved") << r.dump();
+    EXPECT_EQ(r.value("exit_status", -1), 3) << r.dump();
     EXPECT_TRUE(r["final_cost"].is_null());
     EXPECT_TRUE(r["cost_history"].empty());
-    if (r.value("solved", false)) {  // an approximate path: valid up to its own end
+    if (r.value("approximate", false)) {  // an approximate path: valid up to its own end
+      EXPECT_GT(r.value("goal_distance", 0.0), 0.0) << r.dump();
       Problem toEnd = p;
       const auto path = testing::pathFromJson(r["path"]);
       toEnd.goal = path.back();
@@ -152,18 +159,20 @@ TEST(CliEdgeCases, NaNSpelledInAProblemFileIsRejected) {
   }
 }
 
-/** Runs `jitstar plan ARGS --out FILE` for a run whose path must be rejected: exit 1,
- *  the summary says why, and the result does not count it as solved. */
+/** Runs `jitstar plan ARGS --out FILE` for a run whose path must be rejected: exit 3 (not
+ *  solved), the summary says why, and the result does not count it as solved. */
 json rejectedResult(const TempDir& dir, const std::string& args, const std::string& reason) {
   const std::string out = dir.file("rejected.json");
   const CliResult r = runCli("plan " + args + " --out " + shellQuote(out));
-  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_EQ(r.status, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("invalid path"), std::string::npos) << r.err;
   EXPECT_EQ(r.out.find("VALID ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(reason), std::string::npos) << r.out;
   const json j = json::parse(readFile(out));
   EXPECT_FALSE(j.value("solved", true)) << j.dump();
   EXPECT_FALSE(j.value("exact", true)) << j.dump();
+  EXPECT_EQ(j.value("outcome", ""), "not solved") << j.dump();
+  EXPECT_EQ(j.value("exit_status", -1), 3) << j.dump();
   return j;
 }
 

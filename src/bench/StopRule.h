@@ -1,0 +1,40 @@
+// Stopping a run before its budget (StopCriteria, jitstar/Run.h): the watcher that a
+// run's termination condition polls.
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+
+#include <atomic>
+
+#include "bench/CostLogger.h"
+#include "jitstar/Run.h"
+
+namespace jitstar::bench {
+
+/** Decides from a run's cost history whether its stop criteria are met. Thread-safe:
+ *  OMPL evaluates it on its own thread (termination(), below) while the planner runs. */
+class StopWatcher {
+ public:
+  StopWatcher(const CostHistory& history, const StopCriteria& criteria, double timeLimit)
+      : history_(history), criteria_(criteria), timeLimit_(timeLimit) {}
+
+  /** Whether the run has criteria beyond its budget. */
+  bool active() const {
+    return criteria_.rule != StopRule::Budget || criteria_.costThreshold.has_value();
+  }
+  /** Checks the criteria now; once met, stays met. */
+  bool check();
+  /** The criterion that was met ("first solution", "cost threshold", "converged"), or
+   *  null. */
+  const char* reason() const { return reason_.load(); }
+  /** A termination condition that checks every millisecond (never true when !active()). */
+  ompl::base::PlannerTerminationCondition termination();
+
+ private:
+  const CostHistory& history_;
+  StopCriteria criteria_;
+  double timeLimit_;
+  std::atomic<const char*> reason_{nullptr};
+};
+
+}  // namespace jitstar::bench
