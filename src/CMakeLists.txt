@@ -31,6 +31,7 @@ add_library(jitstar_core
   planner/search/ReverseSearch.cpp
   problems/DataFiles.cpp
   problems/Files.cpp
+  problems/JsonInput.cpp
   problems/Problem.cpp
   problems/ProblemJson.cpp
   problems/ProblemSetup.cpp)

@@ -5,8 +5,8 @@
 cmake_minimum_required(VERSION 3.16)
 
 # Which library each public header and each source folder belongs to.
-set(core_headers BatchValidity DataFiles Files JITstar LengthBoundedObjective MotionCertification
-                 Problem)
+set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedObjective
+                 MotionCertification Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
                   MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotProblem Scene)

@@ -10,10 +10,30 @@
 namespace jitstar {
 
 /** Planner names: JITstar, JITstar-paper, JITstar-noShortcut, JITstar-noJIT, JITstar-edge,
- * JITstar-sample, JITstar-noMP, JITstar-noGoalOpt, JITstar-mpFromStart, and OMPL's RRTConnect,
- * RRTsharp, InformedRRTstar, BITstar, ABITstar, AITstar (plus EITstar, BLITstar, AORRTC and the
- * ablation AORRTC-noSimplify when the OMPL in use has them). */
+ * JITstar-sample, JITstar-noMP, JITstar-noGoalOpt, JITstar-mpFromStart, and OMPL's RRTConnect
+ * (and RRTConnect-raw, its paths unsimplified), RRTsharp, InformedRRTstar, BITstar, ABITstar,
+ * AITstar (plus EITstar, BLITstar, AORRTC and the ablation AORRTC-noSimplify when the OMPL in
+ * use has them). */
 std::vector<std::string> plannerNames();
+
+/** What the registry declares of a planner, for benchmarks and their reports. */
+struct PlannerTraits {
+  /** The planner this one is a variant of (an ablation, or the same planner with another
+   *  option); a planner's own name when it is none. Reports compare a planner only with
+   *  planners of another base. JITstar-noJIT, our EIT*, is its own base (a baseline). */
+  std::string base;
+  /** Improves its solution until the budget is spent; false for planners that stop at
+   *  their first path (RRT-Connect). */
+  bool optimizing{true};
+  /** Its exact, re-validated path is simplified by OMPL's PathSimplifier within the rest
+   *  of the run's budget and re-validated again (runPlanner): the non-optimising
+   *  planners, as MoveIt and VAMP use them; not their -raw variants. */
+  bool simplified{false};
+};
+
+/** The traits of a registry planner; for a name the registry does not have (a record of
+ *  another OMPL's planner) the traits of an optimising planner of its own base. */
+PlannerTraits plannerTraits(const std::string& name);
 
 /** Allocates a planner by name, with PDT's benchmark parameters (maxEdgeLength: the
  *  RRTs' range for this dimension; Planners.cpp lists them).

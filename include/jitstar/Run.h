@@ -75,7 +75,7 @@ struct RunRecord {
   std::string planner;
   std::size_t run{0};  ///< index in the seed series
   std::uint32_t seed{1};
-  std::string status;  ///< OMPL's status text, or "crashed" / "killed" / "invalid path"
+  std::string status;  ///< OMPL's status text, or "crashed" / "killed" / "invalid path..."
   bool exact{false};   ///< an exact solution whose path re-validated
   double timeLimit{0.0};
   double elapsed{0.0};  ///< wall time of setup + solve
@@ -84,6 +84,11 @@ struct RunRecord {
   std::optional<double> cpuTime;
   std::optional<double> refineTime;     ///< wall time of RunRequest::refine, if it ran
   std::optional<double> unrefinedCost;  ///< cost of the solution before refine
+  /** The exact path was simplified (PlannerTraits::simplified: OMPL's PathSimplifier
+   *  within the rest of the budget, re-validated); unsimplifiedCost is the cost of the
+   *  path as the planner found it. */
+  bool simplified{false};
+  std::optional<double> unsimplifiedCost;
   std::optional<double> initialTime, initialCost, finalCost;
   std::vector<std::pair<double, double>> costHistory;  ///< (time, best cost) improvements
   std::optional<std::uint64_t> stateChecks, edgeChecks, samples;
@@ -108,8 +113,8 @@ void addOutcomeFields(nlohmann::json& j, const RunRecord& record, bool withPath)
 void addOutcomeFields(nlohmann::ordered_json& j, const RunRecord& record, bool withPath);
 
 /** Whether the run's path failed the independent re-validation (runPlanner keeps the
- *  path, for reports to say where it fails); statuses "invalid path: ..." and "invalid
- *  path after refinement: ...". */
+ *  path, for reports to say where it fails); statuses "invalid path: ...", "invalid
+ *  path after simplification: ..." and "invalid path after refinement: ...". */
 bool pathRejected(const RunRecord& record);
 /** A path that counts as a solution: exact, or approximate; never a rejected one. */
 bool solved(const RunRecord& record);
@@ -120,8 +125,11 @@ bool plannerFailed(const RunRecord& record);
 /** Checks a returned path independently of the planner; empty string when valid. */
 using PathValidator = std::function<std::string(const std::vector<std::vector<double>>&)>;
 
-/** One timed run on an OMPL problem. The state validity checker of si is wrapped to
- *  count checks; a path that validate() rejects makes the run a failure. */
+/** One timed run on an OMPL problem. The state validity checker and the motion validator
+ *  of si are wrapped to count checks (the record's state and edge checks; JIT* reports its
+ *  own); a path that validate() rejects makes the run a failure. A planner whose traits
+ *  say simplified has its exact, re-validated path simplified within the rest of the
+ *  budget and re-validated again. */
 RunRecord runPlanner(const ompl::base::SpaceInformationPtr& si,
                      const ompl::base::ProblemDefinitionPtr& pdef, const RunRequest& request,
                      const PathValidator& validate);

@@ -85,6 +85,9 @@ def test_bench_errors_are_the_clis(cli, tmp_path):
           "--out", out]),
         (dict(problems="np4", planners="NoSuchPlanner", runs=1, out=out),
          ["--problems", "np4", "--planners", "NoSuchPlanner", "--runs", "1", "--out", out]),
+        # One problem under two spellings: the message names both.
+        (dict(problems=["np4", "np4@1"], planners="JITstar", runs=1, out=out),
+         ["--problems", "np4,np4@1", "--planners", "JITstar", "--runs", "1", "--out", out]),
         (dict(config={"problems": ["np4"], "planners": ["JITstar"], "runs": 1, "colour": 1},
               out=out), None),
     ]:

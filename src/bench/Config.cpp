@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -11,6 +12,7 @@
 #include "jitstar/Bench.h"
 #include "jitstar/DataFiles.h"
 #include "jitstar/Files.h"
+#include "jitstar/JsonInput.h"
 #include "jitstar/Planners.h"
 
 namespace jitstar::bench {
@@ -67,14 +69,15 @@ const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "r
  *  paper's three ablations), then every baseline the OMPL in use has (JITstar-noMP,
  *  JITstar-noGoalOpt, JITstar-mpFromStart and JITstar-refineAll are JITstar there;
  * JITstar-reverseRestart, JITstar-fixedBatch, JITstar-noPartial, JITstar-impatient,
- * JITstar-fewShortcuts and AORRTC-noSimplify, single-rule ablations, only when named). */
+ * JITstar-fewShortcuts and AORRTC-noSimplify, single-rule ablations, and RRTConnect-raw,
+ * RRT-Connect's unsimplified paths, only when named). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
   for (auto& n : plannerNames()) {
     if (n != "JITstar-noMP" && n != "JITstar-noGoalOpt" && n != "JITstar-mpFromStart" &&
         n != "JITstar-refineAll" && n != "JITstar-reverseRestart" && n != "JITstar-fixedBatch" &&
         n != "JITstar-noPartial" && n != "JITstar-impatient" && n != "JITstar-fewShortcuts" &&
-        n != "AORRTC-noSimplify")
+        n != "AORRTC-noSimplify" && n != "RRTConnect-raw")
       names.push_back(std::move(n));
   }
   return names;
@@ -268,9 +271,11 @@ BenchConfig loadConfig(const std::string& path) {
   }
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
+    j = parseJsonInput(text);
   } catch (const nlohmann::json::exception& e) {
     throw BenchError("config file '" + printable(path) + "' is not valid JSON: " + e.what());
+  } catch (const JsonInputError& e) {
+    throw BenchError("config file '" + printable(path) + "': " + printable(e.what()));
   }
   try {
     return configFromJson(j);
@@ -373,9 +378,20 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
   }
   std::vector<NamedProblem> out;
   std::set<std::string> seen;
+  // The problem each spelling names (np4 and np4@1, a file by two paths), and the first
+  // spelling of it: a campaign runs each problem once.
+  std::map<std::string, std::string> spellings;
+  const auto once = [&spellings](const std::string& identity, const std::string& name) {
+    const auto [it, fresh] = spellings.emplace(identity, name);
+    if (fresh) return;
+    if (it->second == name) throw BenchError("problem '" + printable(name) + "' is listed twice");
+    throw BenchError("problems '" + printable(it->second) + "' and '" + printable(name) +
+                     "' are the same problem, listed twice (list it once)");
+  };
   std::size_t robotProblems = 0;
   for (const auto& name : c.problems) {
     if (auto robot = robotProblem(name, c)) {
+      once("robot " + robot->name, name);
       if (!seen.insert(robot->name).second) {
         throw BenchError("problem '" + robot->name + "' is listed twice");
       }
@@ -388,10 +404,15 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
     Problem problem;
     if (looksLikeFile(name)) {
       problem = loadProblem(name);
+      std::error_code ec;
+      const auto canonical = std::filesystem::weakly_canonical(name, ec);
+      once("file " + (ec ? name : canonical.string()), name);
     } else if (const auto parsed = parseGeneratedName(name)) {
       if (parsed->dimension < 2) {
         throw BenchError("problem '" + name + "': the dimension must be at least 2");
       }
+      once(parsed->type + std::to_string(parsed->dimension) + "@" + std::to_string(parsed->seed),
+           name);
       problem = makeProblem(parsed->type, parsed->dimension, parsed->seed);
     } else {
       throw BenchError("unknown problem '" + name +

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "jitstar/Version.h"
@@ -74,6 +75,15 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
   double timeLimit = 0.0;
   double totalTime = 0.0;
   std::size_t runsPerPlanner = 0;
+  // The campaign's first seed: run r of every planner uses seed + r (each run's seed is
+  // its "seed" property). OMPL writes the seed of its random number generators here.
+  std::optional<std::uint32_t> firstSeed;
+  for (const auto& r : records) {
+    if (r.problem == problem && r.run <= r.seed) {
+      const auto seed = static_cast<std::uint32_t>(r.seed - r.run);
+      firstSeed = firstSeed ? std::min(*firstSeed, seed) : seed;
+    }
+  }
   for (const auto& planner : planners) {
     std::vector<const RunRecord*> runs;
     for (const auto& r : records) {
@@ -94,9 +104,11 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
      << "Experiment " << problem << "\n"
      << "Running on " << (host.empty() ? "UNKNOWN" : host) << "\n"
      << "Starting at " << isoNow() << "\n"
-     << "<<<|\njitstar bench: problem " << problem << "\n|>>>\n"
+     << "<<<|\njitstar bench: problem " << problem;
+  if (firstSeed) os << "; run r of every planner uses seed " << *firstSeed << " + r";
+  os << "\n|>>>\n"
      << "<<<|\n|>>>\n"
-     << "0 is the random seed\n"
+     << (firstSeed ? *firstSeed : 0u) << " is the random seed\n"
      << num(timeLimit) << " seconds per run\n"
      << "4096 MB per run\n"
      << runsPerPlanner << " runs per planner\n"
@@ -179,7 +191,7 @@ OmplLogData parseOmplLog(const std::string& text) {
     while (line(in, "|>>>").find("|>>>") == std::string::npos) {
     }
   }
-  leadingCount(line(in, "seed"), "is the random seed", "the random seed");
+  d.seed = leadingCount(line(in, "seed"), "is the random seed", "the random seed");
   {
     std::istringstream is(line(in, "time limit"));
     is >> d.timeLimit;

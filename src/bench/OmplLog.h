@@ -18,6 +18,7 @@ std::string omplLog(const std::string& problem, const std::vector<RunRecord>& re
 struct OmplLogData {
   std::string omplVersion;  ///< of the "OMPL version X" line
   std::string experiment;
+  std::size_t seed{0};  ///< of the "S is the random seed" line
   double timeLimit{0.0};
   std::size_t runsPerPlanner{0};
   struct Planner {

@@ -7,11 +7,15 @@
 #include <map>
 #include <sstream>
 
+#include "jitstar/Planners.h"
+
 namespace jitstar::bench {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kConfidence = 0.99;
+/** Values this close (relative) are equal in the tables: no bold winner, no gain. */
+constexpr double kTieTolerance = 1e-9;
 
 std::string num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -51,9 +55,16 @@ Spread spreadOf(std::vector<double> values) {
   return s;
 }
 
-bool isJitAblation(const std::string& planner) {
-  return planner == "JITstar-edge" || planner == "JITstar-sample" || planner == "JITstar-paper" ||
-         planner == "JITstar-noShortcut";
+bool tiesWith(double a, double b) {
+  if (a == b) return true;
+  if (!std::isfinite(a) || !std::isfinite(b)) return false;
+  return std::abs(a - b) <= kTieTolerance * std::max(std::abs(a), std::abs(b));
+}
+
+double overrun(double elapsed, double budget) { return std::max(0.0, elapsed - budget); }
+
+bool isVariantOf(const std::string& planner, const std::string& base) {
+  return planner != base && plannerTraits(planner).base == plannerTraits(base).base;
 }
 
 std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
@@ -70,17 +81,18 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
       row.runs = runs.size();
       row.timeLimit = runs.front()->timeLimit;
       std::vector<double> t, ci, cf;
-      row.worstOverrun = -kInf;
+      row.worstOverrun = 0.0;
       for (const RunRecord* r : runs) {
-        row.worstOverrun = std::max(row.worstOverrun, r->elapsed - r->timeLimit);
+        row.worstOverrun = std::max(row.worstOverrun, overrun(r->elapsed, r->timeLimit));
         if (r->cpuTime) {
-          const double cpu = *r->cpuTime - r->timeLimit;
+          const double cpu = overrun(*r->cpuTime, r->timeLimit);
           row.worstCpuOverrun = std::max(row.worstCpuOverrun.value_or(cpu), cpu);
         }
         const bool broken = r->status.rfind("crashed", 0) == 0 ||
                             r->status.rfind("killed", 0) == 0 ||
                             r->status.rfind("failed", 0) == 0 || pathRejected(*r);
         row.failures += broken ? 1 : 0;
+        row.simplified += r->simplified ? 1 : 0;
         const bool ok = r->exact && r->initialTime && r->finalCost;
         row.successes += ok ? 1 : 0;
         t.push_back(ok ? *r->initialTime : kInf);
@@ -110,19 +122,86 @@ std::string kpiCsv(const std::vector<KpiRow>& rows) {
   return os.str();
 }
 
+namespace {
+
+/** JIT*'s improvement over the best median of the rows `eligible` admits, per column. */
+struct Summary {
+  std::string problem, versus[3];
+  double gain[3]{};
+  bool valid[3]{};
+  bool tie[3]{};
+};
+
+template <typename Eligible>
+std::optional<Summary> summaryOf(const std::string& problem, const std::vector<const KpiRow*>& mine,
+                                 const KpiRow& jit, Eligible eligible) {
+  Summary s;
+  s.problem = problem;
+  bool any = false;
+  for (int k = 0; k < 3; ++k) {
+    const auto median = [k](const KpiRow& r) {
+      return k == 0 ? r.tInit.median : k == 1 ? r.cInit.median : r.cFinal.median;
+    };
+    double other = kInf;
+    for (const KpiRow* r : mine) {
+      if (!eligible(r->planner)) continue;
+      any = true;
+      const double v = median(*r);
+      if (v < other || s.versus[k].empty()) {
+        other = v;
+        s.versus[k] = r->planner;
+      }
+    }
+    const double mineMedian = median(jit);
+    if (std::isfinite(other) && other > 0.0 && std::isfinite(mineMedian)) {
+      s.tie[k] = tiesWith(other, mineMedian);
+      s.gain[k] = s.tie[k] ? 0.0 : 100.0 * (other - mineMedian) / other;
+      s.valid[k] = true;
+    }
+  }
+  if (!any) return std::nullopt;
+  return s;
+}
+
+void summaryTable(std::ostringstream& os, const std::vector<Summary>& summaries) {
+  os << "| problem | t_init | c_init | c_final |\n|---|---|---|---|\n";
+  for (const auto& s : summaries) {
+    os << "| " << s.problem << " |";
+    for (int k = 0; k < 3; ++k) {
+      if (s.valid[k]) {
+        char buf[160];
+        if (s.tie[k]) {
+          std::snprintf(buf, sizeof(buf), " tie (with %s) |", s.versus[k].c_str());
+        } else {
+          std::snprintf(buf, sizeof(buf), " %+.1f %% (vs %s) |", s.gain[k], s.versus[k].c_str());
+        }
+        os << buf;
+      } else {
+        os << " n/a |";
+      }
+    }
+    os << '\n';
+  }
+}
+
+}  // namespace
+
 std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
                         const std::vector<std::string>& planners) {
   (void)planners;
   std::ostringstream os;
   os << "# Benchmark results\n\n"
      << "Medians over all runs with [min, max]; a run without a solution counts as ∞. "
-     << "Best value per column in bold. t_init in seconds, costs are path lengths.\n";
-  struct Summary {
-    std::string problem, versus[3];
-    double gain[3]{};
-    bool valid[3]{};
-  };
-  std::vector<Summary> summaries;
+     << "Best value per column in bold (values within a relative 1e-9 of it tie and are "
+        "bold too). t_init in seconds, costs are path lengths.";
+  if (std::any_of(rows.begin(), rows.end(), [](const KpiRow& r) { return r.simplified > 0; })) {
+    os << " A planner marked (simplified) stops at its first path; that path, once "
+          "re-validated, is shortened by OMPL's path simplifier within the rest of the "
+          "budget and re-validated again: c_init is the path as found, c_final the "
+          "simplified one (run files: simplified, unsimplified_cost).";
+  }
+  os << "\n";
+  std::vector<Summary> summaries, variantSummaries;
   for (const auto& problem : problems) {
     std::vector<const KpiRow*> mine;
     for (const auto& r : rows) {
@@ -142,69 +221,53 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
       best[2] = std::min(best[2], r->cFinal.median);
     }
     for (const KpiRow* r : mine) {
-      os << "| " << r->planner << " | " << (r->successRate() == bestSuccess ? "**" : "")
-         << r->successes << "/" << r->runs << (r->successRate() == bestSuccess ? "**" : "") << " |";
+      os << "| " << r->planner << (r->simplified > 0 ? " (simplified)" : "") << " | "
+         << (r->successRate() == bestSuccess ? "**" : "") << r->successes << "/" << r->runs
+         << (r->successRate() == bestSuccess ? "**" : "") << " |";
       const Spread* spreads[3] = {&r->tInit, &r->cInit, &r->cFinal};
       for (int k = 0; k < 3; ++k) {
         const Spread& s = *spreads[k];
-        const bool isBest = std::isfinite(s.median) && s.median == best[k];
+        const bool isBest = std::isfinite(s.median) && tiesWith(s.median, best[k]);
         os << ' ' << cell(s.median, isBest) << " [" << cell(s.min, false) << ", "
            << cell(s.max, false) << "] |";
       }
       os << '\n';
     }
-    // JIT*'s improvement over the best other planner, per median column.
     const auto jit = std::find_if(mine.begin(), mine.end(),
                                   [](const KpiRow* r) { return r->planner == "JITstar"; });
     if (jit == mine.end()) continue;
-    Summary s;
-    s.problem = problem;
-    for (int k = 0; k < 3; ++k) {
-      double other = kInf;
-      for (const KpiRow* r : mine) {
-        if (r->planner == "JITstar" || isJitAblation(r->planner)) continue;
-        const double v = k == 0 ? r->tInit.median : k == 1 ? r->cInit.median : r->cFinal.median;
-        if (v < other) {
-          other = v;
-          s.versus[k] = r->planner;
-        }
-      }
-      const Spread* js[3] = {&(*jit)->tInit, &(*jit)->cInit, &(*jit)->cFinal};
-      if (std::isfinite(other) && other > 0.0 && std::isfinite(js[k]->median)) {
-        s.gain[k] = 100.0 * (other - js[k]->median) / other;
-        s.valid[k] = true;
-      }
-    }
-    summaries.push_back(s);
+    // Other planners: another base planner than JIT*'s (PlannerTraits::base); JIT*'s own
+    // variants apart.
+    const std::string base = plannerTraits("JITstar").base;
+    if (auto s = summaryOf(problem, mine, **jit,
+                           [&base](const std::string& p) { return plannerTraits(p).base != base; }))
+      summaries.push_back(*s);
+    if (auto s = summaryOf(problem, mine, **jit,
+                           [](const std::string& p) { return isVariantOf(p, "JITstar"); }))
+      variantSummaries.push_back(*s);
   }
   if (!summaries.empty()) {
     os << "\n## JIT* against the best other planner\n\n"
-       << "Improvement of JITstar's median over the best median of the other planners "
-          "(JIT*'s own variants JITstar-paper, JITstar-noShortcut, JITstar-edge and JITstar-sample "
-          "excluded; "
-          "JITstar-noJIT, our "
-          "EIT*, included), in percent; negative: JIT* is worse. The planner compared with is "
-          "named.\n\n| problem | t_init | c_init | c_final |\n|---|---|---|---|\n";
-    for (const auto& s : summaries) {
-      os << "| " << s.problem << " |";
-      for (int k = 0; k < 3; ++k) {
-        if (s.valid[k]) {
-          char buf[64];
-          std::snprintf(buf, sizeof(buf), " %+.1f %% (vs %s) |", s.gain[k], s.versus[k].c_str());
-          os << buf;
-        } else {
-          os << " n/a |";
-        }
-      }
-      os << '\n';
-    }
+       << "Improvement of JITstar's median over the best median of the other planners, in "
+          "percent; negative: JIT* is worse; a tie: within a relative 1e-9. Other planners "
+          "are planners of another base planner: JIT*'s own variants (ablations and options, "
+          "e.g. JITstar-paper, JITstar-noMP) are compared in the next section; JITstar-noJIT, "
+          "our EIT*, is a planner of its own. The planner compared with is named.\n\n";
+    summaryTable(os, summaries);
+  }
+  if (!variantSummaries.empty()) {
+    os << "\n## JIT* against its own variants\n\n"
+       << "Improvement of JITstar's median over the best median of its variants in the "
+          "campaign (ablations and options of JIT*), in percent, as above.\n\n";
+    summaryTable(os, variantSummaries);
   }
   os << "\n## Time budgets\n\n"
-     << "Worst overrun (elapsed wall time minus budget, setup included) per planner and "
-        "problem, in milliseconds; runs that crashed, were killed or returned a path that "
-        "failed re-validation are counted. The CPU column is the planning thread's CPU time "
-        "minus the budget: the planner's own overrun, without time the machine spent "
-        "elsewhere (other processes, a CPU quota).\n\n| problem | planner | worst overrun [ms] "
+     << "Worst overrun (elapsed wall time beyond the budget, setup included; 0 when every "
+        "run ended within it) per planner and problem, in milliseconds; runs that crashed, "
+        "were killed or returned a path that failed re-validation are counted. The CPU "
+        "column is the planning thread's CPU time beyond the budget: the planner's own "
+        "overrun, without time the machine spent elsewhere (other processes, a CPU "
+        "quota).\n\n| problem | planner | worst overrun [ms] "
         "| worst CPU overrun [ms] | crashed / killed / invalid |\n|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     char wall[64];

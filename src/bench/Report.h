@@ -2,6 +2,7 @@
 // cost/success curves over time (paper Fig. 3).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,14 @@ struct KpiRow {
   std::size_t runs{0}, successes{0};
   double timeLimit{0.0};
   Spread tInit, cInit, cFinal;
-  double worstOverrun{0.0};  ///< largest elapsed - budget over the runs (s), setup included
-  /** Largest CPU time - budget over the runs that recorded CPU time (s): the planner's
-   *  own overrun, without the time the machine did not run it. */
+  /** Largest overrun, elapsed - budget, over the runs (s), setup included; 0 when every
+   *  run ended within its budget. */
+  double worstOverrun{0.0};
+  /** Largest CPU time - budget over the runs that recorded CPU time (s), at least 0: the
+   *  planner's own overrun, without the time the machine did not run it. */
   std::optional<double> worstCpuOverrun;
-  std::size_t failures{0};  ///< runs that crashed, were killed or returned an invalid path
+  std::size_t failures{0};    ///< runs that crashed, were killed or returned an invalid path
+  std::size_t simplified{0};  ///< runs whose path was simplified (RunRecord::simplified)
   double successRate() const { return runs ? double(successes) / double(runs) : 0.0; }
 };
 
@@ -48,8 +52,14 @@ std::string metricsMarkdown(const std::vector<RunRecord>& records,
 nlohmann::ordered_json curvesJson(const std::vector<RunRecord>& records, const std::string& problem,
                                   const std::vector<std::string>& planners, double logPeriod);
 
-/** The planners JIT* is compared with in the improvement column: all but JIT*'s own
- *  ablations (JITstar-noJIT, our EIT*, is a baseline). */
-bool isJitAblation(const std::string& planner);
+/** Whether two medians tie: equal within a relative kTieTolerance (1e-9), or both the
+ *  same infinity. Ties are all bold, and a gain between them is none. */
+bool tiesWith(double a, double b);
+
+/** elapsed - budget, at least 0. */
+double overrun(double elapsed, double budget);
+
+/** Whether planner is another variant of base's base planner (PlannerTraits::base). */
+bool isVariantOf(const std::string& planner, const std::string& base);
 
 }  // namespace jitstar::bench

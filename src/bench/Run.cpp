@@ -1,11 +1,13 @@
 // One timed planning run (see include/jitstar/Run.h).
 #include "jitstar/Run.h"
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <time.h>
 
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include "jitstar/BatchValidity.h"
 #include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
+#include "jitstar/MotionCertification.h"
 #include "jitstar/Planners.h"
 
 namespace ob = ompl::base;
@@ -86,6 +89,40 @@ class CountingValidityChecker : public ob::StateValidityChecker, public BatchVal
   mutable std::atomic<std::uint64_t> count_{0};
 };
 
+/** Counts every motion check of the wrapped motion validator (thread-safe), whose
+ *  certification it passes on: a planner checks its motions as with the validator itself
+ *  (on robots the certified motion check). OMPL's motion counters count too. */
+class CountingMotionValidator : public ob::MotionValidator, public CertifyingMotionValidator {
+ public:
+  CountingMotionValidator(const ob::SpaceInformationPtr& si, ob::MotionValidatorPtr inner)
+      : ob::MotionValidator(si),
+        inner_(std::move(inner)),
+        certifier_(dynamic_cast<const CertifyingMotionValidator*>(inner_.get())) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    return counted(inner_->checkMotion(s1, s2));
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& lastValid) const override {
+    return counted(inner_->checkMotion(s1, s2, lastValid));
+  }
+  bool certifiesMotions() const override {
+    return certifier_ != nullptr && certifier_->certifiesMotions();
+  }
+  std::uint64_t count() const { return count_.load(std::memory_order_relaxed); }
+
+ private:
+  bool counted(bool valid) const {
+    count_.fetch_add(1, std::memory_order_relaxed);
+    // OMPL's counters are plain unsigned ints: incremented atomically, as planners may
+    // check motions from several threads.
+    __atomic_fetch_add(valid ? &valid_ : &invalid_, 1u, __ATOMIC_RELAXED);
+    return valid;
+  }
+  ob::MotionValidatorPtr inner_;
+  const CertifyingMotionValidator* certifier_;  ///< inner_ as a certifier, or null
+  mutable std::atomic<std::uint64_t> count_{0};
+};
+
 std::optional<std::uint64_t> progressInteger(const ob::PlannerPtr& planner, const char* key) {
   const auto& props = planner->getPlannerProgressProperties();
   const auto it = props.find(key);
@@ -97,21 +134,85 @@ std::optional<std::uint64_t> progressInteger(const ob::PlannerPtr& planner, cons
   }
 }
 
-/** Puts the space information's own validity checker back when a run ends (also by an
- *  exception): a second run on the same object must not count through the first run's
- *  counter. */
+/** Puts the space information's own validity checker and motion validator back when a
+ *  run ends (also by an exception): a second run on the same object must not count
+ *  through the first run's counters. */
 class CheckerRestorer {
  public:
   explicit CheckerRestorer(ob::SpaceInformationPtr si)
-      : si_(std::move(si)), original_(si_->getStateValidityChecker()) {}
-  ~CheckerRestorer() { si_->setStateValidityChecker(original_); }
+      : si_(std::move(si)),
+        original_(si_->getStateValidityChecker()),
+        motions_(si_->getMotionValidator()) {}
+  ~CheckerRestorer() {
+    si_->setStateValidityChecker(original_);
+    if (motions_) si_->setMotionValidator(motions_);
+  }
   CheckerRestorer(const CheckerRestorer&) = delete;
   CheckerRestorer& operator=(const CheckerRestorer&) = delete;
 
  private:
   ob::SpaceInformationPtr si_;
   ob::StateValidityCheckerPtr original_;
+  ob::MotionValidatorPtr motions_;
 };
+
+/** A path of waypoints as OMPL's path on si. */
+og::PathGeometric toPath(const ob::SpaceInformationPtr& si, const RunRequest::Path& waypoints) {
+  og::PathGeometric path(si);
+  const auto n = si->getStateDimension();
+  for (const auto& q : waypoints) {
+    if (q.size() != n) throw std::logic_error("a path of the wrong dimension");
+    ob::State* s = si->allocState();
+    std::copy(q.begin(), q.end(), s->as<ob::RealVectorStateSpace::StateType>()->values);
+    path.append(s);
+    si->freeState(s);
+  }
+  return path;
+}
+
+RunRequest::Path toWaypoints(const ob::SpaceInformationPtr& si, og::PathGeometric& path) {
+  RunRequest::Path out;
+  const auto n = si->getStateDimension();
+  for (const ob::State* s : path.getStates()) {
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    out.emplace_back(v, v + n);
+  }
+  return out;
+}
+
+/** Simplifies r's exact, re-validated path with OMPL's PathSimplifier (vertex reduction,
+ *  shortcuts, smoothing) until the end of the budget, through si's motion validator (on
+ *  robots the certified motion check), keeping its ends; the simplified path is
+ *  re-validated (one that does not is a failed run, as after refinement). */
+void simplifySolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
+                      const RunRequest& request, const PathValidator& validate,
+                      CostHistory& history, RunRecord& r) {
+  const double end = request.timeLimit;
+  if (!(history.now() < end)) return;  // no budget left: the path stays as found
+  const double cpuStart = threadCpuTime();
+  og::PathGeometric path = toPath(si, r.path);
+  og::PathSimplifier simplifier(si);  // no goal: the path keeps its end state
+  const ob::PlannerTerminationCondition ptc([&history, end] { return history.now() >= end; });
+  simplifier.simplify(path, ptc, false);
+  r.elapsed = history.now();
+  if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
+  RunRequest::Path simplified = toWaypoints(si, path);
+  const std::string problem = validate ? validate(simplified) : std::string();
+  r.simplified = true;
+  r.unsimplifiedCost = r.finalCost;
+  if (!problem.empty()) {
+    r.exact = false;
+    r.finalCost.reset();
+    r.status = "invalid path after simplification: " + problem;
+    return;
+  }
+  const double cost = path.cost(pdef->getOptimizationObjective()).value();
+  if (cost < *r.finalCost) {
+    r.finalCost = cost;
+    r.path = std::move(simplified);
+    history.recordAt(r.elapsed, cost, true);
+  }
+}
 
 template <typename T>
 std::optional<T> optionalField(const nlohmann::json& j, const char* key) {
@@ -141,15 +242,11 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
     r.status = "invalid path after refinement: " + problem;
     return;
   }
-  og::PathGeometric path(si);
-  const auto n = si->getStateDimension();
   for (const auto& q : refined) {
-    if (q.size() != n) throw std::logic_error("refinement changed the path's dimension");
-    ob::State* s = si->allocState();
-    std::copy(q.begin(), q.end(), s->as<ob::RealVectorStateSpace::StateType>()->values);
-    path.append(s);
-    si->freeState(s);
+    if (q.size() != si->getStateDimension())
+      throw std::logic_error("refinement changed the path's dimension");
   }
+  const og::PathGeometric path = toPath(si, refined);
   r.unrefinedCost = r.finalCost;
   r.finalCost = path.cost(pdef->getOptimizationObjective()).value();
   r.path = std::move(refined);
@@ -271,6 +368,13 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   auto counter = std::make_shared<CountingValidityChecker>(si, si->getStateValidityChecker());
   const CheckerRestorer restore(si);
   si->setStateValidityChecker(counter);
+  // Motions too: OMPL's planners check edges through the motion validator, which on
+  // robots checks states without the validity checker (the certified motion check).
+  std::shared_ptr<CountingMotionValidator> motions;
+  if (si->getMotionValidator()) {
+    motions = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
+    si->setMotionValidator(motions);
+  }
 
   ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
   if (request.configure) request.configure(*planner);
@@ -329,7 +433,9 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
           r.exact = true;
           r.finalCost = pg->cost(pdef->getOptimizationObjective()).value();
           history.recordAt(r.elapsed, *r.finalCost, true);
-          if (request.refine) {
+          if (plannerTraits(request.planner).simplified)
+            simplifySolution(si, pdef, request, validate, history, r);
+          if (request.refine && r.exact) {
             refineSolution(si, pdef, request, validate, history, r);
             if (r.exact)
               resumeAfterRefinement(planner, si, pdef, request, validate, history, r,
@@ -358,6 +464,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
     r.samples = progressInteger(planner, "samples INTEGER").value_or(stats.samples);
   } else {
     r.stateChecks = counter->count();
+    if (motions) r.edgeChecks = motions->count();
   }
   r.params = plannerParamValues(*planner);
   if (request.inspect) request.inspect(*planner);
@@ -432,6 +539,8 @@ nlohmann::json toJson(const RunRecord& r, bool withPath) {
   j["status"] = r.status;
   if (r.refineTime) j["refine_time"] = *r.refineTime;
   if (r.unrefinedCost) j["unrefined_cost"] = *r.unrefinedCost;
+  j["simplified"] = r.simplified;
+  if (r.unsimplifiedCost) j["unsimplified_cost"] = *r.unsimplifiedCost;
   addOutcomeFields(j, r, withPath);
   j["instance"] = r.instance;
   if (!r.metrics.empty()) j["metrics"] = r.metrics;
@@ -453,6 +562,8 @@ RunRecord runRecordFromJson(const nlohmann::json& j) {
     r.cpuTime = optionalField<double>(j, "cpu_time");
     r.refineTime = optionalField<double>(j, "refine_time");
     r.unrefinedCost = optionalField<double>(j, "unrefined_cost");
+    r.simplified = optionalField<bool>(j, "simplified").value_or(false);
+    r.unsimplifiedCost = optionalField<double>(j, "unsimplified_cost");
     r.initialTime = optionalField<double>(j, "initial_solution_time");
     r.initialCost = optionalField<double>(j, "initial_solution_cost");
     r.finalCost = optionalField<double>(j, "final_cost");

@@ -245,6 +245,14 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
          p->setRange(maxEdgeLength(si));
          return p;
        }},
+      // RRT-Connect whose paths are reported as found (plannerTraits: not simplified).
+      {"RRTConnect-raw",
+       [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
+         auto p = std::make_shared<og::RRTConnect>(si);
+         p->setName("RRTConnect-raw");
+         p->setRange(maxEdgeLength(si));
+         return p;
+       }},
       {"RRTsharp",
        [](const ob::SpaceInformationPtr& si, std::uint32_t) -> ob::PlannerPtr {
          auto p = std::make_shared<og::RRTsharp>(si);
@@ -329,7 +337,37 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
   return kRegistry;
 }
 
+/** The traits of the registry's planners that are not optimising planners of their own
+ *  base (every other planner of the registry is one). */
+const std::vector<std::pair<std::string, PlannerTraits>>& declaredTraits() {
+  static const std::vector<std::pair<std::string, PlannerTraits>> kTraits = [] {
+    std::vector<std::pair<std::string, PlannerTraits>> t;
+    // JIT*'s ablations and options (JITstar-noJIT, our EIT*, is a baseline of its own).
+    for (const char* variant :
+         {"JITstar-paper", "JITstar-noShortcut", "JITstar-edge", "JITstar-sample", "JITstar-noMP",
+          "JITstar-mpFromStart", "JITstar-reverseRestart", "JITstar-fixedBatch",
+          "JITstar-noPartial", "JITstar-impatient", "JITstar-fewShortcuts", "JITstar-refineAll",
+          "JITstar-noGoalOpt"}) {
+      t.push_back({variant, {"JITstar", true, false}});
+    }
+    t.push_back({"RRTConnect", {"RRTConnect", false, true}});
+    t.push_back({"RRTConnect-raw", {"RRTConnect", false, false}});
+    t.push_back({"AORRTC-noSimplify", {"AORRTC", true, false}});
+    return t;
+  }();
+  return kTraits;
+}
+
 }  // namespace
+
+PlannerTraits plannerTraits(const std::string& name) {
+  for (const auto& [entry, traits] : declaredTraits()) {
+    if (entry == name) return traits;
+  }
+  PlannerTraits own;
+  own.base = name;
+  return own;
+}
 
 std::vector<std::string> plannerNames() {
   std::vector<std::string> names;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "jitstar/Files.h"
+#include "jitstar/JsonInput.h"
 #include "jitstar/Problem.h"
 
 namespace jitstar {
@@ -187,9 +188,11 @@ Problem loadProblem(const std::string& path) {
   }
   json j;
   try {
-    j = json::parse(text);
+    j = parseJsonInput(text);
   } catch (const json::exception& e) {  // syntax errors, and numbers too large for a double
     throw ProblemError("problem file '" + printable(path) + "' is not valid JSON: " + e.what());
+  } catch (const JsonInputError& e) {
+    throw ProblemError("problem file '" + printable(path) + "': " + printable(e.what()));
   }
   try {
     return problemFromJson(j);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 
 #include "bench/OmplLog.h"
@@ -142,6 +143,121 @@ TEST(BenchReport, OmplBenchmarkStatisticsReadsTheLog) {
     EXPECT_NE(settings.find("batch_size = 7"), std::string::npos) << settings;
     EXPECT_EQ(settings.find("seed"), std::string::npos) << settings;
   }
+}
+
+TEST(BenchReport, MediansWithinARelativeBillionthTie) {
+  // B's final cost differs from A's by 1.5e-15: neither wins; JIT*'s gain over it is none.
+  std::vector<RunRecord> v;
+  v.push_back(record("A", 0, true, 0.01, 3.46, 3.46));
+  v.push_back(record("B", 0, true, 0.02, 3.46 + 1.5e-15, 3.46 + 1.5e-15));
+  v.push_back(record("JITstar", 0, true, 0.03, 3.46 + 1.5e-15, 3.46 + 1.5e-15));
+  const auto rows = kpiRows(v, {"np4"}, {"A", "B", "JITstar"});
+  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "B", "JITstar"});
+  EXPECT_NE(md.find("| A | **1/1** | **0.01** [0.01, 0.01] | **3.46**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| B | **1/1** | 0.02 [0.02, 0.02] | **3.46**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| JITstar | **1/1** | 0.03 [0.03, 0.03] | **3.46**"), std::string::npos) << md;
+  EXPECT_NE(md.find("| np4 | -200.0 % (vs A) | tie (with A) | tie (with A) |"), std::string::npos)
+      << md;
+  EXPECT_TRUE(tiesWith(1.0, 1.0 + 1e-12));
+  EXPECT_FALSE(tiesWith(1.0, 1.0 + 1e-8));
+  EXPECT_FALSE(tiesWith(1.0, std::numeric_limits<double>::infinity()));
+}
+
+TEST(BenchReport, OverrunsAreNeverNegative) {
+  auto v = sample();
+  // Every run ends well within its budget (elapsed - budget = -294 ms).
+  for (auto& r : v) {
+    r.elapsed = 0.006;
+    r.cpuTime = 0.005;
+  }
+  const auto rows = kpiRows(v, {"np4"}, {"A", "JITstar"});
+  for (const auto& row : rows) {
+    EXPECT_EQ(row.worstOverrun, 0.0);
+    ASSERT_TRUE(row.worstCpuOverrun);
+    EXPECT_EQ(*row.worstCpuOverrun, 0.0);
+  }
+  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
+  EXPECT_NE(md.find("| np4 | A | 0.0 | 0.0 | 0 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("| -"), std::string::npos) << md;
+  // A real overrun is shown as it is.
+  v[0].elapsed = 0.35;
+  EXPECT_NEAR(kpiRows(v, {"np4"}, {"A", "JITstar"})[0].worstOverrun, 0.05, 1e-12);
+}
+
+TEST(BenchReport, TheBestOtherPlannerIsNeverAVariantOfJit) {
+  auto v = sample();
+  // JITstar-noMP (a variant of JIT*) is better than A everywhere; JITstar-noJIT (our EIT*)
+  // is a planner of its own.
+  for (std::size_t i = 0; i < 4; ++i) {
+    v.push_back(record("JITstar-noMP", i, true, 0.001, 0.1, 0.05));
+    v.push_back(record("JITstar-paper", i, true, 0.002, 0.2, 0.06));
+  }
+  const std::vector<std::string> planners = {"A", "JITstar", "JITstar-noMP", "JITstar-paper"};
+  const std::string md = kpiMarkdown(kpiRows(v, {"np4"}, planners), {"np4"}, planners);
+  const auto other = md.find("## JIT* against the best other planner");
+  const auto variants = md.find("## JIT* against its own variants");
+  ASSERT_NE(other, std::string::npos) << md;
+  ASSERT_NE(variants, std::string::npos) << md;
+  const std::string otherSection = md.substr(other, variants - other);
+  EXPECT_NE(otherSection.find("np4 | -100.0 % (vs A) | +40.0 % (vs A) | +40.0 % (vs A) |"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(otherSection.find("(vs JITstar-"), std::string::npos) << md;
+  const std::string variantSection = md.substr(variants);
+  EXPECT_NE(variantSection.find("(vs JITstar-noMP)"), std::string::npos) << md;
+
+  // Our EIT* counts as another planner.
+  v.push_back(record("JITstar-noJIT", 0, true, 0.001, 0.1, 0.05));
+  const std::vector<std::string> withEit = {"A", "JITstar", "JITstar-noJIT"};
+  const std::string md2 = kpiMarkdown(kpiRows(v, {"np4"}, withEit), {"np4"}, withEit);
+  EXPECT_NE(md2.find("(vs JITstar-noJIT)"), std::string::npos) << md2;
+  EXPECT_EQ(md2.find("## JIT* against its own variants"), std::string::npos) << md2;
+  EXPECT_TRUE(isVariantOf("RRTConnect-raw", "RRTConnect"));
+  EXPECT_FALSE(isVariantOf("JITstar-noJIT", "JITstar"));
+}
+
+TEST(BenchReport, SimplifiedPlannersAreMarkedAndExplained) {
+  auto v = sample();
+  for (auto& r : v) {
+    if (r.planner == "A" && r.exact) {
+      r.simplified = true;
+      r.unsimplifiedCost = 2.0 * *r.finalCost;
+    }
+  }
+  const auto rows = kpiRows(v, {"np4"}, {"A", "JITstar"});
+  EXPECT_EQ(rows[0].simplified, 3u);
+  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
+  EXPECT_NE(md.find("| A (simplified) | 3/4 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("OMPL's path simplifier"), std::string::npos) << md;
+  EXPECT_EQ(kpiMarkdown(kpiRows(sample(), {"np4"}, {"A"}), {"np4"}, {"A"}).find("(simplified)"),
+            std::string::npos);
+  // Run files keep both costs.
+  const RunRecord back = runRecordFromJson(toJson(v[0]));
+  EXPECT_TRUE(back.simplified);
+  ASSERT_TRUE(back.unsimplifiedCost);
+  EXPECT_DOUBLE_EQ(*back.unsimplifiedCost, 2.0);
+  EXPECT_FALSE(toJson(v[4]).at("simplified").get<bool>());
+  EXPECT_FALSE(toJson(v[4]).contains("unsimplified_cost"));
+}
+
+TEST(BenchReport, OmplLogCarriesTheCampaignsSeeds) {
+  // Runs 0..3 of a campaign that starts at seed 5: seeds 5..8.
+  auto records = sample();
+  for (auto& r : records) r.seed = static_cast<std::uint32_t>(5 + r.run);
+  const std::string log = omplLog("np4", records, {"A", "JITstar"}, "h");
+  EXPECT_NE(log.find("\n5 is the random seed\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("uses seed 5 + r"), std::string::npos) << log;
+  const OmplLogData d = parseOmplLog(log);
+  EXPECT_EQ(d.seed, 5u);
+  const auto& props = d.planners[0].properties;
+  const auto seed = static_cast<std::size_t>(std::find(props.begin(), props.end(), "seed INTEGER") -
+                                             props.begin());
+  ASSERT_LT(seed, props.size());
+  for (std::size_t r = 0; r < 4; ++r) {
+    EXPECT_EQ(d.planners[0].runs[r][seed], std::to_string(5 + r));
+  }
+  // The sample's seeds 1..4: seed 1, never 0.
+  EXPECT_EQ(parseOmplLog(omplLog("np4", sample(), {"A", "JITstar"}, "h")).seed, 1u);
 }
 
 }  // namespace
