@@ -5,7 +5,10 @@ an exact solution counts as infinity), the median over solved runs of each run's
 smallest min sigma_min over its arms, and how many solved runs' paths hold a state that
 collides when checked independently every 0.001 rad (fine_colliding_states; "n/a" for
 campaigns without that check), with the deepest penetration among them. Medians as in
-kpi.md (no averaging of the two middle values). Prints Markdown.
+kpi.md (no averaging of the two middle values). A planner whose paths were simplified
+(RRT-Connect: OMPL's path simplifier within the rest of the budget, re-validated; run
+field "simplified") is marked "(simplified)": its c_init is the path as found, its
+c_final the simplified one. Prints Markdown.
 
 Usage: scripts/robot_summary.py RESULTS.json [--per-problem]
 """
@@ -53,8 +56,9 @@ def summarise(runs):
                 if r.get("metrics") and "fine_colliding_states" in r["metrics"]]
         colliding = [m for m in fine if m["fine_colliding_states"] > 0]
         deepest = max((-m["fine_min_clearance"] for m in colliding), default=0.0)
+        label = planner + (" (simplified)" if any(r.get("simplified") for r in rs) else "")
         rows.append(
-            (planner, f"{len(solved)}/{len(rs)}", fmt_time(median(t_init)), fmt(median(c_init)),
+            (label, f"{len(solved)}/{len(rs)}", fmt_time(median(t_init)), fmt(median(c_init)),
              fmt(median(c_final)), fmt(median(sigma)),
              f"{len(colliding)}/{len(fine)}" if fine else "n/a",
              f"{deepest * 1e3:.2f}" if colliding else "-")

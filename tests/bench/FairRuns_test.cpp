@@ -47,7 +47,9 @@ TEST(PlannerTraits, TheRegistryDeclaresVariantsAndSimplifiedPlanners) {
         << name << " -> " << t.base;
     EXPECT_EQ(plannerTraits(t.base).base, t.base) << name;
     // Only non-optimising planners are simplified.
-    if (t.simplified) EXPECT_FALSE(t.optimizing) << name;
+    if (t.simplified) {
+      EXPECT_FALSE(t.optimizing) << name;
+    }
     // A JIT* variant is a variant of JIT*, except our EIT*.
     if (name.rfind("JITstar-", 0) == 0 && name != "JITstar-noJIT") {
       EXPECT_EQ(t.base, "JITstar") << name;
