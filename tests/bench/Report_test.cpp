@@ -178,7 +178,7 @@ TEST(BenchReport, OverrunsAreNeverNegative) {
   }
   const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
   EXPECT_NE(md.find("| np4 | A | 0.0 | 0.0 | 0 |"), std::string::npos) << md;
-  EXPECT_EQ(md.find("| -"), std::string::npos) << md;
+  EXPECT_EQ(md.substr(md.find("## Time budgets")).find("| -"), std::string::npos) << md;
   // A real overrun is shown as it is.
   v[0].elapsed = 0.35;
   EXPECT_NEAR(kpiRows(v, {"np4"}, {"A", "JITstar"})[0].worstOverrun, 0.05, 1e-12);

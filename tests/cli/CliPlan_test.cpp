@@ -164,7 +164,8 @@ TEST(CliPlan, RrtConnectWritesCompleteResult) {
   EXPECT_EQ(j["initial_solution_cost"], j["cost_history"][0][1]);
   EXPECT_EQ(j["initial_solution_time"], j["cost_history"][0][0]);
   EXPECT_GT(j["state_collision_checks"].get<long long>(), 0);
-  EXPECT_TRUE(j["edge_collision_checks"].is_null());
+  // OMPL's planners' motion checks are counted through the motion validator.
+  EXPECT_GT(j["edge_collision_checks"].get<long long>(), 0);
   EXPECT_TRUE(j["samples"].is_null());
   EXPECT_NE(r.out.find("VALID"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("INVALID"), std::string::npos) << r.out;
