@@ -32,7 +32,12 @@ nlohmann::ordered_json orNull(const std::optional<T>& v) {
 
 /** The result fields that abstract and robot problems share (after "problem" and
  *  "seed"): the outcome with the path. */
-void addRunFields(nlohmann::ordered_json& j, const RunRecord& r) { addOutcomeFields(j, r, true); }
+void addRunFields(nlohmann::ordered_json& j, const RunRecord& r) {
+  addOutcomeFields(j, r, true);
+  // Non-optimising planners' paths are simplified within the budget (PlannerTraits).
+  j["simplified"] = r.simplified;
+  j["unsimplified_cost"] = orNull(r.unsimplifiedCost);
+}
 
 /** The stop criteria as the result records them. */
 nlohmann::ordered_json stopJson(const StopCriteria& stop) {
