@@ -14,6 +14,7 @@
 add_library(jitstar_core
   planner/JITstar.cpp
   planner/JITstarImpl.cpp
+  planner/ParamSpec.cpp
   planner/geometry/UnitBall.cpp
   planner/graph/EdgeValidator.cpp
   planner/graph/Graph.cpp
@@ -38,7 +39,7 @@ target_include_directories(jitstar_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/plan
 target_link_libraries(jitstar_core PUBLIC $<BUILD_INTERFACE:ompl_external> $<INSTALL_INTERFACE:jitstar::OMPL>
                                           Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-add_library(jitstar_planners planners/Planners.cpp)
+add_library(jitstar_planners planners/Planners.cpp planners/PlannerParamSpecs.cpp)
 target_link_libraries(jitstar_planners PUBLIC jitstar_core)
 
 add_library(jitstar_robot
@@ -92,6 +93,7 @@ add_library(jitstar_bench
   bench/CostLogger.cpp
   bench/OmplLog.cpp
   bench/Plan.cpp
+  bench/PlannerParams.cpp
   bench/Report.cpp
   bench/Reports.cpp
   bench/RobotProblems.cpp

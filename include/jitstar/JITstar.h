@@ -30,8 +30,10 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "jitstar/LengthBoundedObjective.h"
+#include "jitstar/ParamSpec.h"
 
 namespace jitstar {
 
@@ -310,6 +312,10 @@ class JITstar : public ompl::base::Planner {
   void setStatePenalty(StatePenaltyFn fn) { settings_.statePenalty = std::move(fn); }
   /** Sample filter hook (bias sampling, e.g. the danger field); empty = none. */
   void setSampleFilter(SampleFilterFn fn) { settings_.sampleFilter = std::move(fn); }
+  /** Every declared parameter's kind and valid values, in declaration order (made where
+   *  each is declared, so one per ParamSet entry): what a parameter's text is checked
+   *  against before it is set (`jitstar plan --param`, a bench config's params). */
+  const std::vector<ParamSpec>& parameterSpecs() const { return paramSpecs_; }
   /** Every parameter and hook as set (what the next problem will use). */
   const JITstarSettings& settings() const { return settings_; }
 
@@ -323,12 +329,18 @@ class JITstar : public ompl::base::Planner {
 
  private:
   void declareParameters();
+  /** Declares one parameter with OMPL (setter, getter, range suggestion) and records its
+   *  spec: spec's range within the limits of T, its kind T's. */
+  template <typename T>
+  void declareChecked(ParamSpec spec, void (JITstar::*set)(T), T (JITstar::*get)() const,
+                      const std::string& suggestion);
   void declareProgressProperties();
   /** The one path by which the solving thread hands counters to readers. */
   void publish(const JITstarStatistics& s);
   void resetCounters();
 
   JITstarSettings settings_;
+  std::vector<ParamSpec> paramSpecs_;  ///< declareChecked's, one per declared parameter
   std::unique_ptr<Impl> impl_;
 
   // Progress counters (kStatisticsCounters order), written by the solving thread,

@@ -28,6 +28,9 @@ def cli_error(cli, *args):
     (dict(planner="NoSuchPlanner"), ["--planner", "NoSuchPlanner"]),
     (dict(params={"no_such_param": 1}), ["--param", "no_such_param=1"]),
     (dict(params={"batch_size": "many"}), ["--param", "batch_size=many"]),
+    # Values are read strictly, as the CLI reads them (both ran: 4294967291, JIT Edge on).
+    (dict(params={"batch_size": -5}), ["--param", "batch_size=-5"]),
+    (dict(params={"use_jit_edge": "off"}), ["--param", "use_jit_edge=off"]),
     (dict(problem="/no/such/problem.json"), ["--problem", "/no/such/problem.json"]),
     (dict(robot="panda"), ["--robot", "panda"]),
     (dict(robot="panda", scene="s.yaml"), ["--robot", "panda", "--scene", "s.yaml"]),

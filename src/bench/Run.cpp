@@ -201,65 +201,6 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
 
 }  // namespace
 
-void setPlannerParams(ob::Planner& planner, const std::string& name, const PlannerParams& params) {
-  auto& set = planner.params();
-  const auto valid = [&set] {
-    std::vector<std::string> names;
-    set.getParamNames(names);
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    return list.empty() ? std::string("it has none") : "valid parameters: " + list;
-  };
-  for (const auto& [key, value] : params) {
-    // A run's seed is its own setting (recorded with it); as a parameter it would change
-    // the run while the record kept the other seed.
-    if (key == "seed") {
-      throw BenchError("planner " + name +
-                       ": 'seed' is not a planner parameter here; give it as the run's seed "
-                       "(--seed, a bench config's \"seed\", Python's seed=), which the record "
-                       "keeps");
-    }
-    if (!set.hasParam(key)) {
-      throw BenchError("planner " + name + " has no parameter '" + key + "' (" + valid() + ")");
-    }
-    bool accepted = false;
-    std::string why;
-    try {
-      accepted = set.setParam(key, value);
-    } catch (const std::exception& e) {
-      why = std::string(": ") + e.what();
-    }
-    if (!accepted) {
-      const auto& p = set.getParam(key);
-      const std::string range = p->getRangeSuggestion();
-      throw BenchError("invalid value '" + value + "' for parameter '" + key + "' of planner " +
-                       name + why + (range.empty() ? "" : " (suggested range " + range + ")"));
-    }
-  }
-}
-
-void checkPlannerParams(const std::string& planner, const PlannerParams& params) {
-  if (params.empty()) return;
-  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
-  space->setBounds(0.0, 1.0);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([](const ob::State*) { return true; });
-  si->setup();
-  ob::PlannerPtr p;
-  try {
-    p = makePlanner(planner, si);
-  } catch (const std::invalid_argument& e) {
-    throw BenchError(e.what());
-  }
-  setPlannerParams(*p, planner, params);
-}
-
-std::map<std::string, std::string> plannerParamValues(const ob::Planner& planner) {
-  std::map<std::string, std::string> values;
-  planner.params().getParams(values);
-  return values;
-}
-
 RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinitionPtr& pdef,
                      const RunRequest& request, const PathValidator& validate) {
   // OMPL counts iterations in an unsigned int: a larger limit would wrap (2^32 -> 0).

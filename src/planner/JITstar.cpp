@@ -4,11 +4,14 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
 #include <boost/serialization/export.hpp>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
 
 #include "JITstarImpl.h"
 
@@ -31,59 +34,99 @@ JITstar::JITstar(const ompl::base::SpaceInformationPtr& si, const std::string& n
 
 JITstar::~JITstar() = default;
 
+namespace {
+
+constexpr long double kInf = std::numeric_limits<long double>::infinity();
+
+/** The valid values of a parameter beyond its C++ type's limits, which declareChecked
+ *  adds: [lo, hi] (and the meaning of special values). */
+ParamSpec valid(std::string name, long double lo = -kInf, long double hi = kInf,
+                std::string special = "") {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.lo = lo;
+  s.hi = hi;
+  s.special = std::move(special);
+  return s;
+}
+
+/** A factor or density that must exceed 0: (0, inf). */
+ParamSpec positive(std::string name) {
+  ParamSpec s = valid(std::move(name), 0.0L);
+  s.loOpen = true;
+  return s;
+}
+
+}  // namespace
+
+template <typename T>
+void JITstar::declareChecked(ParamSpec spec, void (JITstar::*set)(T), T (JITstar::*get)() const,
+                             const std::string& suggestion) {
+  const ParamSpec type = paramSpecOf<T>(spec.name);
+  spec.kind = type.kind;
+  spec.lo = std::max(spec.lo, type.lo);
+  spec.hi = std::min(spec.hi, type.hi);
+  declareParam<T>(spec.name, this, set, get, suggestion);
+  paramSpecs_.push_back(std::move(spec));
+}
+
+// Each parameter's valid values (the spec: what a parameter's text is checked against
+// before it is set, ParamSpec.h) and OMPL's range suggestion (a hint for GUIs).
 void JITstar::declareParameters() {
-  declareParam<unsigned int>("batch_size", this, &JITstar::setBatchSize, &JITstar::getBatchSize,
-                             "1:1:100000");
-  declareParam<unsigned int>("batch_size_before_solution", this,
-                             &JITstar::setBatchSizeBeforeSolution,
-                             &JITstar::getBatchSizeBeforeSolution, "0:1:100000");
-  declareParam<unsigned int>("first_batch_size", this, &JITstar::setFirstBatchSize,
-                             &JITstar::getFirstBatchSize, "0:1:100000");
-  declareParam<double>("batch_growth_before_solution", this, &JITstar::setBatchGrowthBeforeSolution,
-                       &JITstar::getBatchGrowthBeforeSolution, "1.0:0.05:4.0");
-  declareParam<double>("rewire_factor", this, &JITstar::setRewireFactor, &JITstar::getRewireFactor,
-                       "0.1:0.1:10.0");
-  declareParam<bool>("use_k_nearest", this, &JITstar::setUseKNearest, &JITstar::getUseKNearest,
-                     "0,1");
-  declareParam<bool>("use_graph_pruning", this, &JITstar::setUseGraphPruning,
-                     &JITstar::getUseGraphPruning, "0,1");
-  declareParam<unsigned int>("initial_sparse_checks", this, &JITstar::setInitialSparseChecks,
-                             &JITstar::getInitialSparseChecks, "1:1:1000");
-  declareParam<bool>("use_jit_edge", this, &JITstar::setUseJitEdge, &JITstar::getUseJitEdge, "0,1");
-  declareParam<unsigned int>("ancestor_threshold", this, &JITstar::setAncestorThreshold,
-                             &JITstar::getAncestorThreshold, "0:1:100");
-  declareParam<bool>("jit_edge_forward_before_solution", this,
-                     &JITstar::setJitEdgeForwardBeforeSolution,
-                     &JITstar::getJitEdgeForwardBeforeSolution, "0,1");
-  declareParam<bool>("use_jit_sample", this, &JITstar::setUseJitSample, &JITstar::getUseJitSample,
-                     "0,1");
-  declareParam<double>("jit_sample_density", this, &JITstar::setJitSampleDensity,
-                       &JITstar::getJitSampleDensity, "1.0:0.5:100.0");
-  declareParam<unsigned int>("max_jit_samples", this, &JITstar::setMaxJitSamples,
-                             &JITstar::getMaxJitSamples, "1:1:10000");
-  declareParam<double>("expansion_fraction", this, &JITstar::setExpansionFraction,
-                       &JITstar::getExpansionFraction, "0.0:0.05:1.0");
-  declareParam<unsigned int>("expansion_patience", this, &JITstar::setExpansionPatience,
-                             &JITstar::getExpansionPatience, "0:1:100000");
-  declareParam<unsigned int>("shortcut_attempts", this, &JITstar::setShortcutAttempts,
-                             &JITstar::getShortcutAttempts, "0:1:100000");
-  declareParam<bool>("shortcut_certificate", this, &JITstar::setShortcutCertificate,
-                     &JITstar::getShortcutCertificate, "0,1");
-  declareParam<double>("shortcut_partial", this, &JITstar::setShortcutPartialShare,
-                       &JITstar::getShortcutPartialShare, "0.0:0.05:1.0");
-  declareParam<bool>("shortcut_candidates", this, &JITstar::setShortcutCandidates,
-                     &JITstar::getShortcutCandidates, "0,1");
-  declareParam<unsigned int>("goal_samples_per_batch", this, &JITstar::setGoalSamplesPerBatch,
-                             &JITstar::getGoalSamplesPerBatch, "0:1:100");
-  declareParam<double>("alpha", this, &JITstar::setAlpha, &JITstar::getAlpha, "0.0:0.05:1.0");
-  declareParam<bool>("admissible_stop", this, &JITstar::setAdmissibleStop,
-                     &JITstar::getAdmissibleStop, "0,1");
-  declareParam<bool>("motion_performance_after_solution", this,
-                     &JITstar::setMotionPerformanceAfterSolution,
-                     &JITstar::getMotionPerformanceAfterSolution, "0,1");
-  declareParam<bool>("resume_reverse_search", this, &JITstar::setResumeReverseSearch,
-                     &JITstar::getResumeReverseSearch, "0,1");
-  declareParam<std::uint32_t>("seed", this, &JITstar::setSeed, &JITstar::getSeed);
+  declareChecked(valid("batch_size", 1), &JITstar::setBatchSize, &JITstar::getBatchSize,
+                 "1:1:100000");
+  declareChecked(valid("batch_size_before_solution", 0, kInf, "0: batch_size"),
+                 &JITstar::setBatchSizeBeforeSolution, &JITstar::getBatchSizeBeforeSolution,
+                 "0:1:100000");
+  declareChecked(valid("first_batch_size", 0, kInf, "0: batch_size"), &JITstar::setFirstBatchSize,
+                 &JITstar::getFirstBatchSize, "0:1:100000");
+  declareChecked(valid("batch_growth_before_solution", 1), &JITstar::setBatchGrowthBeforeSolution,
+                 &JITstar::getBatchGrowthBeforeSolution, "1.0:0.05:4.0");
+  declareChecked(positive("rewire_factor"), &JITstar::setRewireFactor, &JITstar::getRewireFactor,
+                 "0.1:0.1:10.0");
+  declareChecked(valid("use_k_nearest"), &JITstar::setUseKNearest, &JITstar::getUseKNearest, "0,1");
+  declareChecked(valid("use_graph_pruning"), &JITstar::setUseGraphPruning,
+                 &JITstar::getUseGraphPruning, "0,1");
+  declareChecked(valid("initial_sparse_checks", 1), &JITstar::setInitialSparseChecks,
+                 &JITstar::getInitialSparseChecks, "1:1:1000");
+  declareChecked(valid("use_jit_edge"), &JITstar::setUseJitEdge, &JITstar::getUseJitEdge, "0,1");
+  declareChecked(valid("ancestor_threshold", 0), &JITstar::setAncestorThreshold,
+                 &JITstar::getAncestorThreshold, "0:1:100");
+  declareChecked(valid("jit_edge_forward_before_solution"),
+                 &JITstar::setJitEdgeForwardBeforeSolution,
+                 &JITstar::getJitEdgeForwardBeforeSolution, "0,1");
+  declareChecked(valid("use_jit_sample"), &JITstar::setUseJitSample, &JITstar::getUseJitSample,
+                 "0,1");
+  declareChecked(valid("jit_sample_density", 1), &JITstar::setJitSampleDensity,
+                 &JITstar::getJitSampleDensity, "1.0:0.5:100.0");
+  declareChecked(valid("max_jit_samples", 1), &JITstar::setMaxJitSamples,
+                 &JITstar::getMaxJitSamples, "1:1:10000");
+  declareChecked(valid("expansion_fraction", 0, 1, "0: off"), &JITstar::setExpansionFraction,
+                 &JITstar::getExpansionFraction, "0.0:0.05:1.0");
+  declareChecked(valid("expansion_patience", 0, kInf, "0: never patient"),
+                 &JITstar::setExpansionPatience, &JITstar::getExpansionPatience, "0:1:100000");
+  declareChecked(valid("shortcut_attempts", 0, kInf, "0: off"), &JITstar::setShortcutAttempts,
+                 &JITstar::getShortcutAttempts, "0:1:100000");
+  declareChecked(valid("shortcut_certificate"), &JITstar::setShortcutCertificate,
+                 &JITstar::getShortcutCertificate, "0,1");
+  declareChecked(valid("shortcut_partial", 0, 1), &JITstar::setShortcutPartialShare,
+                 &JITstar::getShortcutPartialShare, "0.0:0.05:1.0");
+  declareChecked(valid("shortcut_candidates"), &JITstar::setShortcutCandidates,
+                 &JITstar::getShortcutCandidates, "0,1");
+  declareChecked(valid("goal_samples_per_batch", 0, kInf, "0: only the first"),
+                 &JITstar::setGoalSamplesPerBatch, &JITstar::getGoalSamplesPerBatch, "0:1:100");
+  declareChecked(valid("alpha", 0, 1, "1: plain cost keys"), &JITstar::setAlpha, &JITstar::getAlpha,
+                 "0.0:0.05:1.0");
+  declareChecked(valid("admissible_stop"), &JITstar::setAdmissibleStop, &JITstar::getAdmissibleStop,
+                 "0,1");
+  declareChecked(valid("motion_performance_after_solution"),
+                 &JITstar::setMotionPerformanceAfterSolution,
+                 &JITstar::getMotionPerformanceAfterSolution, "0,1");
+  declareChecked(valid("resume_reverse_search"), &JITstar::setResumeReverseSearch,
+                 &JITstar::getResumeReverseSearch, "0,1");
+  // Declared for OMPL's tools; the CLI, benchmarks and Python take the run's seed instead.
+  declareChecked(valid("seed", 0, kInf, "0: drawn from OMPL's RNG"), &JITstar::setSeed,
+                 &JITstar::getSeed, "");
 }
 
 void JITstar::declareProgressProperties() {

@@ -74,6 +74,26 @@ TEST(BenchParams, BadParamsNameTheParameterAndThePlanner) {
   EXPECT_THROW(configFromJson(config(5)), BenchError);
 }
 
+TEST(BenchParams, ValuesAreReadAsTheCliReadsThem) {
+  // Both ran: batches of 4294967291 samples, and JIT Edge on.
+  const std::string negative = resolveError({{"JITstar", {{"batch_size", -5}}}});
+  EXPECT_NE(negative.find("invalid value '-5' for parameter 'batch_size' of planner JITstar"),
+            std::string::npos)
+      << negative;
+  EXPECT_NE(negative.find("(valid: an integer in [1, 4294967295])"), std::string::npos) << negative;
+  const std::string off = resolveError({{"JITstar", {{"use_jit_edge", "off"}}}});
+  EXPECT_NE(off.find("invalid value 'off' for parameter 'use_jit_edge' of planner JITstar"),
+            std::string::npos)
+      << off;
+  // A JSON number with a fraction is not an integer.
+  const std::string fraction = resolveError({{"JITstar", {{"expansion_patience", 3.9}}}});
+  EXPECT_NE(fraction.find("invalid value '3.9' for parameter 'expansion_patience'"),
+            std::string::npos)
+      << fraction;
+  EXPECT_EQ(resolveError({{"JITstar", {{"use_jit_edge", "false"}, {"rewire_factor", 2}}}}),
+            "no error");
+}
+
 TEST(BenchParams, RunsUseThemAndTheRecordsAndLogsShowThem) {
   TempDir dir;
   const std::string file = dir.file("config.json"), out = dir.file("out");
