@@ -29,7 +29,8 @@ struct ParamSpec {
 };
 
 /** The spec of a parameter of C++ type T over the whole range of T (an integer type's
- *  limits, unsigned 64-bit ones up to the largest long long; every finite double). */
+ *  limits, unsigned 64-bit ones up to the largest long long; every finite double, or
+ *  float). */
 template <typename T>
 ParamSpec paramSpecOf(std::string name) {
   static_assert(std::is_arithmetic_v<T>, "a parameter is a number or a boolean");
@@ -49,6 +50,10 @@ ParamSpec paramSpecOf(std::string name) {
     s.kind = ParamKind::Real;
     s.lo = -std::numeric_limits<long double>::infinity();
     s.hi = std::numeric_limits<long double>::infinity();
+    if constexpr (sizeof(T) < sizeof(double)) {  // a float: its finite values
+      s.lo = -static_cast<long double>(std::numeric_limits<T>::max());
+      s.hi = static_cast<long double>(std::numeric_limits<T>::max());
+    }
   }
   return s;
 }

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "jitstar/JITstar.h"
 #include "jitstar/Problem.h"
@@ -152,6 +153,42 @@ TEST(Planners, BaselinesHavePdtParameters) {
   EXPECT_DOUBLE_EQ(ait->getRewireFactor(), 1.001);
   EXPECT_TRUE(ait->getUseKNearest());
   EXPECT_TRUE(ait->isPruningEnabled());
+}
+
+TEST(Planners, EveryParameterHasASpecAndItsDefaultIsValid) {
+  const auto si = space(4);
+  for (const auto& name : plannerNames()) {
+    const auto planner = makePlanner(name, si);
+    const auto specs = plannerParamSpecs(*planner);
+    std::vector<std::string> declared, specified;
+    planner->params().getParamNames(declared);
+    for (const auto& s : specs) specified.push_back(s.name);
+    EXPECT_EQ(specified, declared) << name;
+    for (const auto& s : specs) {
+      const std::string value = planner->params().getParam(s.name)->getValue();
+      EXPECT_NO_THROW(canonicalParamValue(s, value)) << name << " " << s.name << "=" << value;
+    }
+  }
+}
+
+TEST(Planners, OmplParametersTakeTheirTypesAndRanges) {
+  const auto spec = [](const std::string& planner, const std::string& param) {
+    for (const auto& s : plannerParamSpecs(*makePlanner(planner, space(2))))
+      if (s.name == param) return describeParamRange(s);
+    return std::string("none");
+  };
+  // OMPL's suggestions where they are the valid values.
+  EXPECT_EQ(spec("RRTsharp", "rejection_variant"), "an integer in [0, 3]");
+  EXPECT_EQ(spec("RRTsharp", "rejection_variant_alpha"), "a number in [0, 1]");
+  EXPECT_EQ(spec("BITstar", "use_k_nearest"), "0, 1, true or false");
+  // Ours where a suggestion is narrower than values in use (range 0:10000, AIT*'s
+  // samples_per_batch 1:1000, rewire_factor 1:2).
+  EXPECT_EQ(spec("RRTConnect", "range"), "a number in [0, inf); 0: automatic");
+  EXPECT_EQ(spec("AITstar", "samples_per_batch"), "an integer in [1, 9223372036854775807]");
+  EXPECT_EQ(spec("BITstar", "samples_per_batch"), "an integer in [1, 4294967295]");
+  EXPECT_EQ(spec("InformedRRTstar", "rewire_factor"), "a number in (0, inf)");
+  EXPECT_EQ(spec("InformedRRTstar", "goal_bias"), "a number in [0, 1]");
+  EXPECT_EQ(spec("ABITstar", "initial_inflation_factor"), "a number in [1, inf)");
 }
 
 }  // namespace
