@@ -124,8 +124,8 @@ std::uint64_t integerField(const nlohmann::json& j, const char* key, std::uint64
   return v.get<std::uint64_t>();
 }
 
-/** "params": {"PLANNER": {"name": value}}: values are numbers, booleans (1 or 0 to the
- *  planner) or strings, as the planner's ParamSet reads them. */
+/** "params": {"PLANNER": {"name": value}}: values are numbers (their JSON text), booleans
+ *  (1 or 0) or strings, read as --param reads them (setPlannerParams). */
 std::map<std::string, PlannerParams> paramsField(const nlohmann::json& j) {
   if (!j.is_object()) {
     throw BenchError(
