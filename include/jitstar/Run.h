@@ -56,9 +56,13 @@ struct RunRequest {
 /** Planner parameters by name (the planner's ParamSet: name -> value as text). */
 using PlannerParams = std::vector<std::pair<std::string, std::string>>;
 
-/** Sets each parameter through planner.params(); an unknown name or a value the
- *  parameter refuses throws BenchError naming the parameter and the planner (plannerName)
- *  and listing the planner's parameters. */
+/** Sets each parameter through planner.params(), as the canonical text of its value
+ *  (canonicalParamValue) once every value is read strictly by its spec
+ *  (plannerParamSpecs, Planners.h). An unknown name throws BenchError naming the
+ *  parameter and the planner (plannerName) and listing the planner's parameters; an
+ *  invalid value one naming the parameter, the planner, the value and the valid range,
+ *  with nothing set; so does `seed` (the run's own setting). Implemented in
+ *  src/bench/PlannerParams.cpp. */
 void setPlannerParams(ompl::base::Planner& planner, const std::string& plannerName,
                       const PlannerParams& params);
 
