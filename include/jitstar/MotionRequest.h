@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,14 +24,31 @@ struct MotionRequest {
   std::vector<std::pair<std::string, double>> start;  ///< start_state.joint_state
   std::vector<std::pair<std::string, double>> goal;   ///< goal_constraints[0].joint_constraints
   std::vector<PoseTarget> poseGoal;  ///< goal_constraints[0]'s pose constraints, per link
+  /** group_name: the SRDF group to plan (RobotModel::selectGroup); empty: the robot's
+   *  default arms. */
+  std::string groupName;
+  /** planner_id as written (empty when absent); plannerForId maps it to a planner. */
+  std::string plannerId;
+  /** allowed_planning_time in seconds: finite and > 0 when given. */
+  std::optional<double> allowedPlanningTime;
+  /** num_planning_attempts: an integer >= 1 when given. */
+  std::optional<unsigned> numPlanningAttempts;
 };
 MotionRequest loadRequest(const std::string& path);
+
+/** The planner a MoveIt planner_id names among `planners`: an exact name, or a MoveIt id
+ *  of the form NAME followed by "kConfigDefault" (RRTConnectkConfigDefault: RRTConnect),
+ *  compared without regard to case. Empty when it names none. */
+std::string plannerForId(const std::string& plannerId, const std::vector<std::string>& planners);
 MotionRequest requestFromYaml(const std::string& text, const std::string& source = "request");
 
-/** Start and goal in the robot's coordinates. Every state coordinate must be given by
+/** Start and goal in the robot's coordinates. A non-empty group_name first selects that
+ *  SRDF group's joints as the planned ones (RobotModel::selectGroup; an unknown group is
+ *  an error). Every state coordinate must be given by
  *  the start and by a joint-space goal; names the robot does not know are an error; start values of
  *  joints that are no state coordinates (fingers, head) set the robot's fixed values when
- *  movable in the model and are ignored when fixed. Such joints do not move during the
+ *  movable in the model (within the joint's limits, else an error naming it; a mimic joint's
+ *  value must be the one it follows) and are ignored when fixed. Such joints do not move during the
  *  plan, so a goal value for one must equal its start value (or, when the start does not
  *  name it, the model's value): anything else is an error. A pose goal's links must be
  *  arm tips (or fixed to one), one per arm, in the robot's world frame. Throws

@@ -86,6 +86,9 @@ struct PlanOptions {
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
   // Both.
   std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)
+  /** The planner; empty: a robot request's planner_id (a planner name or a MoveIt id such
+   *  as RRTConnectkConfigDefault; one naming no planner is refused), else JITstar. A
+   *  planner given here wins over planner_id (a warning says so when they differ). */
   std::string planner{"JITstar"};
   std::optional<double> time;                 ///< seconds (default 0.3)
   std::optional<std::int64_t> maxIterations;  ///< at least 1

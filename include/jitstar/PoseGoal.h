@@ -82,12 +82,16 @@ struct PoseGoalOptions {
 
 /** The configurations whose end effectors are within every target's tolerances.
  *  sampleGoal solves IK from seeds (the given ones first, then random configurations
- *  within the limits), keeps valid solutions (within limits, `valid`) with sigma_min at
- *  least options.minSigma, and improves each by x*_goal. The first sample is found in
- *  the constructor, which throws std::runtime_error ("unreachable") when no attempt
- *  succeeds; later failures repeat an earlier sample. distanceGoal is the sum over the
- *  arms of how far the position and the axis errors exceed their tolerances (0 inside).
- *  Samples are deterministic for a seed. */
+ *  within the limits) towards the targets' centres (the first attempt for the first
+ *  sample) or towards poses drawn within the tolerances (position uniform in the
+ *  sphere, per-axis angles uniform within 0.9 of each tolerance); a seed already within
+ *  the tolerances needs no IK. It keeps valid solutions (within limits, `valid`) with
+ *  sigma_min at least options.minSigma, and improves each by x*_goal. The first sample
+ *  is found in the constructor, which throws std::runtime_error ("unreachable", with
+ *  how many IK solutions collided) when no attempt succeeds; later failures repeat an
+ *  earlier sample. distanceGoal is the sum over the arms of how far the position and the
+ *  axis errors exceed their tolerances (0 inside). Samples are deterministic for a
+ *  seed. */
 class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
  public:
   PoseGoalRegion(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const RobotModel> model,
@@ -124,6 +128,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
   std::vector<PoseTarget> targets_;
   std::vector<std::size_t> arms_;
   std::vector<Eigen::Isometry3d> tipTargets_;  ///< each target as a pose of its arm's tip
+  std::vector<Eigen::Isometry3d> tipOffsets_;  ///< each target link's pose in its tip's frame
   ConfigurationValidityFn valid_;
   PoseGoalOptions options_;
   std::vector<Eigen::VectorXd> initialSeeds_;
@@ -131,6 +136,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
   mutable std::vector<Eigen::VectorXd> found_;
   mutable std::mt19937 rng_;
   mutable std::size_t failed_{0};
+  mutable std::size_t colliding_{0};  ///< failed attempts whose IK solution collided
   mutable bool sampledFirst_{false};  ///< the constructor's sample was handed out
   mutable std::mutex mutex_;
 };

@@ -23,6 +23,11 @@ class RobotError : public std::runtime_error {
  *  is an error naming the file. */
 constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t{64} << 20;
 
+/** The largest joint limit a robot description may give, in magnitude (radians for a
+ *  revolute joint, metres for a prismatic one): a limit that is not finite, beyond this
+ *  bound, or a lower limit above the upper one is an error naming the joint. */
+constexpr double kMaxJointLimit = 1e4;
+
 /** How RobotModel::fromUrdf treats collision geometry it cannot check. */
 struct UrdfLoadOptions {
   /** A link whose collision geometry is a mesh, box or cylinder and has no <sphere> has no
@@ -63,6 +68,10 @@ class RobotModel {
     int coordinate{-1};             ///< index into q, -1 when not a state coordinate
     double fixedValue{0.0};         ///< joint value used when coordinate == -1
     double lower{0.0}, upper{0.0};  ///< joint limits (movable joints)
+    /** A URDF <mimic> joint: never a state coordinate, its value is mimicMultiplier *
+     *  (the value of joint mimicJoint) + mimicOffset. Empty: an ordinary joint. */
+    std::string mimicJoint;
+    double mimicMultiplier{1.0}, mimicOffset{0.0};
     std::vector<LinkSphere> spheres;
   };
 
@@ -74,7 +83,13 @@ class RobotModel {
    *  <collision> element must load (a sphere radius or origin that is not a finite number
    *  is an error naming the link, where urdfdom would only drop the element), and a link
    *  with only non-sphere collision geometry is an error (see UrdfLoadOptions). SRDF
-   *  <disable_collisions> pairs naming links the URDF lacks are skipped with a warning. */
+   *  <disable_collisions> pairs naming links the URDF lacks are skipped with a warning, and
+   *  an SRDF that disables every pair of links with collision spheres warns that no self
+   *  collisions are checked. Joint limits must be finite, within kMaxJointLimit, lower <=
+   *  upper. A continuous joint is bounded to [-pi, pi] (a warning names it: a motion
+   *  across +-pi goes the long way round). A <mimic> joint follows its master when the
+   *  master is not planned (a finger held at its request value); a mimic of a planned
+   *  joint is an error naming both. SRDF <group>s are kept for selectGroup. */
   static RobotModel fromUrdf(const std::string& urdfPath, const std::string& srdfPath = "",
                              std::vector<ArmSpec> arms = {}, const UrdfLoadOptions& options = {});
   /** A serial arm from a DH table in YAML or JSON:
@@ -85,7 +100,8 @@ class RobotModel {
   /** Presets from the shared data directory (sharedDataDirectory, DataFiles.h: env
    *  JITSTAR_DATA_DIR, else an installed jitstar's share/jitstar/data, else the build's
    *  ../shared/data): Panda (7 DOF), two Pandas facing each other `separation`
-   *  apart along x (14 DOF, joint names prefixed left_/right_), Baxter (14 DOF). */
+   *  apart along x (14 DOF, joint names prefixed left_/right_; groups left_panda_arm,
+   *  right_panda_arm and dual_arm, both arms), Baxter (14 DOF). */
   static RobotModel panda();
   static RobotModel twoPandas(double separation = 0.8);
   static RobotModel baxter();
@@ -142,9 +158,19 @@ class RobotModel {
     return disabled_;
   }
   bool collisionDisabled(std::size_t a, std::size_t b) const;
-  /** Sets the value of a joint that is not a state coordinate (e.g. a finger). Returns
-   *  false when the joint is fixed in the model; throws for unknown or state joints. */
+  /** Sets the value of a joint that is not a state coordinate (e.g. a finger); the joints
+   *  that mimic it follow. Returns false when the joint is fixed in the model; throws for
+   *  unknown or state joints and for a mimic joint (its value follows its master). */
   bool setFixedJointValue(const std::string& jointName, double value);
+  /** The SRDF groups (fromUrdf with an SRDF), by name. */
+  std::vector<std::string> groupNames() const;
+  /** Plans the joints of the SRDF group `group` only: its chains become the arms (a
+   *  <chain>'s base and tip; <joint>s and <link>s: each run of consecutive movable joints
+   *  from the parent link of its first joint to the child of its last, extended to the
+   *  deepest listed link below it and along single fixed children; <group> members
+   *  joined). The other joints keep fixed values (0 unless set). Throws RobotError for an
+   *  unknown group (listing the groups) or a group that makes no arm. */
+  void selectGroup(const std::string& group);
   /** True when the name is a joint of the model (state coordinate or not). */
   bool hasJoint(const std::string& jointName) const;
 
@@ -170,6 +196,8 @@ class RobotModel {
   friend class ArmKinematics;
 
   void checkState(const Eigen::VectorXd& q) const;
+  /** Sets every mimic joint's value from its master's. */
+  void followMimics();
   const ArmChain& chain(std::size_t arm) const;
 
   std::string name_;
@@ -181,6 +209,13 @@ class RobotModel {
   std::vector<unsigned char> disabledMatrix_;  ///< links x links
   std::vector<std::string> worldFrames_;
   std::vector<std::string> warnings_;
+  /** SRDF groups: the arms each makes, or why it makes none (an error message). */
+  struct Group {
+    std::vector<ArmSpec> arms;
+    std::string error;
+  };
+  std::vector<std::pair<std::string, Group>> groups_;
+  std::vector<std::pair<std::string, std::string>> namedDisabled_;  ///< SRDF pairs, by name
 };
 
 }  // namespace jitstar

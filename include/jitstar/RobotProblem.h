@@ -22,8 +22,11 @@ namespace jitstar {
  *  and goal, path-length objective. A pose goal becomes a
  *  PoseGoalRegion (IK solutions that are collision-free and within the limits, improved
  *  by x*_goal as poseGoalOptions say; IK starts from poseGoalSeeds, then from the start,
- *  then from random configurations). Throws SceneError when start or goal are outside the limits
- *  or in collision (naming the contact), when a pose goal has no valid IK solution, or
+ *  then from random configurations); a start already within every target's tolerances
+ *  is the goal itself (a joint goal at the start: a path of length 0, poseGoal stays
+ *  null). Throws SceneError when start or goal are outside the limits
+ *  or in collision (naming the contact), when a pose goal has no valid IK solution (naming
+ *  the contact of a seed that collides, such as --goal-as-pose's joint goal), or
  *  when a scene object is in a frame that is not the robot's world frame
  *  (requireWorldFrame). */
 struct RobotProblem {

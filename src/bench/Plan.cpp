@@ -192,6 +192,37 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
   return d;
 }
 
+/** The planner of a plan: options.planner when given (a request's different planner_id is
+ *  then not used, with a warning); when empty, the robot request's planner_id (a planner
+ *  name or a MoveIt id, plannerForId; one that names no planner is refused), else
+ *  JITstar. */
+std::string choosePlanner(const PlanOptions& o, const PlanHooks& hooks) {
+  if (!o.robotGiven() || o.request.empty()) return o.planner.empty() ? "JITstar" : o.planner;
+  std::string id;
+  try {
+    id = loadRequest(o.request).plannerId;
+  } catch (const SceneError& e) {
+    throw PlanError(e.what());
+  }
+  const std::vector<std::string> names = plannerNames();
+  const std::string named = id.empty() ? std::string() : plannerForId(id, names);
+  if (!o.planner.empty()) {
+    if (!id.empty() && named != o.planner && hooks.warn) {
+      hooks.warn("request '" + o.request + "': planner_id '" + id +
+                 "' is not used: the planner is '" + o.planner + "' (--planner, default JITstar)");
+    }
+    return o.planner;
+  }
+  if (id.empty()) return "JITstar";
+  if (named.empty()) {
+    std::string valid;
+    for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
+    throw PlanError("request '" + o.request + "': planner_id '" + printable(id) +
+                    "' names no planner (valid planners: " + valid + ")");
+  }
+  return named;
+}
+
 /** --param NAME=VALUE texts as (name, value) pairs. */
 PlannerParams parseParams(const std::vector<std::string>& texts) {
   PlannerParams params;
@@ -272,37 +303,38 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
     result.problem = makeProblem(o.type, static_cast<std::size_t>(o.dimension), result.seed);
   }
   // Fail on an unknown planner name before doing any work.
+  const std::string planner = choosePlanner(o, hooks);
   {
     const auto names = plannerNames();
-    if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
+    if (std::find(names.begin(), names.end(), planner) == names.end()) {
       std::string valid;
       for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-      throw PlanError("unknown planner '" + o.planner + "' (valid planners: " + valid + ")");
+      throw PlanError("unknown planner '" + planner + "' (valid planners: " + valid + ")");
     }
   }
   // Parameters are checked on a fresh planner before planning (an unknown name or a value
   // the planner refuses is an error naming both).
   const PlannerParams params = parseParams(o.params);
-  checkPlannerParams(o.planner, params);
+  checkPlannerParams(planner, params);
   if (hooks.checked) hooks.checked(result.problem);
 
   RunRequest request;
-  request.planner = o.planner;
+  request.planner = planner;
   request.seed = result.seed;
   request.timeLimit = result.timeLimit;
   request.maxIterations = result.maxIterations;
   request.params = params;
   if (o.robotGiven()) {
-    RobotPlanDetails d = prepareRobot(o, o.planner, hooks);
+    RobotPlanDetails d = prepareRobot(o, planner, hooks);
     d.run = runRobotPlanner(d.instance, request);
     result.record = d.run.record;
-    result.json = robotJson(o, o.planner, result.seed, d);
+    result.json = robotJson(o, planner, result.seed, d);
     result.robot = std::move(d);
     return result;
   }
   request.inspect = hooks.inspect;
   result.record = runPlanner(result.problem, request);
-  result.json = abstractJson(result.problem, o.planner, result.seed, result.record);
+  result.json = abstractJson(result.problem, planner, result.seed, result.record);
   return result;
 }
 

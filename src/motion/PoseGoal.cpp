@@ -58,6 +58,39 @@ Eigen::Vector3d axisErrors(const Eigen::Matrix3d& diff, OrientationParameterizat
   return xyz;
 }
 
+/** Samples aim this far inside the tolerances, so that the IK's residual stays within. */
+constexpr double kToleranceShare = 0.9;
+
+/** A pose of a target's link within its tolerances: the position uniform in the sphere
+ *  region, the orientation turned by per-axis angles uniform within the tolerances (in the
+ *  target's parameterization; each at most pi). */
+Eigen::Isometry3d sampleLinkTarget(const PoseTarget& t, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::Vector3d offset;
+  do {
+    offset = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+  } while (offset.squaredNorm() > 1.0);
+  Eigen::Vector3d angles;
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    angles[i] = kToleranceShare * std::min(t.orientationTolerance[i], M_PI) * unit(rng);
+  }
+  Eigen::Matrix3d turn;
+  if (t.parameterization == OrientationParameterization::RotationVector) {
+    const double angle = angles.norm();
+    turn = angle > 0.0 ? Eigen::AngleAxisd(angle, angles / angle).toRotationMatrix()
+                       : Eigen::Matrix3d::Identity();
+  } else {
+    turn = (Eigen::AngleAxisd(angles[0], Eigen::Vector3d::UnitX()) *
+            Eigen::AngleAxisd(angles[1], Eigen::Vector3d::UnitY()) *
+            Eigen::AngleAxisd(angles[2], Eigen::Vector3d::UnitZ()))
+               .toRotationMatrix();
+  }
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = t.orientation.toRotationMatrix() * turn;
+  pose.translation() = t.position + kToleranceShare * t.positionTolerance * offset;
+  return pose;
+}
+
 }  // namespace
 
 std::vector<std::size_t> resolvePoseTargets(const RobotModel& model,
@@ -149,6 +182,7 @@ PoseGoalRegion::PoseGoalRegion(const ompl::base::SpaceInformationPtr& si,
     linkTarget.linear() = targets_[i].orientation.toRotationMatrix();
     linkTarget.translation() = targets_[i].position;
     tipTargets_.push_back(linkTarget * offset.inverse());
+    tipOffsets_.push_back(offset);
   }
   for (auto& s : seeds_)
     if (s.size() != static_cast<Eigen::Index>(model_->dof()) || !s.allFinite())
@@ -166,8 +200,13 @@ void PoseGoalRegion::findFirst() {
   if (!solve(q)) {
     std::string links;
     for (const auto& t : targets_) links += (links.empty() ? "" : ", ") + t.link;
-    throw std::runtime_error("pose goal for " + links + ": unreachable (no valid IK solution in " +
-                             std::to_string(options_.ikAttempts) + " attempts)");
+    std::string why =
+        "no valid IK solution in " + std::to_string(options_.ikAttempts) + " attempts";
+    if (colliding_ > 0) {
+      why += "; " + std::to_string(colliding_) + " of them reached the pose in collision (with " +
+             "the scene or the robot itself)";
+    }
+    throw std::runtime_error("pose goal for " + links + ": unreachable (" + why + ")");
   }
   found_.push_back(q);
 }
@@ -185,6 +224,7 @@ void PoseGoalRegion::restart(bool optimise, std::uint32_t seed) {
   seeds_ = initialSeeds_;
   found_.clear();
   failed_ = 0;
+  colliding_ = 0;
   sampledFirst_ = false;
   findFirst();
 }
@@ -240,10 +280,29 @@ bool PoseGoalRegion::solve(Eigen::VectorXd& q) const {
       for (Eigen::Index j = 0; j < q.size(); ++j)
         q[j] = std::uniform_real_distribution<double>(lower[j], upper[j])(rng_);
     }
-    if (!projectToPoses(*model_, arms_, tipTargets_, q, options_.ikIterations, options_.ikTolerance,
-                        true) ||
-        !model_->withinLimits(q) || (valid_ && !valid_(q))) {
+    // A configuration already within the tolerances (a seed such as the start, or a random
+    // one in a wide region) needs no IK.
+    bool reached = model_->withinLimits(q);
+    for (const PoseError& e : errors(q)) reached = reached && e.within;
+    if (!reached) {
+      // The first attempt aims at the targets' centres; later ones at poses drawn within
+      // the tolerances, so that the samples cover the goal region, not one pose of it.
+      std::vector<Eigen::Isometry3d> aims = tipTargets_;
+      if (attempt > 0 || !found_.empty()) {
+        for (std::size_t i = 0; i < targets_.size(); ++i) {
+          aims[i] = sampleLinkTarget(targets_[i], rng_) * tipOffsets_[i].inverse();
+        }
+      }
+      if (!projectToPoses(*model_, arms_, aims, q, options_.ikIterations, options_.ikTolerance,
+                          true) ||
+          !model_->withinLimits(q)) {
+        ++failed_;
+        continue;
+      }
+    }
+    if (valid_ && !valid_(q)) {
       ++failed_;
+      ++colliding_;
       continue;
     }
     GoalOptimisationOptions opt = options_.optimisation;

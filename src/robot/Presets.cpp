@@ -56,7 +56,12 @@ RobotModel RobotModel::twoPandas(double separation) {
   left.translation().x() = -0.5 * separation;
   Eigen::Isometry3d right(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
   right.translation().x() = 0.5 * separation;
-  return combine({p, p}, {left, right}, {"left_", "right_"});
+  RobotModel m = combine({p, p}, {left, right}, {"left_", "right_"});
+  // Both arms (the group the two-Panda tasks' requests name).
+  Group both;
+  for (const ArmChain& c : m.arms_) both.arms.push_back(c.spec);
+  m.groups_.emplace_back("dual_arm", std::move(both));
+  return m;
 }
 
 RobotModel RobotModel::baxter() {

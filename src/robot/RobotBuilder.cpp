@@ -1,8 +1,10 @@
 #include "robot/RobotBuilder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace jitstar {
 
@@ -18,7 +20,105 @@ std::vector<std::vector<std::size_t>> childrenOf(const std::vector<Link>& links)
   return children;
 }
 
+/** A joint the planner may move: not fixed, and no mimic of another joint. */
+bool movable(const Link& l) {
+  return l.type != RobotModel::JointType::Fixed && l.mimicJoint.empty();
+}
+
+/** The limits of a movable joint: finite, within kMaxJointLimit, lower <= upper. */
+void checkLimits(const Link& l) {
+  if (l.type == RobotModel::JointType::Fixed) return;
+  const bool finite = std::isfinite(l.lower) && std::isfinite(l.upper);
+  if (finite && std::abs(l.lower) <= kMaxJointLimit && std::abs(l.upper) <= kMaxJointLimit &&
+      l.lower <= l.upper) {
+    return;
+  }
+  std::ostringstream os;
+  os.precision(17);
+  os << "joint '" << l.jointName << "' has limits [" << l.lower << ", " << l.upper << "]: ";
+  if (!finite || std::abs(l.lower) > kMaxJointLimit || std::abs(l.upper) > kMaxJointLimit) {
+    os << "limits must be finite and at most " << kMaxJointLimit << " in magnitude";
+  } else {
+    os << "the lower limit is above the upper limit";
+  }
+  throw RobotError(os.str());
+}
+
+/** The tip of a chain ending at link `last`: followed along single fixed children. */
+std::size_t extendTip(const std::vector<Link>& links,
+                      const std::vector<std::vector<std::size_t>>& children, std::size_t tip) {
+  while (children[tip].size() == 1 &&
+         links[children[tip][0]].type == RobotModel::JointType::Fixed) {
+    tip = children[tip][0];
+  }
+  return tip;
+}
+
 }  // namespace
+
+std::vector<ArmSpec> RobotBuilder::groupArms(const std::vector<Link>& links,
+                                             const std::vector<std::string>& joints,
+                                             const std::vector<std::string>& linkNames) {
+  const auto children = childrenOf(links);
+  std::set<std::size_t> inGroup;  // links whose (movable) joint is in the group
+  std::set<std::size_t> listed;   // links named by the group
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const Link& l = links[i];
+    const bool joint = std::find(joints.begin(), joints.end(), l.jointName) != joints.end() &&
+                       !l.jointName.empty();
+    const bool link = std::find(linkNames.begin(), linkNames.end(), l.name) != linkNames.end();
+    if (link) listed.insert(i);
+    if ((joint || link) && movable(l)) inGroup.insert(i);
+  }
+  for (const std::string& j : joints) {
+    if (std::none_of(links.begin(), links.end(), [&](const Link& l) { return l.jointName == j; })) {
+      throw RobotError("joint '" + j + "' is not a joint of the robot");
+    }
+  }
+  for (const std::string& n : linkNames) {
+    if (std::none_of(links.begin(), links.end(), [&](const Link& l) { return l.name == n; })) {
+      throw RobotError("link '" + n + "' is not a link of the robot");
+    }
+  }
+  /** The nearest ancestor link (or itself excluded) whose joint is movable, -1 if none. */
+  const auto movableAbove = [&](std::size_t i) {
+    for (int k = links[i].parent; k >= 0; k = links[static_cast<std::size_t>(k)].parent) {
+      if (movable(links[static_cast<std::size_t>(k)])) return k;
+    }
+    return -1;
+  };
+  std::vector<ArmSpec> arms;
+  for (const std::size_t bottom : inGroup) {
+    const bool hasBelow = std::any_of(inGroup.begin(), inGroup.end(), [&](std::size_t o) {
+      return movableAbove(o) == static_cast<int>(bottom);
+    });
+    if (hasBelow) continue;
+    std::size_t top = bottom;
+    for (int up = movableAbove(top); up >= 0 && inGroup.count(static_cast<std::size_t>(up));
+         up = movableAbove(top)) {
+      top = static_cast<std::size_t>(up);
+    }
+    const int base = links[top].parent;
+    if (base < 0) continue;  // a root link has no joint
+    // The tip: the deepest listed link below `bottom` across fixed joints only.
+    std::size_t tip = bottom;
+    for (const std::size_t l : listed) {
+      if (l <= tip) continue;
+      bool below = false;
+      for (int k = static_cast<int>(l); k >= 0; k = links[static_cast<std::size_t>(k)].parent) {
+        if (static_cast<std::size_t>(k) == tip) {
+          below = true;
+          break;
+        }
+        if (links[static_cast<std::size_t>(k)].type != RobotModel::JointType::Fixed) break;
+      }
+      if (below) tip = l;
+    }
+    if (tip == bottom) tip = extendTip(links, children, tip);
+    arms.push_back({links[static_cast<std::size_t>(base)].name, links[tip].name});
+  }
+  return arms;
+}
 
 std::vector<ArmSpec> RobotBuilder::detectArms(const std::vector<Link>& links) {
   const auto children = childrenOf(links);
@@ -28,17 +128,13 @@ std::vector<ArmSpec> RobotBuilder::detectArms(const std::vector<Link>& links) {
     if (!children[leaf].empty()) continue;
     std::vector<std::size_t> joints;
     for (int i = static_cast<int>(leaf); i >= 0; i = links[static_cast<std::size_t>(i)].parent) {
-      if (links[static_cast<std::size_t>(i)].type != RobotModel::JointType::Fixed) {
+      if (movable(links[static_cast<std::size_t>(i)])) {
         joints.push_back(static_cast<std::size_t>(i));
       }
     }
     if (joints.empty()) continue;
     std::reverse(joints.begin(), joints.end());
-    std::size_t tip = joints.back();
-    while (children[tip].size() == 1 &&
-           links[children[tip][0]].type == RobotModel::JointType::Fixed) {
-      tip = children[tip][0];
-    }
+    const std::size_t tip = extendTip(links, children, joints.back());
     const int baseParent = links[joints.front()].parent;
     const std::size_t base = baseParent >= 0 ? static_cast<std::size_t>(baseParent) : 0;
     chains.emplace(joints, ArmSpec{links[base].name, links[tip].name});
@@ -75,6 +171,7 @@ RobotModel RobotBuilder::build(std::string name, std::vector<Link> links,
       throw RobotError("duplicate link name '" + links[i].name + "'");
     }
     links[i].coordinate = -1;
+    checkLimits(links[i]);
   }
   const auto find = [&](const std::string& link, const char* what) {
     const auto it = byName.find(link);
@@ -98,7 +195,7 @@ RobotModel RobotBuilder::build(std::string name, std::vector<Link> links,
     int i = static_cast<int>(chain.tip);
     for (; i >= 0 && static_cast<std::size_t>(i) != chain.base;
          i = links[static_cast<std::size_t>(i)].parent) {
-      if (links[static_cast<std::size_t>(i)].type != RobotModel::JointType::Fixed) {
+      if (movable(links[static_cast<std::size_t>(i)])) {
         chain.jointLinks.push_back(static_cast<std::size_t>(i));
       }
     }
@@ -119,15 +216,32 @@ RobotModel RobotBuilder::build(std::string name, std::vector<Link> links,
     for (const std::size_t j : chain.jointLinks) {
       Link& l = links[j];
       if (l.coordinate >= 0) continue;  // shared by an earlier arm
-      if (!(l.lower <= l.upper)) {
-        throw RobotError("joint '" + l.jointName + "' has lower limit above upper limit");
-      }
       l.coordinate = static_cast<int>(m.jointNames_.size());
       m.jointNames_.push_back(l.jointName);
       lower.push_back(l.lower);
       upper.push_back(l.upper);
     }
     m.arms_.push_back(std::move(chain));
+  }
+  // Mimic joints follow a master that is held (not planned): a planned master would move
+  // them within a motion, which the checkers do not model.
+  for (const Link& l : links) {
+    if (l.mimicJoint.empty() || l.type == RobotModel::JointType::Fixed) continue;
+    const auto master = std::find_if(links.begin(), links.end(),
+                                     [&](const Link& o) { return o.jointName == l.mimicJoint; });
+    if (master == links.end()) {
+      throw RobotError("joint '" + l.jointName + "' mimics '" + l.mimicJoint +
+                       "', which is not a joint of robot '" + m.name_ + "'");
+    }
+    if (!master->mimicJoint.empty()) {
+      throw RobotError("joint '" + l.jointName + "' mimics '" + l.mimicJoint +
+                       "', itself a mimic joint (mimic chains are not supported)");
+    }
+    if (master->coordinate >= 0) {
+      throw RobotError("joint '" + l.jointName + "' mimics '" + l.mimicJoint +
+                       "', a planned joint: mimic joints of planned joints are not supported "
+                       "(the collision checker would not move them with their master)");
+    }
   }
   m.lower_ = Eigen::Map<Eigen::VectorXd>(lower.data(), static_cast<Eigen::Index>(lower.size()));
   m.upper_ = Eigen::Map<Eigen::VectorXd>(upper.data(), static_cast<Eigen::Index>(upper.size()));
@@ -164,6 +278,7 @@ RobotModel RobotBuilder::build(std::string name, std::vector<Link> links,
     m.disabledMatrix_[a * n + b] = 1;
     m.disabledMatrix_[b * n + a] = 1;
   }
+  m.followMimics();
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "jitstar/Robot.h"
+#include "robot/RobotBuilder.h"
 
 namespace jitstar {
 
@@ -105,10 +106,64 @@ bool RobotModel::setFixedJointValue(const std::string& jointName, double value) 
       throw RobotError("joint '" + jointName + "' is a state coordinate, not a fixed joint");
     }
     if (l.type == JointType::Fixed) return false;
+    if (!l.mimicJoint.empty()) {
+      throw RobotError("joint '" + jointName + "' mimics '" + l.mimicJoint +
+                       "': its value follows that joint's");
+    }
     l.fixedValue = value;
+    followMimics();
     return true;
   }
   throw RobotError("'" + jointName + "' is not a joint of robot '" + name_ + "'");
+}
+
+void RobotModel::followMimics() {
+  for (Link& l : links_) {
+    if (l.mimicJoint.empty() || l.type == JointType::Fixed) continue;
+    for (const Link& master : links_) {
+      if (master.jointName == l.mimicJoint) {
+        l.fixedValue = l.mimicMultiplier * master.fixedValue + l.mimicOffset;
+        break;
+      }
+    }
+  }
+}
+
+std::vector<std::string> RobotModel::groupNames() const {
+  std::vector<std::string> out;
+  for (const auto& g : groups_) out.push_back(g.first);
+  return out;
+}
+
+void RobotModel::selectGroup(const std::string& group) {
+  const auto it =
+      std::find_if(groups_.begin(), groups_.end(), [&](const auto& g) { return g.first == group; });
+  if (it == groups_.end()) {
+    std::string names;
+    for (const auto& g : groups_) names += (names.empty() ? "" : ", ") + g.first;
+    throw RobotError("robot '" + name_ + "' has no group '" + group + "' (" +
+                     (names.empty() ? std::string("it has no SRDF groups") : "groups: " + names) +
+                     ")");
+  }
+  const Group& g = it->second;
+  if (!g.error.empty()) throw RobotError("group '" + group + "': " + g.error);
+  std::vector<std::pair<std::string, std::string>> disabled;
+  for (const auto& [a, b] : disabled_) disabled.emplace_back(links_[a].name, links_[b].name);
+  RobotModel m;
+  try {
+    m = RobotBuilder::build(name_, links_, g.arms, disabled);
+  } catch (const RobotError& e) {
+    throw RobotError("group '" + group + "': " + e.what());
+  }
+  // A group of the planned joints (in any order) leaves the model as it is.
+  std::vector<std::string> mine = jointNames_, theirs = m.jointNames_;
+  std::sort(mine.begin(), mine.end());
+  std::sort(theirs.begin(), theirs.end());
+  if (mine == theirs) return;
+  m.worldFrames_ = worldFrames_;
+  m.warnings_ = warnings_;
+  m.groups_ = groups_;
+  *this = std::move(m);
 }
 
 namespace {
@@ -213,6 +268,7 @@ RobotModel RobotModel::combine(const std::vector<RobotModel>& models,
     for (Link l : r.links_) {
       l.name = prefixes[m] + l.name;
       if (!l.jointName.empty()) l.jointName = prefixes[m] + l.jointName;
+      if (!l.mimicJoint.empty()) l.mimicJoint = prefixes[m] + l.mimicJoint;
       if (l.parent < 0) {
         l.origin = basePoses[m] * l.origin;
       } else {
@@ -245,6 +301,13 @@ RobotModel RobotModel::combine(const std::vector<RobotModel>& models,
           std::any_of(r.links_.begin(), r.links_.end(), [&](const Link& l) { return l.name == f; });
       const std::string frame = isLink ? prefixes[m] + f : f;
       if ((!isLink || unmoved) && !out.isWorldFrame(frame)) out.worldFrames_.push_back(frame);
+    }
+    for (auto [name, group] : r.groups_) {
+      for (ArmSpec& a : group.arms) {
+        a.baseLink = prefixes[m] + a.baseLink;
+        a.tipLink = prefixes[m] + a.tipLink;
+      }
+      out.groups_.emplace_back(prefixes[m] + name, std::move(group));
     }
     for (const std::string& w : r.warnings_)
       out.warnings_.push_back(prefixes[m] + r.name_ + ": " + w);

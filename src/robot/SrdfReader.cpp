@@ -39,6 +39,35 @@ SrdfContents readSrdf(const std::string& path) {
     }
     out.virtualJoints.push_back({name ? name : "", parent, child});
   }
+  for (const TiXmlElement* e = robot->FirstChildElement("group"); e;
+       e = e->NextSiblingElement("group")) {
+    const char* name = e->Attribute("name");
+    if (!name || !*name) throw RobotError("SRDF '" + path + "': <group> without a name");
+    SrdfContents::Group g;
+    g.name = name;
+    const std::string where = "SRDF '" + path + "': group '" + g.name + "'";
+    for (const TiXmlElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
+      const std::string kind = m->Value();
+      if (kind == "chain") {
+        const char* base = m->Attribute("base_link");
+        const char* tip = m->Attribute("tip_link");
+        if (!base || !tip) throw RobotError(where + ": <chain> without base_link/tip_link");
+        g.chains.emplace_back(base, tip);
+        continue;
+      }
+      if (kind != "joint" && kind != "link" && kind != "group") continue;  // not a member
+      const char* member = m->Attribute("name");
+      if (!member) throw RobotError(where + ": <" + kind + "> without a name");
+      if (kind == "joint") {
+        g.joints.emplace_back(member);
+      } else if (kind == "link") {
+        g.links.emplace_back(member);
+      } else {
+        g.subgroups.emplace_back(member);
+      }
+    }
+    out.groups.push_back(std::move(g));
+  }
   return out;
 }
 

@@ -15,6 +15,13 @@ struct SrdfContents {
     std::string name, parentFrame, childLink;
   };
   std::vector<VirtualJoint> virtualJoints;
+  /** <group>: its <chain>s (base, tip), <joint>s, <link>s and member <group>s, by name. */
+  struct Group {
+    std::string name;
+    std::vector<std::pair<std::string, std::string>> chains;
+    std::vector<std::string> joints, links, subgroups;
+  };
+  std::vector<Group> groups;
 };
 
 /** Reads an SRDF file (readInputFile limits); throws RobotError naming the file. */

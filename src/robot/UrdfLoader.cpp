@@ -3,6 +3,7 @@
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -32,7 +33,7 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
  *  link to itself, which would otherwise recurse without end. */
 void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
              const std::map<std::string, LinkCollisions>& collisions, std::vector<Link>& links,
-             std::set<const urdf::Link*>& seen) {
+             std::set<const urdf::Link*>& seen, std::vector<std::string>& continuous) {
   if (!seen.insert(ul.get()).second) {
     throw RobotError("link '" + ul->name + "' is its own ancestor (a joint loop)");
   }
@@ -57,6 +58,7 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
         if (j->type == urdf::Joint::CONTINUOUS) {
           l.lower = -M_PI;
           l.upper = M_PI;
+          continuous.push_back("'" + j->name + "'");
         } else if (j->limits) {
           l.lower = j->limits->lower;
           l.upper = j->limits->upper;
@@ -67,6 +69,14 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
       default:
         throw RobotError("joint '" + j->name + "' is floating or planar (not supported)");
     }
+    if (j->mimic && l.type != RobotModel::JointType::Fixed) {
+      l.mimicJoint = j->mimic->joint_name;
+      l.mimicMultiplier = j->mimic->multiplier;
+      l.mimicOffset = j->mimic->offset;
+      if (!(std::isfinite(l.mimicMultiplier) && std::isfinite(l.mimicOffset))) {
+        throw RobotError("joint '" + j->name + "': <mimic> multiplier or offset not finite");
+      }
+    }
   }
   if (!l.origin.matrix().allFinite()) {
     throw RobotError("joint '" + l.jointName + "' has an origin that is not finite");
@@ -75,7 +85,9 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
   if (c != collisions.end()) l.spheres = c->second.spheres;
   const int self = static_cast<int>(links.size());
   links.push_back(std::move(l));
-  for (const auto& child : ul->child_links) addLink(child, self, collisions, links, seen);
+  for (const auto& child : ul->child_links) {
+    addLink(child, self, collisions, links, seen, continuous);
+  }
 }
 
 /** "'a', 'b' and 'c'", at most `shown` names and then how many more. */
@@ -147,6 +159,45 @@ std::vector<std::pair<std::string, std::string>> knownPairs(const SrdfContents& 
   return known;
 }
 
+/** The arms of SRDF group `name` (its chains, joints and links, and its member groups). */
+std::vector<ArmSpec> groupArms(const SrdfContents& srdf, const std::string& name,
+                               const std::vector<Link>& links, std::size_t depth) {
+  const auto g = std::find_if(srdf.groups.begin(), srdf.groups.end(),
+                              [&](const SrdfContents::Group& x) { return x.name == name; });
+  if (g == srdf.groups.end()) throw RobotError("no group '" + name + "' in the SRDF");
+  if (depth > srdf.groups.size()) throw RobotError("group '" + name + "' contains itself");
+  std::vector<ArmSpec> arms;
+  const auto add = [&](const ArmSpec& a) {
+    const bool known = std::any_of(arms.begin(), arms.end(), [&](const ArmSpec& b) {
+      return a.baseLink == b.baseLink && a.tipLink == b.tipLink;
+    });
+    if (!known) arms.push_back(a);
+  };
+  for (const auto& [base, tip] : g->chains) add({base, tip});
+  if (!g->joints.empty() || !g->links.empty()) {
+    for (const ArmSpec& a : RobotBuilder::groupArms(links, g->joints, g->links)) add(a);
+  }
+  for (const std::string& sub : g->subgroups) {
+    for (const ArmSpec& a : groupArms(srdf, sub, links, depth + 1)) add(a);
+  }
+  return arms;
+}
+
+/** True when every pair of links with collision spheres is excluded from self checks. */
+bool noSelfChecks(const RobotModel& m) {
+  const auto& links = m.links();
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    if (links[i].spheres.empty()) continue;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (links[j].spheres.empty()) continue;
+      ++pairs;
+      if (!m.collisionDisabled(i, j)) return false;
+    }
+  }
+  return pairs > 0;
+}
+
 }  // namespace
 
 RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& srdfPath,
@@ -169,8 +220,9 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
   if (!model || !model->getRoot()) throw RobotError("URDF '" + urdfPath + "' does not parse");
   std::vector<Link> links;
   std::set<const urdf::Link*> seen;
+  std::vector<std::string> continuous;
   try {
-    addLink(model->getRoot(), -1, collisions, links, seen);
+    addLink(model->getRoot(), -1, collisions, links, seen, continuous);
   } catch (const RobotError& e) {
     throw RobotError("URDF '" + urdfPath + "': " + e.what());
   }
@@ -184,7 +236,36 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
     name = urdfPath.substr(slash == std::string::npos ? 0 : slash + 1);
     name = name.substr(0, name.find('.'));
   }
-  RobotModel m = RobotBuilder::build(name, std::move(links), arms, disabled);
+  if (!continuous.empty()) {
+    warnings.push_back("URDF '" + urdfPath + "': continuous joint" +
+                       (continuous.size() == 1 ? " " : "s ") + listNames(continuous, kNamesShown) +
+                       (continuous.size() == 1 ? " is" : " are") +
+                       " bounded to [-pi, pi] without wrap-around: a motion across +-pi goes the "
+                       "long way round");
+  }
+  RobotModel m;
+  try {
+    m = RobotBuilder::build(name, links, arms, disabled);
+  } catch (const RobotError& e) {
+    throw RobotError("URDF '" + urdfPath + "': " + e.what());
+  }
+  // Warned about when the SRDF's pairs (not the joints alone) leave nothing to check.
+  if (!disabled.empty() && noSelfChecks(m) &&
+      !noSelfChecks(RobotBuilder::build(name, links, arms, {}))) {
+    warnings.push_back("SRDF '" + srdfPath +
+                       "': its <disable_collisions> pairs exclude every pair of links with "
+                       "collision spheres: no self-collisions are checked");
+  }
+  for (const auto& g : srdf.groups) {
+    Group group;
+    try {
+      group.arms = groupArms(srdf, g.name, links, 0);
+      if (group.arms.empty()) group.error = "it has no movable joints";
+    } catch (const RobotError& e) {
+      group.error = e.what();
+    }
+    m.groups_.emplace_back(g.name, std::move(group));
+  }
   for (const auto& v : srdf.virtualJoints) {
     // The root link sits at the world origin, so the virtual joint's parent frame is the
     // world frame too (its transform, for a floating joint a state, is taken as identity).

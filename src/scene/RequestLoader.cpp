@@ -1,4 +1,5 @@
 // moveit_msgs/MotionPlanRequest YAML -> MotionRequest, and its resolution on a robot.
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <map>
@@ -66,6 +67,38 @@ void refuseConstraints(const YAML::Node& c, const std::string& where, bool goal)
   }
 }
 
+/** group_name, planner_id, allowed_planning_time and num_planning_attempts. */
+void parseRequestFields(const YAML::Node& root, const std::string& source, MotionRequest& r) {
+  const auto given = [&](const char* key) {
+    const YAML::Node n = root[key];
+    return n && !n.IsNull();
+  };
+  if (given("group_name")) {
+    r.groupName = scene::toString(root["group_name"], source + ": group_name");
+  }
+  if (given("planner_id")) {
+    r.plannerId = scene::toString(root["planner_id"], source + ": planner_id");
+  }
+  if (given("allowed_planning_time")) {
+    const std::string where = source + ": allowed_planning_time";
+    const double t = scene::toNumber(root["allowed_planning_time"], where);
+    if (!(t > 0.0)) {
+      throw SceneError(where + " must be a positive number of seconds (got " +
+                       root["allowed_planning_time"].Scalar() + ")");
+    }
+    r.allowedPlanningTime = t;
+  }
+  if (given("num_planning_attempts")) {
+    const std::string where = source + ": num_planning_attempts";
+    const YAML::Node n = root["num_planning_attempts"];
+    const double v = scene::toNumber(n, where);
+    if (!(v >= 1.0 && v <= 4294967295.0 && std::floor(v) == v)) {
+      throw SceneError(where + " must be an integer of at least 1 (got " + n.Scalar() + ")");
+    }
+    r.numPlanningAttempts = static_cast<unsigned>(v);
+  }
+}
+
 MotionRequest parseMotionRequest(const std::string& text, const std::string& source) {
   const YAML::Node root = scene::parseYaml(text, source);
   if (!root || !root.IsMap()) throw SceneError(source + ": top level must be a map");
@@ -99,6 +132,7 @@ MotionRequest parseMotionRequest(const std::string& text, const std::string& sou
     refuseNonEmpty(tc["constraints"], source + ": trajectory_constraints.constraints",
                    "trajectory constraints are not supported");
   }
+  parseRequestFields(root, source, r);
   const YAML::Node goals = root["goal_constraints"];
   if (!goals || !goals.IsSequence() || goals.size() == 0) {
     throw SceneError(source + ": goal_constraints must be a non-empty list");
@@ -153,6 +187,39 @@ double heldValue(const RobotModel& robot, const std::string& joint) {
 }
 
 constexpr double kHeldJointTolerance = 1e-9;
+constexpr double kMimicTolerance = 1e-6;
+
+const RobotModel::Link* jointLink(const RobotModel& robot, const std::string& joint) {
+  for (const auto& l : robot.links()) {
+    if (l.jointName == joint) return &l;
+  }
+  return nullptr;
+}
+
+std::string mimicMaster(const RobotModel& robot, const std::string& joint) {
+  const RobotModel::Link* l = jointLink(robot, joint);
+  return l ? l->mimicJoint : std::string();
+}
+
+/** A start value of a joint that is no state coordinate: within its limits, it places the
+ *  joint's links for the plan; a mimic joint's value is checked once its master is set. */
+void setHeldJoint(RobotModel& robot, const std::string& name, double value,
+                  std::vector<std::pair<std::string, double>>& mimics) {
+  const RobotModel::Link* l = jointLink(robot, name);
+  if (!l || l->type == RobotModel::JointType::Fixed) return;  // fixed in the model
+  if (!l->mimicJoint.empty()) {
+    mimics.emplace_back(name, value);
+    return;
+  }
+  if (!(value >= l->lower && value <= l->upper)) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "start state: joint '" << name << "' = " << value << " is outside its limits ["
+       << l->lower << ", " << l->upper << "] (it is not planned, and holds this value)";
+    throw SceneError(os.str());
+  }
+  robot.setFixedJointValue(name, value);
+}
 
 /** startValues: null for the start state (its values set the robot's fixed joints); for the
  *  goal, the start state's values, which the joints that are no coordinates keep. */
@@ -162,6 +229,7 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
   for (std::size_t i = 0; i < robot.dof(); ++i) coordinate[robot.jointNames()[i]] = i;
   Eigen::VectorXd q = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(robot.dof()), NAN);
   std::set<std::string> seen;
+  std::vector<std::pair<std::string, double>> mimics;  // start values of mimic joints
   for (const auto& [name, value] : in) {
     if (!seen.insert(name).second) {
       throw SceneError(std::string(what) + " names joint '" + name + "' twice");
@@ -179,7 +247,7 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
       q[i] = value;
     } else if (robot.hasJoint(name)) {
       if (!startValues) {
-        robot.setFixedJointValue(name, value);
+        setHeldJoint(robot, name, value, mimics);
         continue;
       }
       // Not planned: the joint keeps its start value, so a goal that moves it is refused.
@@ -197,6 +265,17 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
                        robot.name() + "' does not have");
     }
   }
+  // A mimic joint the start names must agree with the value it follows.
+  for (const auto& [name, value] : mimics) {
+    const double follows = heldValue(robot, name);
+    if (!(std::abs(value - follows) <= kMimicTolerance)) {
+      std::ostringstream os;
+      os << std::setprecision(12) << what << " sets joint '" << name << "' to " << value
+         << ", but it mimics joint '" << mimicMaster(robot, name) << "' and follows it at "
+         << follows;
+      throw SceneError(os.str());
+    }
+  }
   for (std::size_t i = 0; i < robot.dof(); ++i) {
     if (std::isnan(q[static_cast<Eigen::Index>(i)])) {
       throw SceneError(std::string(what) + " does not give joint '" + robot.jointNames()[i] + "'");
@@ -207,7 +286,32 @@ Eigen::VectorXd resolve(RobotModel& robot, const std::vector<std::pair<std::stri
 
 }  // namespace
 
+std::string plannerForId(const std::string& plannerId, const std::vector<std::string>& planners) {
+  const auto lower = [](std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  std::string id = lower(plannerId);
+  const std::string suffix = "kconfigdefault";
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const std::string& p : planners) {
+      if (lower(p) == id) return p;
+    }
+    if (id.size() <= suffix.size() || id.compare(id.size() - suffix.size(), suffix.size(), suffix))
+      break;
+    id.resize(id.size() - suffix.size());
+  }
+  return {};
+}
+
 RobotQuery resolveRequest(RobotModel& robot, const MotionRequest& request) {
+  if (!request.groupName.empty()) {
+    try {
+      robot.selectGroup(request.groupName);
+    } catch (const RobotError& e) {
+      throw SceneError(std::string("group_name: ") + e.what());
+    }
+  }
   RobotQuery q;
   q.start = resolve(robot, request.start, "start state", nullptr);
   if (request.poseGoal.empty()) {

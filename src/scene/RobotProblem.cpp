@@ -92,7 +92,16 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   ob::ScopedState<ob::RealVectorStateSpace> start(space);
   for (unsigned int i = 0; i < n; ++i) start[i] = query.start[i];
   p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
-  if (query.hasPoseGoal()) {
+  bool startReachesPose = query.hasPoseGoal();
+  for (std::size_t i = 0; i < query.poseGoal.size(); ++i) {
+    startReachesPose =
+        startReachesPose &&
+        poseError(robot, query.poseArms.at(i), query.poseGoal[i], query.start).within;
+  }
+  if (startReachesPose) {
+    // The start is within every pose tolerance: it is the goal (a path of length 0).
+    p.pdef->setStartAndGoalStates(start, start);
+  } else if (query.hasPoseGoal()) {
     std::vector<Eigen::VectorXd> seeds = poseGoalSeeds;
     seeds.push_back(query.start);
     const auto checker = p.checker;
@@ -103,6 +112,18 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
       p.poseGoal = std::make_shared<PoseGoalRegion>(p.si, std::make_shared<const RobotModel>(robot),
                                                     query.poseGoal, valid, poseGoalOptions, seeds);
     } catch (const std::exception& e) {
+      // A goal configuration given as a seed (--goal-as-pose: the joint goal) that
+      // collides is the likely cause: named.
+      std::string contact;
+      for (const Eigen::VectorXd& s : poseGoalSeeds) {
+        if (static_cast<std::size_t>(s.size()) != robot.dof()) continue;
+        contact = p.checker->describeCollision(s);
+        if (!contact.empty()) break;
+      }
+      if (!contact.empty()) {
+        throw SceneError(std::string("goal: the goal configuration is in collision: ") + contact +
+                         " (" + e.what() + ")");
+      }
       throw SceneError(std::string("goal: ") + e.what());
     }
     p.pdef->addStartState(start);

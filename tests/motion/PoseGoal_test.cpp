@@ -11,8 +11,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "jitstar/Robot.h"
 #include "jitstar/CollisionChecker.h"
+#include "jitstar/Robot.h"
 #include "jitstar/Scene.h"
 #include "robot/RobotData.h"
 
@@ -230,6 +230,34 @@ TEST(PoseGoal, OrientationToleranceSemantics) {
     EXPECT_TRUE(poseError(*a.model, 0, targets[0], q0).within);
     targets[0].orientationTolerance.z() = 1e-3;
   }
+}
+
+// Every sample aimed at the region's centre: a 10 cm sphere and 0.3 rad tolerances gave
+// samples all within 1e-7 of one pose, so the planner never saw the rest of the region.
+TEST(PoseGoal, SamplesSpreadOverTheTolerances) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  const Arm a = makeArm(RobotModel::panda());
+  std::mt19937 rng(5);
+  auto targets = targetsAt(*a.model, randomValid(a, rng));
+  targets[0].positionTolerance = 0.1;
+  targets[0].orientationTolerance = Eigen::Vector3d::Constant(0.3);
+  PoseGoalOptions options;
+  options.seed = 7;
+  PoseGoalRegion region(a.si, a.model, targets, a.valid, options);
+  ompl::base::State* s = a.si->allocState();
+  double farthest = 0.0, turned = 0.0;
+  for (int k = 0; k < 12; ++k) {
+    region.sampleGoal(s);
+    const VectorXd q = stateOf(a, s);
+    ASSERT_TRUE(a.valid(q));
+    const PoseError e = region.errors(q)[0];
+    EXPECT_TRUE(e.within) << e.position << " " << e.axes.transpose();
+    farthest = std::max(farthest, e.position);
+    turned = std::max(turned, e.orientation);
+  }
+  a.si->freeState(s);
+  EXPECT_GT(farthest, 0.02);
+  EXPECT_GT(turned, 0.05);
 }
 
 }  // namespace

@@ -1,0 +1,159 @@
+// Robot plans whose input was honoured only in part, run through `jitstar plan` and the
+// library's plan(): absurd joint limits, unknown groups, planner_id, and --goal-as-pose
+// with a goal in collision.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "jitstar/CollisionChecker.h"
+#include "jitstar/MotionRequest.h"
+#include "jitstar/Plan.h"
+#include "jitstar/Robot.h"
+#include "jitstar/Scene.h"
+#include "robot/RobotData.h"
+#include "support/CliRunner.h"
+
+namespace jitstar {
+namespace {
+
+using jitstar::testing::readFile;
+using jitstar::testing::runCli;
+using jitstar::testing::shellQuote;
+using jitstar::testing::TempDir;
+using jitstar::testing::writeFile;
+
+std::string mbm(const std::string& rel) { return testing::sharedData("mbm/panda/" + rel); }
+
+std::string boxArgs(const std::string& request) {
+  return " --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " + shellQuote(request);
+}
+
+// Limits of +-1e300 reached OMPL, which failed with exit 1 and its own message.
+TEST(CliRobotRequests, AbsurdJointLimitsExitTwoNamingTheJoint) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  std::string urdf = readFile(testing::sharedData("robots/panda/panda_spherized.urdf"));
+  const std::size_t joint = urdf.find("<joint name=\"panda_joint1\"");
+  const std::size_t lower = urdf.find("lower=\"", joint);
+  const std::size_t end = urdf.find("/>", lower);
+  urdf.replace(lower, end - lower, "lower=\"-1e300\" upper=\"1e300\" ");
+  const std::string path = dir.file("huge.urdf");
+  writeFile(path, urdf);
+  const auto r = runCli("plan --robot " + shellQuote(path) + boxArgs(mbm("box/request0001.yaml")) +
+                        " --max-iterations 10");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("joint 'panda_joint1'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at most 10000"), std::string::npos) << r.err;
+}
+
+TEST(CliRobotRequests, UnknownGroupNameExitsTwo) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  std::string text = readFile(mbm("box/request0001.yaml"));
+  const std::string key = "group_name: panda_arm";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(), "group_name: panda_leg");
+  const std::string path = dir.file("leg.yaml");
+  writeFile(path, text);
+  const auto r = runCli("plan --robot panda" + boxArgs(path) + " --max-iterations 10");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no group 'panda_leg'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("panda_arm"), std::string::npos) << r.err;
+}
+
+// The MBM requests name BKPIECEGood, which is not a planner here: the CLI's planner
+// (--planner, default JITstar) plans, and a warning says planner_id is not used.
+TEST(CliRobotRequests, PlannerIdNotUsedByTheCliIsWarnedAbout) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  const auto r = runCli("plan --robot panda" + boxArgs(mbm("box/request0001.yaml")) +
+                        " --max-iterations 300 --planner RRTConnect");
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.err.find("planner_id 'BKPIECEGood' is not used"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'RRTConnect'"), std::string::npos) << r.err;
+}
+
+// plan() with no planner takes the request's planner_id (a MoveIt id maps to ours).
+TEST(CliRobotRequests, PlannerIdSelectsThePlannerWhenNoneIsGiven) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  std::string text = readFile(mbm("box/request0001.yaml"));
+  const std::string key = "planner_id: BKPIECEGood";
+  ASSERT_NE(text.find(key), std::string::npos);
+  const auto withId = [&](const std::string& id) {
+    std::string t = text;
+    t.replace(t.find(key), key.size(), "planner_id: " + id);
+    const std::string path = dir.file(id + ".yaml");
+    writeFile(path, t);
+    return path;
+  };
+  bench::PlanOptions o;
+  o.robot = "panda";
+  o.scene = mbm("box/scene0001.yaml");
+  o.request = withId("RRTConnectkConfigDefault");
+  o.planner = "";
+  o.maxIterations = 300;
+  const bench::PlanResult result = bench::plan(o);
+  EXPECT_EQ(result.json["planner"], "RRTConnect");
+  o.request = withId("Nope");
+  try {
+    bench::plan(o);
+    ADD_FAILURE() << "expected PlanError";
+  } catch (const bench::PlanError& e) {
+    EXPECT_NE(std::string(e.what()).find("planner_id 'Nope' names no planner"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The goal inside an obstacle said only "unreachable (no valid IK solution in 50 attempts)".
+TEST(CliRobotRequests, GoalAsPoseInCollisionNamesTheContact) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  RobotModel panda = RobotModel::panda();
+  const RobotQuery q = resolveRequest(panda, loadRequest(mbm("box/request0001.yaml")));
+  const Eigen::Vector3d hand = panda.endEffectorPose(0, q.goal).translation();
+  const std::string scene = dir.file("pin.yaml");
+  writeFile(scene,
+            "world:\n  collision_objects:\n    - id: pin\n      primitives: [{type: sphere, "
+            "dimensions: [0.03]}]\n      primitive_poses: [{position: [" +
+                std::to_string(hand.x()) + ", " + std::to_string(hand.y()) + ", " +
+                std::to_string(hand.z()) + "], orientation: [0, 0, 0, 1]}]\n");
+  ASSERT_FALSE(CollisionChecker(panda, loadScene(scene)).inCollision(q.start));
+  ASSERT_TRUE(CollisionChecker(panda, loadScene(scene)).inCollision(q.goal));
+  const auto r =
+      runCli("plan --robot panda --scene " + shellQuote(scene) + " --request " +
+             shellQuote(mbm("box/request0001.yaml")) + " --goal-as-pose --max-iterations 10");
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("goal configuration is in collision"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'pin'"), std::string::npos) << r.err;
+}
+
+// A 100 m goal region holding the start still got a path of length 2.25.
+TEST(CliRobotRequests, AStartWithinAWidePoseGoalGivesAPathOfLengthZero) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
+  TempDir dir;
+  std::string text = readFile(testing::repoData("tasks/dopot/request1.yaml"));
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"dimensions: [0.001]", "dimensions: [100]"},
+        {"tolerance: 0.01", "tolerance: 3.2"}}) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at)) {
+      text.replace(at, from.size(), to);
+    }
+  }
+  const std::string request = dir.file("wide.yaml");
+  writeFile(request, text);
+  const std::string out = dir.file("wide.json");
+  const auto r =
+      runCli("plan --robot two-pandas --scene " +
+             shellQuote(testing::repoData("tasks/dopot/scene.yaml")) + " --request " +
+             shellQuote(request) + " --max-iterations 200 --seed 3 --out " + shellQuote(out));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(readFile(out));
+  ASSERT_TRUE(j["exact"].get<bool>());
+  EXPECT_DOUBLE_EQ(j["final_cost"].get<double>(), 0.0);
+  const auto path = j["path"].get<std::vector<std::vector<double>>>();
+  ASSERT_FALSE(path.empty());
+  for (const auto& q : path) EXPECT_EQ(q, j["problem"]["start"].get<std::vector<double>>());
+}
+
+}  // namespace
+}  // namespace jitstar
