@@ -92,7 +92,7 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
   ob::ScopedState<ob::RealVectorStateSpace> start(space);
   for (unsigned int i = 0; i < n; ++i) start[i] = query.start[i];
   p.pdef = std::make_shared<ob::ProblemDefinition>(p.si);
-  bool startReachesPose = query.hasPoseGoal();
+  bool startReachesPose = query.hasPoseGoal() && query.poseArms.size() == query.poseGoal.size();
   for (std::size_t i = 0; i < query.poseGoal.size(); ++i) {
     startReachesPose =
         startReachesPose &&
