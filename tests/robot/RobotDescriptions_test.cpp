@@ -66,25 +66,27 @@ TEST(RobotDescriptions, MimicJointsFollowTheirHeldMaster) {
   const std::string path = writeTemp("mimic.urdf", gripperUrdf());
   RobotModel r = RobotModel::fromUrdf(path, "", {{"base", "tool"}});
   ASSERT_EQ(r.dof(), 2u);  // neither finger is planned
-  EXPECT_TRUE(r.setFixedJointValue("f1", 0.03));
+  EXPECT_TRUE(r.setFixedJointValue("f1", 0.045));
   const auto& f2 = r.links()[r.linkIndex("finger2")];
-  EXPECT_DOUBLE_EQ(f2.fixedValue, -0.03 + 0.01);
+  EXPECT_DOUBLE_EQ(f2.fixedValue, -0.045 + 0.01);
   const Eigen::VectorXd q = Eigen::VectorXd::Zero(2);
   const auto poses = r.linkPoses(q);
-  EXPECT_NEAR(poses[r.linkIndex("finger2")].translation().y(), -0.02, 1e-12);
-  EXPECT_NEAR(poses[r.linkIndex("finger1")].translation().y(), 0.03, 1e-12);
+  EXPECT_NEAR(poses[r.linkIndex("finger2")].translation().y(), -0.035, 1e-12);
+  EXPECT_NEAR(poses[r.linkIndex("finger1")].translation().y(), 0.045, 1e-12);
   // The collision checker sees the followed finger: an obstacle where finger2 is now.
   Scene scene;
   ScenePrimitive ball;
   ball.type = ScenePrimitive::Type::Sphere;
-  ball.dimensions = {0.005};
-  ball.pose.translation() = Eigen::Vector3d(0.6, -0.02, 0.0);
+  ball.dimensions = {0.002};
+  ball.pose.translation() = Eigen::Vector3d(0.6, -0.035, 0.0);
   ball.object = "pin";
   scene.primitives.push_back(ball);
-  const CollisionChecker checker(r, scene);
-  EXPECT_TRUE(checker.inCollision(q));
-  RobotModel before = RobotModel::fromUrdf(path, "", {{"base", "tool"}});
-  EXPECT_FALSE(CollisionChecker(before, scene).inCollision(q));  // finger2 at 0.01
+  EXPECT_TRUE(CollisionChecker(r, scene).inCollision(q));
+  // As before: the finger stays at 0 and misses the pin.
+  RobotModel still =
+      RobotModel::fromUrdf(writeTemp("no_mimic.urdf", gripperUrdf("")), "", {{"base", "tool"}});
+  EXPECT_TRUE(still.setFixedJointValue("f1", 0.045));
+  EXPECT_FALSE(CollisionChecker(still, scene).inCollision(q));
   // Its own value is not set: it follows f1.
   EXPECT_NE(robotError([&] { r.setFixedJointValue("f2", 0.0); }).find("mimics 'f1'"),
             std::string::npos);

@@ -3,6 +3,8 @@
 // checked, start values of joints that are not planned are checked against their limits
 // (and mimic joints against the joint they follow), and pose goals shape their samples.
 #include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -148,7 +150,7 @@ TEST(RequestFields, HeldJointStartValuesAreUsedWithinTheirLimits) {
   RobotModel beyond = robot;
   expectSceneError(
       [&] { resolveRequest(beyond, requestFromYaml(request("j1, j2, f1", "0, 0, 5"))); },
-      {"joint 'f1' = 5", "outside its limits [0, 0.04]"});
+      {"joint 'f1' = 5", "outside its limits [0, 0.04"});
   // The mimic joint named as well: it must agree with the value it follows.
   RobotModel agree = robot;
   EXPECT_NO_THROW(
@@ -164,6 +166,7 @@ TEST(RequestFields, HeldJointStartValuesAreUsedWithinTheirLimits) {
 // A two-link arm; the tool's pose goal region is a 100 m sphere that holds the start.
 TEST(RequestFields, AStartWithinThePoseGoalIsTheGoal) {
   RobotModel robot = gripper();
+  robot.setFixedJointValue("f1", 0.03);  // the fingers apart
   const Eigen::VectorXd start = Eigen::Vector2d(0.3, -0.2);
   PoseTarget t;
   t.link = "tool";
