@@ -135,6 +135,7 @@ class PoseGoalRegion : public ompl::base::GoalSampleableRegion {
   mutable std::vector<Eigen::VectorXd> seeds_;
   mutable std::vector<Eigen::VectorXd> found_;
   mutable std::mt19937 rng_;
+  mutable std::mt19937 aimRng_;  ///< the poses within the tolerances (apart from the IK starts)
   mutable std::size_t failed_{0};
   mutable std::size_t colliding_{0};  ///< failed attempts whose IK solution collided
   mutable bool sampledFirst_{false};  ///< the constructor's sample was handed out

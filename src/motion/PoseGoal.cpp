@@ -167,7 +167,8 @@ PoseGoalRegion::PoseGoalRegion(const ompl::base::SpaceInformationPtr& si,
       valid_(std::move(valid)),
       options_(options),
       seeds_(std::move(seeds)),
-      rng_(options.seed) {
+      rng_(options.seed),
+      aimRng_(options.seed) {
   setThreshold(0.0);
   arms_ = resolvePoseTargets(*model_, targets_);
   if (si->getStateDimension() != model_->dof())
@@ -221,6 +222,7 @@ void PoseGoalRegion::restart(bool optimise, std::uint32_t seed) {
   options_.optimisation.enabled = optimise;
   options_.seed = seed;
   rng_.seed(seed);
+  aimRng_.seed(seed);
   seeds_ = initialSeeds_;
   found_.clear();
   failed_ = 0;
@@ -290,7 +292,7 @@ bool PoseGoalRegion::solve(Eigen::VectorXd& q) const {
       std::vector<Eigen::Isometry3d> aims = tipTargets_;
       if (attempt > 0 || !found_.empty()) {
         for (std::size_t i = 0; i < targets_.size(); ++i) {
-          aims[i] = sampleLinkTarget(targets_[i], rng_) * tipOffsets_[i].inverse();
+          aims[i] = sampleLinkTarget(targets_[i], aimRng_) * tipOffsets_[i].inverse();
         }
       }
       if (!projectToPoses(*model_, arms_, aims, q, options_.ikIterations, options_.ikTolerance,

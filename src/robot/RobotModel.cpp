@@ -142,7 +142,9 @@ void RobotModel::selectGroup(const std::string& group) {
     std::string names;
     for (const auto& g : groups_) names += (names.empty() ? "" : ", ") + g.first;
     throw RobotError("robot '" + name_ + "' has no group '" + group + "' (" +
-                     (names.empty() ? std::string("it has no SRDF groups") : "groups: " + names) +
+                     (names.empty()
+                          ? std::string("it has no SRDF groups: load it with its SRDF, --srdf")
+                          : "groups: " + names) +
                      ")");
   }
   const Group& g = it->second;

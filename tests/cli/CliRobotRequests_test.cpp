@@ -33,10 +33,10 @@ TEST(CliRobotRequests, AbsurdJointLimitsExitTwoNamingTheJoint) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir dir;
   std::string urdf = readFile(testing::sharedData("robots/panda/panda_spherized.urdf"));
-  const std::size_t joint = urdf.find("<joint name=\"panda_joint1\"");
-  const std::size_t lower = urdf.find("lower=\"", joint);
-  const std::size_t end = urdf.find("/>", lower);
-  urdf.replace(lower, end - lower, "lower=\"-1e300\" upper=\"1e300\" ");
+  const std::string limits = "lower=\"-2.9671\" upper=\"2.9671\"";
+  const std::size_t at = urdf.find(limits, urdf.find("<joint name=\"panda_joint1\""));
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, limits.size(), "lower=\"-1e300\" upper=\"1e300\"");
   const std::string path = dir.file("huge.urdf");
   writeFile(path, urdf);
   const auto r = runCli("plan --robot " + shellQuote(path) + boxArgs(mbm("box/request0001.yaml")) +

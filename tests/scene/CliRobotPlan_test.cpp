@@ -215,8 +215,10 @@ TEST(CliRobotPlan, IgnoredInputsAreRefused) {
 TEST(CliRobotPlan, UnspherizedRobotNeedsAllowUnspherized) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  // With its SRDF: the request's group_name (panda_arm) is one of its groups.
   const std::string args = "plan --robot " +
-                           shellQuote(testing::sharedData("robots/panda/panda.urdf")) +
+                           shellQuote(testing::sharedData("robots/panda/panda.urdf")) + " --srdf " +
+                           shellQuote(testing::sharedData("robots/panda/panda.srdf")) +
                            " --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
                            shellQuote(mbm("box/request0001.yaml")) + " --max-iterations 200";
   const auto refused = runCli(args);
