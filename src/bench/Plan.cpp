@@ -202,6 +202,8 @@ std::string choosePlanner(const PlanOptions& o, const PlanHooks& hooks) {
   try {
     id = loadRequest(o.request).plannerId;
   } catch (const SceneError& e) {
+    // A request that does not load is reported where the robot's inputs are checked.
+    if (!o.planner.empty()) return o.planner;
     throw PlanError(e.what());
   }
   const std::vector<std::string> names = plannerNames();
