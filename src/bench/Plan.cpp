@@ -210,8 +210,9 @@ std::string choosePlanner(const PlanOptions& o, const PlanHooks& hooks) {
   const std::string named = id.empty() ? std::string() : plannerForId(id, names);
   if (!o.planner.empty()) {
     if (!id.empty() && named != o.planner && hooks.warn) {
-      hooks.warn("request '" + o.request + "': planner_id '" + id +
-                 "' is not used: the planner is '" + o.planner + "' (--planner, default JITstar)");
+      hooks.warn("request '" + o.request + "': planner_id '" + printable(id) +
+                 "' is not used: the planner is '" + o.planner +
+                 "' (--planner, or planner= in Python; default JITstar)");
     }
     return o.planner;
   }
