@@ -51,6 +51,7 @@ struct PlanOptions {
   StopOptions stop;
   // Set after parsing.
   bool timeGiven{false};
+  bool plannerGiven{false};
   bool iterationsGiven{false};
 };
 
@@ -144,7 +145,8 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.goalAsPose = o.robot.goalAsPose;
   plan.motionCheck = o.robot.motionCheck;
   plan.seed = o.seedText;
-  plan.planner = o.planner;
+  // Without --planner a robot request's planner_id may choose (bench::plan).
+  plan.planner = o.plannerGiven ? o.planner : std::string();
   if (o.timeGiven) plan.time = o.time;
   if (o.iterationsGiven) plan.maxIterations = o.maxIterations;
   plan.params = o.paramTexts;
@@ -182,6 +184,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   } catch (const bench::PlanError& e) {
     throw UsageError(e.what());
   }
+  o.planner = result.record.planner;  // as chosen
   if (o.robot.given()) return reportRobotPlan(o.robot, o.planner, result, o.out);
 
   const Problem& problem = result.problem;
@@ -212,7 +215,10 @@ Command addPlanCommand(CLI::App& parent) {
   auto* dimOpt = app->add_option("--dim", opts->dimension, "Dimension of R^n (default 4)");
   problemOpt->excludes(typeOpt)->excludes(dimOpt);
   addRobotPlanOptions(*app, opts->robot)->excludes(problemOpt)->excludes(typeOpt)->excludes(dimOpt);
-  app->add_option("--planner", opts->planner, "Planner name (default JITstar)");
+  auto* plannerOpt = app->add_option(
+      "--planner", opts->planner,
+      "Planner name (default: a robot request's planner_id when it names one of ours, else "
+      "JITstar)");
   auto* timeOpt = app->add_option("--time", opts->time, "Time limit in seconds (default 0.3)");
   auto* iterOpt = app->add_option("--max-iterations", opts->maxIterations,
                                   "Stop after this many planner iterations (termination checks)");
@@ -234,8 +240,9 @@ Command addPlanCommand(CLI::App& parent) {
 
   Command cmd;
   cmd.app = app;
-  cmd.run = [opts, app, timeOpt, iterOpt]() {
+  cmd.run = [opts, app, timeOpt, iterOpt, plannerOpt]() {
     opts->timeGiven = timeOpt->count() > 0;
+    opts->plannerGiven = plannerOpt->count() > 0;
     opts->iterationsGiven = iterOpt->count() > 0;
     return runPlan(*app, *opts);
   };

@@ -87,8 +87,14 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
      << robot.numArms() << (robot.numArms() == 1 ? " arm\n" : " arms\n");
   os << "scene:            " << printable(o.scene) << " (" << primitives << " primitives)\n";
   os << "request:          " << printable(o.request) << "\n";
-  os << "planner:          " << planner << " (seed " << result.seed << "), time limit "
-     << result.timeLimit << " s";
+  os << "planner:          " << planner;
+  if (result.plannerSource == "planner_id") os << " (the request's planner_id)";
+  os << " (seed " << result.seed << "), time limit " << result.timeLimit << " s";
+  if (result.timeSource == "allowed_planning_time") os << " (the request's allowed_planning_time)";
+  if (result.attempts > 1) {
+    os << " shared by " << result.attempts << " attempts (num_planning_attempts; seeds "
+       << result.seed << " to " << result.seed + result.attempts - 1 << ", the best kept)";
+  }
   if (result.maxIterations) os << ", at most " << *result.maxIterations << " iterations";
   os << ", motions " << motionCheckName(details.instance.problem.motionCheck.mode)
      << ", resolution " << res << " rad\n";

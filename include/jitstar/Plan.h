@@ -86,11 +86,13 @@ struct PlanOptions {
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
   // Both.
   std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)
-  /** The planner; empty: a robot request's planner_id (a planner name or a MoveIt id such
-   *  as RRTConnectkConfigDefault; one naming no planner is refused), else JITstar. A
-   *  planner given here wins over planner_id (a warning says so when they differ). */
-  std::string planner{"JITstar"};
-  std::optional<double> time;                 ///< seconds (default 0.3)
+  /** The planner; empty: a robot request's planner_id when it names one of ours (a
+   *  planner name or a MoveIt id such as RRTConnectkConfigDefault), else JITstar (with a
+   *  warning when planner_id names a planner we do not have). A planner given here wins
+   *  over planner_id. */
+  std::string planner;
+  /** Seconds; default: a robot request's allowed_planning_time, else 0.3. */
+  std::optional<double> time;
   std::optional<std::int64_t> maxIterations;  ///< at least 1
   std::vector<std::string> params;            ///< planner parameters as NAME=VALUE, in order
   std::string stop{"budget"};                 ///< a stop rule's name (StopRule, Run.h)
@@ -122,7 +124,16 @@ struct RobotPlanDetails {
 /** What a plan did. */
 struct PlanResult {
   std::uint32_t seed{1};
-  double timeLimit{0.3};
+  double timeLimit{0.3};  ///< the whole plan's budget (shared by its attempts)
+  /** Where the budget came from: "option" (--time), "iterations" (an iteration limit
+   *  alone), "allowed_planning_time" (the request's), "default". */
+  std::string timeSource{"default"};
+  /** Where the planner came from: "option", "planner_id" (the request's), "default". */
+  std::string plannerSource{"default"};
+  /** The request's num_planning_attempts (1 without it): seeded attempts that share the
+   *  budget; record is the best, attemptRecords all of them (robots). */
+  unsigned attempts{1};
+  std::vector<RunRecord> attemptRecords;
   StopCriteria stop;
   std::optional<std::uint64_t> maxIterations;
   Problem problem;  ///< the abstract problem (for robots the default problem, unused)

@@ -210,37 +210,43 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
   return d;
 }
 
-/** The planner of a plan: options.planner when given (a request's different planner_id is
- *  then not used, with a warning); when empty, the robot request's planner_id (a planner
- *  name or a MoveIt id, plannerForId; one that names no planner is refused), else
- *  JITstar. */
-std::string choosePlanner(const PlanOptions& o, const PlanHooks& hooks) {
-  if (!o.robotGiven() || o.request.empty()) return o.planner.empty() ? "JITstar" : o.planner;
-  std::string id;
+/** What a robot request asks of the plan itself (planner_id, allowed_planning_time,
+ *  num_planning_attempts), read before the robot is loaded; empty for abstract problems
+ *  and for a request that does not load (reported where the robot's inputs are
+ *  checked). */
+std::optional<MotionRequest> requestSettings(const PlanOptions& o) {
+  if (!o.robotGiven() || o.request.empty()) return std::nullopt;
   try {
-    id = loadRequest(o.request).plannerId;
-  } catch (const SceneError& e) {
-    // A request that does not load is reported where the robot's inputs are checked.
-    if (!o.planner.empty()) return o.planner;
-    throw PlanError(e.what());
+    return loadRequest(o.request);
+  } catch (const SceneError&) {
+    return std::nullopt;
   }
-  const std::vector<std::string> names = plannerNames();
-  const std::string named = id.empty() ? std::string() : plannerForId(id, names);
+}
+
+/** The planner of a plan: options.planner when given (it overrides a request's
+ *  planner_id); else the request's planner_id when it names a planner of ours (an exact
+ *  name or a MoveIt id, plannerForId); else JITstar, with a warning when planner_id names
+ *  a planner we do not have (as MoveIt falls back to its default planner). */
+std::string choosePlanner(const PlanOptions& o, const std::optional<MotionRequest>& request,
+                          const PlanHooks& hooks, std::string& source) {
   if (!o.planner.empty()) {
-    if (!id.empty() && named != o.planner && hooks.warn) {
-      hooks.warn("request '" + o.request + "': planner_id '" + printable(id) +
-                 "' is not used: the planner is '" + o.planner +
-                 "' (--planner, or planner= in Python; default JITstar)");
-    }
+    source = "option";
     return o.planner;
   }
+  const std::string id = request ? request->plannerId : std::string();
+  source = "default";
   if (id.empty()) return "JITstar";
+  const std::vector<std::string> names = plannerNames();
+  const std::string named = plannerForId(id, names);
   if (named.empty()) {
-    std::string valid;
-    for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-    throw PlanError("request '" + o.request + "': planner_id '" + printable(id) +
-                    "' names no planner (valid planners: " + valid + ")");
+    if (hooks.warn) {
+      hooks.warn("request '" + printable(o.request) + "': planner_id '" + printable(id) +
+                 "' names no planner here: planning with JITstar (give a planner to choose "
+                 "another)");
+    }
+    return "JITstar";
   }
+  source = "planner_id";
   return named;
 }
 
@@ -310,7 +316,23 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
                     std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
                     std::to_string(*o.maxIterations) + ")");
   }
-  result.timeLimit = o.time ? *o.time : o.maxIterations ? kIterationsOnlyTimeLimit : 0.3;
+  const std::optional<MotionRequest> settings = requestSettings(o);
+  // The budget: --time, else the request's allowed_planning_time, else 0.3 s (10^6 s with
+  // an iteration limit alone).
+  if (o.time) {
+    result.timeLimit = *o.time;
+    result.timeSource = "option";
+  } else if (o.maxIterations) {
+    result.timeLimit = kIterationsOnlyTimeLimit;
+    result.timeSource = "iterations";
+  } else if (settings && settings->allowedPlanningTime) {
+    result.timeLimit = std::min(*settings->allowedPlanningTime, kIterationsOnlyTimeLimit);
+    result.timeSource = "allowed_planning_time";
+  } else {
+    result.timeLimit = 0.3;
+    result.timeSource = "default";
+  }
+  result.attempts = settings && settings->numPlanningAttempts ? *settings->numPlanningAttempts : 1;
   try {
     result.stop.rule = parseStopRule(o.stop, true);
     result.stop.costThreshold = o.costThreshold;
@@ -336,7 +358,7 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
     result.problem = makeProblem(o.type, static_cast<std::size_t>(o.dimension), result.seed);
   }
   // Fail on an unknown planner name before doing any work.
-  const std::string planner = choosePlanner(o, hooks);
+  const std::string planner = choosePlanner(o, settings, hooks, result.plannerSource);
   {
     const auto names = plannerNames();
     if (std::find(names.begin(), names.end(), planner) == names.end()) {
@@ -360,15 +382,43 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   request.stop = result.stop;
   if (o.robotGiven()) {
     RobotPlanDetails d = prepareRobot(o, planner, hooks);
-    d.run = runRobotPlanner(d.instance, request);
+    // num_planning_attempts: that many attempts with seeds seed, seed + 1, ..., sharing
+    // the budget, and the best kept (solved before not solved, then the shortest).
+    request.timeLimit = result.timeLimit / result.attempts;
+    for (unsigned k = 0; k < result.attempts; ++k) {
+      RunRequest attempt = request;
+      if (result.seed != 0) attempt.seed = result.seed + k;  // 0: every attempt unseeded
+      d.instance.instance.pdef->clearSolutionPaths();
+      RobotRun run = runRobotPlanner(d.instance, attempt);
+      result.attemptRecords.push_back(run.record);
+      const bool better =
+          k == 0 || (run.record.exact && !d.run.record.exact) ||
+          (run.record.exact && d.run.record.exact && *run.record.finalCost < *d.run.record.finalCost);
+      if (better) d.run = std::move(run);
+    }
     result.record = d.run.record;
     result.json = robotJson(o, planner, result.seed, result.stop, d);
+    result.json["planner_source"] = result.plannerSource;
+    result.json["time_source"] = result.timeSource;
+    result.json["planning_time"] = result.timeLimit;
+    nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+    for (const RunRecord& a : result.attemptRecords) {
+      nlohmann::ordered_json e;
+      e["seed"] = a.seed;
+      e["outcome"] = outcomeName(outcome(a));
+      e["final_cost"] = orNull(a.finalCost);
+      e["elapsed"] = a.elapsed;
+      attempts.push_back(e);
+    }
+    result.json["attempts"] = attempts;
     result.robot = std::move(d);
     return result;
   }
   request.inspect = hooks.inspect;
   result.record = runPlanner(result.problem, request);
   result.json = abstractJson(result.problem, planner, result.seed, result.stop, result.record);
+  result.json["planner_source"] = result.plannerSource;
+  result.json["time_source"] = result.timeSource;
   return result;
 }
 

@@ -49,7 +49,9 @@ const std::set<std::string> kResultFields = {"planner",
                                              "path",
                                              "state_collision_checks",
                                              "edge_collision_checks",
-                                             "samples"};
+                                             "samples",
+                                             "planner_source",
+                                             "time_source"};
 
 /** Bad input: exit status 2 and one line on stderr, starting with "error: ". */
 void expectUsageError(const CliResult& r, std::initializer_list<std::string> needles) {

@@ -3,6 +3,9 @@
 // with a goal in collision.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <utility>
+
 #include <nlohmann/json.hpp>
 
 #include "jitstar/CollisionChecker.h"
@@ -61,19 +64,10 @@ TEST(CliRobotRequests, UnknownGroupNameExitsTwo) {
   EXPECT_NE(r.err.find("panda_arm"), std::string::npos) << r.err;
 }
 
-// The MBM requests name BKPIECEGood, which is not a planner here: the CLI's planner
-// (--planner, default JITstar) plans, and a warning says planner_id is not used.
-TEST(CliRobotRequests, PlannerIdNotUsedByTheCliIsWarnedAbout) {
-  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
-  const auto r = runCli("plan --robot panda" + boxArgs(mbm("box/request0001.yaml")) +
-                        " --max-iterations 300 --planner RRTConnect");
-  EXPECT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.err.find("planner_id 'BKPIECEGood' is not used"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("'RRTConnect'"), std::string::npos) << r.err;
-}
-
-// plan() with no planner takes the request's planner_id (a MoveIt id maps to ours).
-TEST(CliRobotRequests, PlannerIdSelectsThePlannerWhenNoneIsGiven) {
+// --planner wins over the request's planner_id; without it a planner_id that names one of
+// ours chooses (a MoveIt id maps to ours), and one naming none falls back to JITstar with a
+// warning, as MoveIt falls back to its default planner.
+TEST(CliRobotRequests, PlannerIdChoosesThePlannerUnlessOneIsGiven) {
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir dir;
   std::string text = readFile(mbm("box/request0001.yaml"));
@@ -86,21 +80,73 @@ TEST(CliRobotRequests, PlannerIdSelectsThePlannerWhenNoneIsGiven) {
     writeFile(path, t);
     return path;
   };
-  bench::PlanOptions o;
-  o.robot = "panda";
-  o.scene = mbm("box/scene0001.yaml");
-  o.request = withId("RRTConnectkConfigDefault");
-  o.planner = "";
-  o.maxIterations = 300;
-  const bench::PlanResult result = bench::plan(o);
-  EXPECT_EQ(result.json["planner"], "RRTConnect");
-  o.request = withId("Nope");
-  try {
-    bench::plan(o);
-    ADD_FAILURE() << "expected PlanError";
-  } catch (const bench::PlanError& e) {
-    EXPECT_NE(std::string(e.what()).find("planner_id 'Nope' names no planner"), std::string::npos)
-        << e.what();
+  const std::string out = dir.file("r.json");
+  const auto planned = [&](const std::string& request, const std::string& extra) {
+    const auto r = runCli("plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) +
+                          " --request " + shellQuote(request) + " --max-iterations 300 " + extra +
+                          " --out " + shellQuote(out));
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    return std::make_pair(r, nlohmann::json::parse(readFile(out)));
+  };
+  {
+    const auto [r, j] = planned(withId("RRTConnectkConfigDefault"), "");
+    EXPECT_EQ(j["planner"], "RRTConnect");
+    EXPECT_EQ(j["planner_source"], "planner_id");
+    EXPECT_NE(r.out.find("RRTConnect (the request's planner_id)"), std::string::npos) << r.out;
+  }
+  {
+    const auto [r, j] = planned(withId("RRTConnectkConfigDefault"), "--planner JITstar");
+    EXPECT_EQ(j["planner"], "JITstar");
+    EXPECT_EQ(j["planner_source"], "option");
+  }
+  {
+    const auto [r, j] = planned(withId("Nope"), "");
+    EXPECT_EQ(j["planner"], "JITstar");
+    EXPECT_EQ(j["planner_source"], "default");
+    EXPECT_NE(r.err.find("planner_id 'Nope' names no planner here"), std::string::npos) << r.err;
+  }
+}
+
+// allowed_planning_time is the budget unless --time is given; num_planning_attempts runs
+// that many seeded attempts within it and keeps the best (both were ignored).
+TEST(CliRobotRequests, PlanningTimeAndAttemptsShapeThePlan) {
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir dir;
+  std::string text = readFile(mbm("box/request0001.yaml"));
+  const std::string key = "planner_id: BKPIECEGood";
+  ASSERT_NE(text.find(key), std::string::npos);
+  text.replace(text.find(key), key.size(),
+               "planner_id: JITstar\nallowed_planning_time: 0.8\nnum_planning_attempts: 2");
+  const std::string request = dir.file("timed.yaml");
+  writeFile(request, text);
+  const std::string out = dir.file("r.json");
+  const std::string args = "plan --robot panda --scene " +
+                           shellQuote(mbm("box/scene0001.yaml")) + " --request " +
+                           shellQuote(request) + " --out " + shellQuote(out);
+  {
+    const auto r = runCli(args);
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const nlohmann::json j = nlohmann::json::parse(readFile(out));
+    EXPECT_EQ(j["time_source"], "allowed_planning_time");
+    EXPECT_EQ(j["planning_time"], 0.8);
+    EXPECT_EQ(j["time_limit"], 0.4);  // each attempt's share
+    ASSERT_EQ(j["attempts"].size(), 2u) << j["attempts"].dump();
+    EXPECT_EQ(j["attempts"][0]["seed"], 1);
+    EXPECT_EQ(j["attempts"][1]["seed"], 2);
+    double best = 1e300;
+    for (const auto& a : j["attempts"]) {
+      if (a["outcome"] == "solved") best = std::min(best, a["final_cost"].get<double>());
+    }
+    EXPECT_EQ(j["final_cost"].get<double>(), best);
+    EXPECT_NE(r.out.find("shared by 2 attempts"), std::string::npos) << r.out;
+  }
+  {
+    const auto r = runCli(args + " --time 0.5");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    const nlohmann::json j = nlohmann::json::parse(readFile(out));
+    EXPECT_EQ(j["time_source"], "option");
+    EXPECT_EQ(j["planning_time"], 0.5);
+    EXPECT_EQ(j["time_limit"], 0.25);
   }
 }
 
