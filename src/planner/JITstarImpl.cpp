@@ -203,6 +203,12 @@ bool JITstar::Impl::provenOptimal() const {
 
 void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) {
   ++counters_.iterations;
+  // Held for the work of this iteration only (the condition is the caller's).
+  ptc_ = &ptc;
+  struct Release {
+    const ompl::base::PlannerTerminationCondition*& slot;
+    ~Release() { slot = nullptr; }
+  } release{ptc_};
   // A solution as short as the admissible heuristic cannot be improved: no more work
   // (and no batches of samples in a degenerate informed set).
   if (provenOptimal()) return;
@@ -236,6 +242,27 @@ std::vector<const ompl::base::State*> JITstar::Impl::approximatePath(double& dis
   return path;
 }
 
+std::vector<JITstar::Impl::KeptEdge> JITstar::Impl::currentTrees() const {
+  std::vector<KeptEdge> edges;
+  for (VertexId id : graph_.ids()) {
+    const auto& v = graph_[id];
+    if (forwardValid(id) && v.forwardParent != kNoVertex)
+      edges.push_back({v.forwardParent, id, false});
+  }
+  for (VertexId id : graph_.ids()) {
+    const auto& v = graph_[id];
+    if (reverseValid(id) && v.reverseParent != kNoVertex)
+      edges.push_back({v.reverseParent, id, true});
+  }
+  return edges;
+}
+
+void JITstar::Impl::keepSolvedTrees() {
+  if (!solvedInBatch_) return;
+  solvedInBatch_ = false;
+  solvedTrees_ = currentTrees();
+}
+
 void JITstar::Impl::fillPlannerData(ompl::base::PlannerData& data) const {
   const auto dataVertex = [this](VertexId id) {
     return ompl::base::PlannerDataVertex(graph_[id].state, static_cast<int>(id));
@@ -250,23 +277,30 @@ void JITstar::Impl::fillPlannerData(ompl::base::PlannerData& data) const {
     } else {
       data.addVertex(vertex);
     }
-    if (forwardValid(id) && v.forwardParent != kNoVertex)
-      data.addEdge(dataVertex(v.forwardParent), vertex, TreeEdge(TreeEdge::kForward));
   }
-  // The reverse tree, from the goal: reverse parent -> child. An edge already in the
-  // forward tree with that direction is in both.
-  for (VertexId id : graph_.ids()) {
-    const auto& v = graph_[id];
-    if (!reverseValid(id) || v.reverseParent == kNoVertex) continue;
-    const unsigned from = data.vertexIndex(dataVertex(v.reverseParent));
-    const unsigned to = data.vertexIndex(dataVertex(id));
+  // The trees that found the best path: the running batch's when they did (or when there
+  // is no solution yet), else those kept at the end of the batch that did. A run that
+  // ends early in a batch would otherwise hand over the batch's unfinished (often empty)
+  // forward tree.
+  const std::vector<KeptEdge> edges =
+      solvedInBatch_ || solvedTrees_.empty() ? currentTrees() : solvedTrees_;
+  // The forward tree first, then the reverse tree, from the goal: reverse parent -> child.
+  // An edge already in the forward tree with that direction is in both.
+  for (const KeptEdge& e : edges) {
+    if (e.reverse) continue;
+    data.addEdge(dataVertex(e.parent), dataVertex(e.child), TreeEdge(TreeEdge::kForward));
+  }
+  for (const KeptEdge& e : edges) {
+    if (!e.reverse) continue;
+    const unsigned from = data.vertexIndex(dataVertex(e.parent));
+    const unsigned to = data.vertexIndex(dataVertex(e.child));
     unsigned trees = TreeEdge::kReverse;
     if (from != ompl::base::PlannerData::INVALID_INDEX &&
         to != ompl::base::PlannerData::INVALID_INDEX && data.edgeExists(from, to)) {
       trees |= TreeEdge::kForward;
       data.removeEdge(from, to);
     }
-    data.addEdge(dataVertex(v.reverseParent), dataVertex(id), TreeEdge(trees));
+    data.addEdge(dataVertex(e.parent), dataVertex(e.child), TreeEdge(trees));
   }
 }
 

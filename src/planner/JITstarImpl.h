@@ -133,8 +133,25 @@ class JITstar::Impl {
   /** The scratch state of the shortcuts' clearance certificate; null when its motions are
    *  checked at the resolution instead. */
   ompl::base::State* certificateScratch_{nullptr};
+  /** The termination condition of the running iterate() (null outside it): the work
+   *  inside one iteration that can run long (shortcuts) ends when it fires. */
+  const ompl::base::PlannerTerminationCondition* ptc_{nullptr};
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};
+
+  // ---- The trees fillPlannerData hands over ----
+  /** An edge of a kept tree: parent -> child, of the forward or the reverse tree. */
+  struct KeptEdge {
+    VertexId parent;
+    VertexId child;
+    bool reverse;
+  };
+  /** The trees of the last finished batch whose forward search found the best path (at
+   *  that batch's end, less the vertices pruned since): what found the final path when
+   *  the running batch's searches have not improved it (they start over each batch). */
+  std::vector<KeptEdge> solvedTrees_;
+  /** True when a path of the running batch's forward tree became the best path. */
+  bool solvedInBatch_{false};
 
   /** Every counter but the validator's checks and the graph's size, which statistics()
    *  reads from them. */
@@ -240,7 +257,10 @@ class JITstar::Impl {
   /** Shortens a path of the graph that is dearer than the best path; returns its cost
    *  after. */
   double shortenCandidate(std::vector<ompl::base::State*>& path);
-  /** Tries this many shortcuts on the best path; reports an improvement. */
+  /** True once the running iteration's termination condition fired. */
+  bool terminating() const { return ptc_ != nullptr && (*ptc_)(); }
+  /** Tries this many shortcuts on the best path (fewer once terminating()); reports an
+   *  improvement. */
   void shortenSolution(unsigned int attempts);
 
   // Just-in-Time module (jit/JitEdge.cpp, jit/JitSample.cpp).
@@ -261,6 +281,10 @@ class JITstar::Impl {
                                const ompl::base::PlannerTerminationCondition& ptc);
   bool sampleInformed(ompl::base::State* out);
   void prune();
+  /** At a batch's end: keeps its trees in solvedTrees_ when they found the best path. */
+  void keepSolvedTrees();
+  /** The edges of the trees as they are now. */
+  std::vector<KeptEdge> currentTrees() const;
 };
 
 }  // namespace jitstar

@@ -90,7 +90,8 @@ bool PathShortcut::pull(std::vector<ompl::base::State*>& path, ompl::RNG& rng,
 
 bool PathShortcut::partial(std::vector<ompl::base::State*>& path,
                            const std::vector<double>& segmentCost, double total, ompl::RNG& rng,
-                           ompl::base::State* a, ompl::base::State* b) const {
+                           ompl::base::State* a, ompl::base::State* b,
+                           const StopCheck& stop) const {
   const auto [p, q] = drawPoints(segmentCost, total, rng);
   // At least one waypoint between the two points: else one straight piece.
   if (q.segment == p.segment) return false;
@@ -136,8 +137,11 @@ bool PathShortcut::partial(std::vector<ompl::base::State*>& path,
                  (q.t < 1.0 ? motionCost(b, path[q.segment + 1]) : 0.0);
   for (std::size_t k = 0; k + 1 < moved.size(); ++k) after += motionCost(moved[k], moved[k + 1]);
   bool keep = after < before * (1.0 - kMinRelativeSaving);
+  // A long partial shortcut checks many motions: the termination condition is asked
+  // before each.
   for (std::size_t k = 0; keep && k < moved.size(); ++k)
-    keep = stateValid_(moved[k]) && motionValid_(k == 0 ? a : moved[k - 1], moved[k]);
+    keep = !(stop && stop()) && stateValid_(moved[k]) &&
+           motionValid_(k == 0 ? a : moved[k - 1], moved[k]);
   keep = keep && motionValid_(moved.back(), b);
   if (keep && p.t > 0.0) keep = stateValid_(a) && motionValid_(path[p.segment], a);
   if (keep && q.t < 1.0) keep = stateValid_(b) && motionValid_(b, path[q.segment + 1]);
@@ -160,12 +164,14 @@ bool PathShortcut::partial(std::vector<ompl::base::State*>& path,
 }
 
 unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsigned int attempts,
-                                   ompl::RNG& rng) const {
+                                   ompl::RNG& rng, const StopCheck& stop) const {
   unsigned int kept = 0;
   std::vector<double> segmentCost;
   ompl::base::State* a = si_->allocState();
   ompl::base::State* b = si_->allocState();
   for (unsigned int attempt = 0; attempt < attempts && path.size() >= 3; ++attempt) {
+    // Each attempt can cost several motion checks: the time budget holds between them.
+    if (stop && stop()) break;
     const std::size_t segments = path.size() - 1;
     segmentCost.resize(segments);
     double total = 0.0;
@@ -178,7 +184,7 @@ unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsign
     double move = rng.uniform01();
     if (partialShare_ > 0.0) {
       if (move < partialShare_) {
-        if (partial(path, segmentCost, total, rng, a, b)) ++kept;
+        if (partial(path, segmentCost, total, rng, a, b, stop)) ++kept;
         continue;
       }
       // The rest of the draw keeps the other moves' shares among themselves.

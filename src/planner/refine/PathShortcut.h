@@ -36,6 +36,8 @@ namespace jitstar::refine {
 using MotionCheck = std::function<bool(const ompl::base::State*, const ompl::base::State*)>;
 /** Validity of one state. */
 using StateCheck = std::function<bool(const ompl::base::State*)>;
+/** True once the work must end (the planner's termination condition). */
+using StopCheck = std::function<bool()>;
 
 class PathShortcut {
  public:
@@ -50,9 +52,11 @@ class PathShortcut {
   /** Tries `attempts` random shortcuts on `path`, a valid path whose states the caller owns
    *  (allocated with the space information; states removed from it are freed, states added
    *  are allocated). The first and last states never change. Returns the number of
-   *  shortcuts kept. */
-  unsigned int shorten(std::vector<ompl::base::State*>& path, unsigned int attempts,
-                       ompl::RNG& rng) const;
+   *  shortcuts kept. `stop`, when set, is asked before each attempt and before each
+   *  check of a partial shortcut's states: once it is true the path is left as it is (a
+   *  valid path: a change is only made after all its checks passed). */
+  unsigned int shorten(std::vector<ompl::base::State*>& path, unsigned int attempts, ompl::RNG& rng,
+                       const StopCheck& stop = {}) const;
 
  private:
   double motionCost(const ompl::base::State* a, const ompl::base::State* b) const;
@@ -64,7 +68,8 @@ class PathShortcut {
   /** Makes one random coordinate linear (by arc length) between two random points of the
    *  path when that is cheaper and valid (scratch states: the two points). */
   bool partial(std::vector<ompl::base::State*>& path, const std::vector<double>& segmentCost,
-               double total, ompl::RNG& rng, ompl::base::State* a, ompl::base::State* b) const;
+               double total, ompl::RNG& rng, ompl::base::State* a, ompl::base::State* b,
+               const StopCheck& stop) const;
 
   ompl::base::SpaceInformationPtr si_;
   ompl::base::OptimizationObjectivePtr objective_;

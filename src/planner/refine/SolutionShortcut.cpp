@@ -55,13 +55,15 @@ bool JITstar::Impl::shortcutMotionValid(const ompl::base::State* a, const ompl::
 
 double JITstar::Impl::shortenCandidate(std::vector<ompl::base::State*>& path) {
   ++counters_.candidatePaths;
-  counters_.solutionShortcuts += shortcut_->shorten(path, settings_.shortcutAttempts, rng_);
+  counters_.solutionShortcuts +=
+      shortcut_->shorten(path, settings_.shortcutAttempts, rng_, [this] { return terminating(); });
   return shortcut_->cost(path);
 }
 
 void JITstar::Impl::shortenSolution(unsigned int attempts) {
   if (!shortcut_ || bestPath_.size() < 3 || attempts == 0) return;
-  const unsigned int kept = shortcut_->shorten(bestPath_, attempts, rng_);
+  const unsigned int kept =
+      shortcut_->shorten(bestPath_, attempts, rng_, [this] { return terminating(); });
   if (kept == 0) return;
   counters_.solutionShortcuts += kept;
   // Kept shortcuts lower the cost; the recomputed sum can differ from the graph's

@@ -1,0 +1,101 @@
+// The time budget holds inside solution shortcutting: once the termination condition
+// fires, the shortcut attempts of the running iteration stop. With expensive checks (a
+// robot of many spheres) the attempts of one solution used to run several times past a
+// budget.
+#include <gtest/gtest.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+
+#include "jitstar/JITstar.h"
+#include "jitstar/Problem.h"
+
+namespace jitstar {
+namespace {
+
+namespace ob = ompl::base;
+using Clock = std::chrono::steady_clock;
+
+/** Delegates to the problem's checker (clearance included, so the shortcuts' clearance
+ *  certificate still applies), counts the calls made after `fired` is set, and burns
+ *  `cost` of busy time per call. */
+class CountingChecker : public ob::StateValidityChecker {
+ public:
+  CountingChecker(const ob::SpaceInformationPtr& si, ob::StateValidityCheckerPtr inner,
+                  const std::atomic<bool>& fired, std::chrono::microseconds cost = {})
+      : ob::StateValidityChecker(si), inner_(std::move(inner)), fired_(fired), cost_(cost) {
+    specs_ = inner_->getSpecs();
+  }
+  bool isValid(const ob::State* s) const override {
+    work();
+    return inner_->isValid(s);
+  }
+  double clearance(const ob::State* s) const override {
+    work();
+    return inner_->clearance(s);
+  }
+  std::uint64_t callsAfterFired() const { return after_; }
+
+ private:
+  void work() const {
+    if (fired_.load()) ++after_;
+    if (cost_.count() == 0) return;
+    const auto until = Clock::now() + cost_;
+    while (Clock::now() < until) {
+    }
+  }
+  ob::StateValidityCheckerPtr inner_;
+  const std::atomic<bool>& fired_;
+  std::chrono::microseconds cost_;
+  mutable std::uint64_t after_{0};
+};
+
+TEST(ShortcutBudget, NoChecksAfterTheTerminationConditionFires) {
+  // The condition fires with the first solution, which JIT* reports before it shortens
+  // it: the 5,000 attempts of that solution used to run to the end all the same.
+  const Problem problem = makeRandomRectangles(8, 1);
+  auto setup = makeSetup(problem);
+  std::atomic<bool> fired{false};
+  auto checker =
+      std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(), fired);
+  setup.si->setStateValidityChecker(checker);
+  setup.pdef->setIntermediateSolutionCallback([&fired](const ob::Planner*,
+                                                       const std::vector<const ob::State*>&,
+                                                       const ob::Cost&) { fired = true; });
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setShortcutAttempts(5000);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto safety = Clock::now() + std::chrono::seconds(120);
+  const auto status = planner.solve(
+      ob::PlannerTerminationCondition([&] { return fired.load() || Clock::now() > safety; }));
+  ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+  // Once fired nothing more is checked (the attempts ask before each).
+  EXPECT_EQ(checker->callsAfterFired(), 0u);
+}
+
+TEST(ShortcutBudget, SlowChecksEndWithinTheBudget) {
+  // 30 microseconds per check and 10^5 attempts per solution: the shortcuts of one
+  // solution alone take far longer than the 0.3 s budget (they ran for tens of seconds).
+  const Problem problem = makeRandomRectangles(4, 1);
+  auto setup = makeSetup(problem);
+  std::atomic<bool> never{false};
+  auto checker = std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(),
+                                                   never, std::chrono::microseconds(30));
+  setup.si->setStateValidityChecker(checker);
+  JITstar planner(setup.si);
+  planner.setSeed(1);
+  planner.setShortcutAttempts(100000);
+  planner.setProblemDefinition(setup.pdef);
+  planner.setup();
+  const auto start = Clock::now();
+  planner.solve(ob::timedPlannerTerminationCondition(0.3));
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  EXPECT_LT(seconds, 1.5);
+}
+
+}  // namespace
+}  // namespace jitstar
