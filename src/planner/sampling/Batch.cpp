@@ -61,6 +61,12 @@ void JITstar::Impl::prune() {
     return !v.isStart && !v.isGoal && v.costToComeHeuristic + v.costToGoHeuristic >= bestCost_;
   });
   if (removed == 0) return;
+  // The kept trees lose the removed vertices (their ids are reused by new samples).
+  solvedTrees_.erase(std::remove_if(solvedTrees_.begin(), solvedTrees_.end(),
+                                    [this](const KeptEdge& e) {
+                                      return !graph_[e.parent].alive || !graph_[e.child].alive;
+                                    }),
+                     solvedTrees_.end());
   // The searches start over: with shortcutting, any path of the pruned graph is a
   // candidate again (its shortened cost can beat the best one's).
   if (shortcut_ && settings_.shortcutCandidates) searchBound_ = planner::kInf;
@@ -73,6 +79,8 @@ void JITstar::Impl::prune() {
 }
 
 void JITstar::Impl::improveApproximation(const ompl::base::PlannerTerminationCondition& ptc) {
+  // The batch's searches are over (they start over below).
+  keepSolvedTrees();
   // The best path keeps shortening between the graph's improvements.
   shortenSolution(settings_.shortcutAttempts);
   if (!hooksActive_ && bestCost_ < kInf) {

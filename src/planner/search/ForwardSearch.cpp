@@ -145,6 +145,7 @@ void JITstar::Impl::handleSolution(VertexId goal) {
     bestCost_ = cost;
     for (auto* s : bestPath_) si_->freeState(s);
     bestPath_ = std::move(path);
+    solvedInBatch_ = true;
     reportSolution();
     setCostOrdered(true);
     shortenSolution(settings_.shortcutAttempts);
@@ -156,6 +157,7 @@ void JITstar::Impl::handleSolution(VertexId goal) {
     for (auto* s : bestPath_) si_->freeState(s);
     bestPath_ = std::move(path);
     bestCost_ = shortcut_->cost(bestPath_);
+    solvedInBatch_ = true;
     reportSolution();
   } else {
     for (auto* s : path) si_->freeState(s);
