@@ -138,16 +138,29 @@ std::string escapeHtml(const std::string& s) {
   return out;
 }
 
+std::string escapeScriptJson(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 double rounded(double v) { return std::round(v * 1e5) / 1e5; }
 
 std::string pageHtml(const std::string& title, const nlohmann::json& data,
                      const std::string& panelHtml) {
   const std::string& three = inlinedThree();
   std::string json = data.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-  // Inside <script>, "</" could end the element: JSON may write it as "<\/".
-  for (auto at = json.find("</"); at != std::string::npos; at = json.find("</", at + 3)) {
-    json.replace(at, 2, "<\\/");
-  }
+  // Inside <script>, "</script" ends the element and "<!--" starts the script data's
+  // escaped state, in which a later "<script" hides the element's end: no '<' may stay.
+  // It can only occur inside JSON strings, where "\u003c" is the same character.
+  json = escapeScriptJson(json);
   std::ostringstream os;
   os << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
      << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"

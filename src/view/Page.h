@@ -24,6 +24,11 @@ std::string pageHtml(const std::string& title, const nlohmann::json& data,
 /** Text for HTML element content and attribute values. */
 std::string escapeHtml(const std::string& text);
 
+/** JSON text for a script element's content: every '<' (only ever inside a string)
+ *  written as the escape \u003c, so that no "</script" or "<!--" of the data can end or
+ *  upset the element. */
+std::string escapeScriptJson(const std::string& json);
+
 /** A coordinate rounded to 1e-5 for the page's JSON (shorter text, same picture). */
 double rounded(double v);
 

@@ -231,5 +231,24 @@ TEST(ViewPage, DataCannotCloseItsScriptElement) {
   EXPECT_EQ(testing::viewData(html)["text"], "</script><b>");
 }
 
+TEST(ViewPage, DataCannotOpenAScriptCommentEither) {
+  // "<!--" then "<script" in the data (a scene object's id) put the element into the
+  // script data's double-escaped state, where "</script>" no longer ends it: the page
+  // lost its view script. No '<' of the data reaches the page.
+  JITSTAR_REQUIRE_THREE();
+  const std::string id = "<!--<script>";
+  const std::string html = view::pageHtml("t", {{"kind", "x"}, {"id", id}}, "");
+  const std::string open = "<script type=\"application/json\" id=\"view-data\">";
+  const auto begin = html.find(open);
+  ASSERT_NE(begin, std::string::npos);
+  const auto end = html.find("</script>", begin);
+  ASSERT_NE(end, std::string::npos);
+  const std::string data = html.substr(begin + open.size(), end - begin - open.size());
+  EXPECT_EQ(data.find('<'), std::string::npos) << data;
+  EXPECT_NE(data.find("\\u003c!--\\u003cscript>"), std::string::npos) << data;
+  EXPECT_EQ(testing::viewData(html)["id"], id);
+  EXPECT_EQ(view::escapeScriptJson(R"({"a":"<\/x<"})"), R"({"a":"\u003c\/x\u003c"})");
+}
+
 }  // namespace
 }  // namespace jitstar
