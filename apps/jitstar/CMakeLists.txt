@@ -9,3 +9,10 @@ if(JITSTAR_PRECOMPILED_HEADERS)
     <string> <vector> <CLI/CLI.hpp> <nlohmann/json.hpp>
     <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h>)
 endif()
+# urdfdom reports through console_bridge: the CLI routes its messages (Messages.h).
+find_package(console_bridge QUIET)
+if(console_bridge_FOUND)
+  target_link_libraries(jitstar_cli PRIVATE ${console_bridge_LIBRARIES})
+  target_include_directories(jitstar_cli SYSTEM PRIVATE ${console_bridge_INCLUDE_DIRS})
+  target_compile_definitions(jitstar_cli PRIVATE JITSTAR_HAVE_CONSOLE_BRIDGE)
+endif()

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "Messages.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
 #include "jitstar/Files.h"
@@ -125,6 +126,8 @@ void checkOutputs(const CLI::App& app, const PlanOptions& o) {
 
 int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+  // OMPL's and urdfdom's messages go to the verbose output, not before the error line.
+  routeLibraryMessages(o.verbose);
   checkOutputs(app, o);
   bench::PlanOptions plan;
   plan.problemFile = o.problemFile;
@@ -225,7 +228,9 @@ Command addPlanCommand(CLI::App& parent) {
                   "parameters, e.g. batch_size=200 for JITstar)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app->add_flag("--verbose", opts->verbose, "Show OMPL's informational messages");
+  app->add_flag("--verbose", opts->verbose,
+                "Show OMPL's and urdfdom's messages (warnings and errors included), one line "
+                "each");
 
   Command cmd;
   cmd.app = app;
