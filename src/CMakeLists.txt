@@ -73,7 +73,8 @@ add_library(jitstar_robot
   scene/ReferenceCheck.cpp
   scene/RequestLoader.cpp
   scene/RobotProblem.cpp
-  scene/SceneLoader.cpp)
+  scene/SceneLoader.cpp
+  scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
 # URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private (installed:
 # jitstar::RobotFormats, made by jitstarConfig.cmake).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,7 +32,15 @@ struct ScenePrimitive {
 struct Scene {
   std::vector<ScenePrimitive> primitives;
   std::string source;  ///< the file it came from, for messages ("scene 'x.yaml'")
+  /** What loading changed without changing the world (exact duplicates dropped), one
+   *  sentence each, for warnings. */
+  std::vector<std::string> notes{};
 };
+
+/** A scene has at most this many collision objects and this many primitives: the
+ *  collision checker's setup and memory grow with them (loadScene refuses more). */
+constexpr std::size_t kMaxSceneObjects = 100000;
+constexpr std::size_t kMaxScenePrimitives = 100000;
 
 /** Loads world.collision_objects of a moveit_msgs/PlanningScene YAML file. Each object
  *  has primitives[] and primitive_poses[] (position, orientation x y z w) and may have an
@@ -42,7 +51,9 @@ struct Scene {
  *  `collision_objects` key, or one without a value is an error naming the key); an
  *  object `operation` other than ADD, `robot_state.attached_collision_objects`, meshes,
  *  planes and octomaps are refused. The file is read with readInputFile's limits
- *  (kMaxInputFileBytes, regular files only). */
+ *  (kMaxInputFileBytes, regular files only); more than kMaxSceneObjects objects or
+ *  kMaxScenePrimitives primitives are refused. Primitives that repeat an earlier one
+ *  exactly (type, dimensions, pose, frame) are dropped, with a note in Scene::notes. */
 Scene loadScene(const std::string& path);
 Scene sceneFromYaml(const std::string& text, const std::string& source = "scene");
 

@@ -168,6 +168,9 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
       for (const std::string& w : d.robot.warnings()) hooks.warn(w);
     }
     d.scene = loadScene(o.scene);
+    if (hooks.warn) {
+      for (const std::string& note : d.scene.notes) hooks.warn(note);
+    }
     motion = loadRequest(o.request);
   } catch (const RobotError& e) {
     throw PlanError(e.what());
@@ -292,6 +295,7 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   request.timeLimit = result.timeLimit;
   request.maxIterations = result.maxIterations;
   request.params = params;
+  request.stop = hooks.stop;
   if (o.robotGiven()) {
     RobotPlanDetails d = prepareRobot(o, o.planner, hooks);
     d.run = runRobotPlanner(d.instance, request);
