@@ -148,9 +148,9 @@ struct RunnerOptions {
   bool resume{false};
   bool progress{false};  ///< a progress line on stderr
   bool figures{true};    ///< render figures with python3 + matplotlib if present
-  /** Asked once the warm-up is over, before the first run: true stops the campaign as
-   *  SIGINT does (the Python module: a Ctrl-C that reached Python during the warm-up).
-   *  Optional. */
+  /** Asked during the warm-up (which it ends) and once it is over, before the first
+   *  run: true stops the campaign as SIGINT does (the Python module: a Ctrl-C that
+   *  reached Python during the warm-up). Optional. */
   std::function<bool()> interrupted;
 };
 

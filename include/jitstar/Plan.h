@@ -102,6 +102,8 @@ struct PlanHooks {
   std::function<void(const std::string& warning)> warn;
   /** Abstract problems: called on the planner after the run (RunRequest::inspect). */
   std::function<void(const ompl::base::Planner& planner)> inspect;
+  /** Asked along with the time limit: true ends the run as at its limit (RunRequest::stop). */
+  std::function<bool()> stop;
 };
 
 /** A robot plan's models, for summaries and views. */

@@ -51,6 +51,9 @@ struct RunRequest {
   /** Called on the planner after the run, before it is destroyed (e.g. to read its
    *  getPlannerData); optional. */
   std::function<void(const ompl::base::Planner&)> inspect;
+  /** Asked along with the time limit (by the search and the refinement): once true the
+   *  run ends as at its time limit (the Python module's Ctrl-C). Optional. */
+  std::function<bool()> stop;
 };
 
 /** Planner parameters by name (the planner's ParamSet: name -> value as text). */

@@ -7,7 +7,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -15,6 +20,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "jitstar/Bench.h"
@@ -165,6 +171,59 @@ class Keywords {
  *  and a campaign forks. Taken with the GIL released. */
 std::mutex gPlanning;
 
+/** How often a call that plans runs Python's signal handlers. */
+constexpr std::chrono::milliseconds kSignalPoll{10};
+
+/** Runs `work` on a thread of its own with the GIL released, while this thread, the
+ *  caller's (which holds the GIL), runs Python's signal handlers every kSignalPoll: a
+ *  handler that raises (Ctrl-C's KeyboardInterrupt) sets `interrupted`, which `work`'s
+ *  run asks along with its time limit, and is raised once `work` has returned. An
+ *  exception of `work` is rethrown here. */
+void runInterruptibly(const std::function<void()>& work, std::atomic<bool>& interrupted) {
+  std::exception_ptr failure;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool finished = false;
+  py::object type, value, trace;  // the handler's exception
+  {
+    py::gil_scoped_release release;
+    std::thread worker([&] {
+      try {
+        work();
+      } catch (...) {
+        failure = std::current_exception();
+      }
+      const std::lock_guard<std::mutex> lock(mutex);
+      finished = true;
+      cv.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!cv.wait_for(lock, kSignalPoll, [&] { return finished; })) {
+      if (interrupted.load()) continue;
+      lock.unlock();
+      {
+        const py::gil_scoped_acquire acquire;
+        if (PyErr_CheckSignals() != 0) {
+          PyObject *t = nullptr, *v = nullptr, *tb = nullptr;
+          PyErr_Fetch(&t, &v, &tb);
+          type = py::reinterpret_steal<py::object>(t);
+          value = py::reinterpret_steal<py::object>(v);
+          trace = py::reinterpret_steal<py::object>(tb);
+          interrupted.store(true);
+        }
+      }
+      lock.lock();
+    }
+    lock.unlock();
+    worker.join();
+  }
+  if (type) {
+    PyErr_Restore(type.release().ptr(), value.release().ptr(), trace.release().ptr());
+    throw py::error_already_set();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
 /** A Python value (a dict from JSON) as JSON, through Python's json module; NumPy arrays
  *  and numbers are taken as lists and numbers. */
 nlohmann::json toJson(const char* function, const char* name, const py::object& value) {
@@ -310,12 +369,16 @@ py::dict plan(const py::kwargs& kwargs) {
   std::vector<std::string> warnings;
   jitstar::bench::PlanHooks hooks;
   hooks.warn = [&warnings](const std::string& w) { warnings.push_back(w); };
+  // Ctrl-C ends the run as its time limit would, and raises KeyboardInterrupt.
+  std::atomic<bool> interrupted{false};
+  hooks.stop = [&interrupted] { return interrupted.load(std::memory_order_relaxed); };
   jitstar::bench::PlanResult result;
-  {
-    py::gil_scoped_release release;
-    const std::lock_guard<std::mutex> lock(gPlanning);
-    result = jitstar::bench::plan(o, hooks);
-  }
+  runInterruptibly(
+      [&] {
+        const std::lock_guard<std::mutex> lock(gPlanning);
+        result = jitstar::bench::plan(o, hooks);
+      },
+      interrupted);
   const py::object warn = py::module_::import("warnings").attr("warn");
   for (const auto& w : warnings) warn(w, py::module_::import("builtins").attr("RuntimeWarning"));
   py::dict out = toPython(result.json);
@@ -370,32 +433,27 @@ std::string bench(const py::kwargs& kwargs) {
   r.shards = shards;
   r.resume = k.flag("resume").value_or(false);
   r.figures = k.flag("figures").value_or(true);
-  // A Ctrl-C during the warm-up reaches Python's handler: checked before the runs start.
-  // From then on the campaign's own handler takes SIGINT: it stops the runs, writes the
-  // reports of those that finished and returns 130.
-  bool interrupted = false;
-  r.interrupted = [&interrupted] {
-    const py::gil_scoped_acquire acquire;
-    if (PyErr_CheckSignals() != 0) {
-      PyErr_Clear();  // raised below, as KeyboardInterrupt
-      interrupted = true;
-    }
-    return interrupted;
-  };
+  // A Ctrl-C during the warm-up reaches Python's handler (run every kSignalPoll): the
+  // warm-up stops and the campaign ends before its first run. From then on the
+  // campaign's own handler takes SIGINT: it stops the runs, writes the reports of those
+  // that finished and returns 130.
+  std::atomic<bool> interrupted{false};
+  r.interrupted = [&interrupted] { return interrupted.load(); };
   int status = 0;
-  {
-    py::gil_scoped_release release;
-    const std::lock_guard<std::mutex> lock(gPlanning);
-    // The campaign quiets OMPL for its runs; later plans get the level they had.
-    const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
-    try {
-      status = jitstar::bench::runCampaign(config, r);
-    } catch (...) {
-      ompl::msg::setLogLevel(level);
-      throw;
-    }
-    ompl::msg::setLogLevel(level);
-  }
+  runInterruptibly(
+      [&] {
+        const std::lock_guard<std::mutex> lock(gPlanning);
+        // The campaign quiets OMPL for its runs; later plans get the level they had.
+        const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+        try {
+          status = jitstar::bench::runCampaign(config, r);
+        } catch (...) {
+          ompl::msg::setLogLevel(level);
+          throw;
+        }
+        ompl::msg::setLogLevel(level);
+      },
+      interrupted);
   if (status == 130) {
     PyErr_SetNone(PyExc_KeyboardInterrupt);
     throw py::error_already_set();

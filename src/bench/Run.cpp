@@ -129,8 +129,9 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
   const double start = history.now();
   const double cpuStart = threadCpuTime();
   const double end = request.timeLimit;
-  RunRequest::Path refined =
-      request.refine(r.path, [&history, end] { return history.now() >= end; });
+  RunRequest::Path refined = request.refine(r.path, [&history, end, &request] {
+    return history.now() >= end || (request.stop && request.stop());
+  });
   r.refineTime = history.now() - start;
   r.elapsed = history.now();
   if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
@@ -171,6 +172,8 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
   const double cpuStart = threadCpuTime();
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(searchTime);
   if (iterations != nullptr) ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
+  if (request.stop)
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition(request.stop));
   {
     CostPoller poller(history, {bestCostReader(planner), solutionReader(pdef)},
                       request.logFrequency);
@@ -301,6 +304,8 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
     iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
     ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
   }
+  if (request.stop)
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition(request.stop));
   planner->setup();
 
   ob::PlannerStatus status;

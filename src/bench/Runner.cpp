@@ -122,8 +122,10 @@ RunRecord failedRecord(const RunKey& key, const RunRequest& request, const std::
   return r;
 }
 
+/** The warm-up; it ends early once `interrupted` (optional) is true. */
 void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
-            const std::vector<RunKey>& pending) {
+            const std::vector<RunKey>& pending, const std::function<bool()>& interrupted) {
+  const auto stop = [&interrupted] { return interrupted && interrupted(); };
   if (c.warmupTime <= 0.0 || pending.empty()) return;
   std::set<std::string> planners;
   for (const auto& k : pending) planners.insert(k.planner);
@@ -132,9 +134,10 @@ void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
   });
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   for (const auto& planner : c.planners) {
-    if (!planners.count(planner)) continue;
+    if (!planners.count(planner) || stop()) continue;
     RunRequest r = requestFor(c, *problem, {problem->name, planner, 0});
     r.timeLimit = std::min(r.timeLimit, c.warmupTime);
+    r.stop = stop;
     // The warm-up runs in this process (the runs' children inherit what it warmed), where
     // no deadline can stop a planner that overruns its termination condition (OMPL
     // 2.0.2's BLIT* can hang): a child tries it first, under the runs' deadline, and the
@@ -161,13 +164,14 @@ void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
         returned = WIFEXITED(status) && WEXITSTATUS(status) == 0;
         break;
       }
-      if (std::chrono::duration<double>(Clock::now() - started).count() > deadline) {
+      if (std::chrono::duration<double>(Clock::now() - started).count() > deadline || stop()) {
         kill(pid, SIGKILL);
         waitpid(pid, nullptr, 0);
         break;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
+    if (stop()) return;
     if (!returned) {
       std::cerr << "note: the warm-up of " << printable(planner) << " on "
                 << printable(problem->name) << " did not come back within "
@@ -217,7 +221,7 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
   const std::size_t total = mine.size();
   std::size_t done = total - pending.size();
 
-  warmUp(config, problems, pending);
+  warmUp(config, problems, pending, options.interrupted);
 
   gInterrupted = options.interrupted && options.interrupted() ? 1 : 0;
   struct sigaction action {};
