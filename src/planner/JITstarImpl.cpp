@@ -205,6 +205,8 @@ void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) 
   ++counters_.iterations;
   // Held for the work of this iteration only (the condition is the caller's).
   ptc_ = &ptc;
+  lastTerminationLook_ = std::chrono::steady_clock::now();
+  terminationFired_ = false;
   struct Release {
     const ompl::base::PlannerTerminationCondition*& slot;
     ~Release() { slot = nullptr; }
@@ -219,6 +221,18 @@ void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) 
   } else {
     improveApproximation(ptc);
   }
+}
+
+bool JITstar::Impl::terminating() {
+  if (terminationFired_) return true;
+  if (ptc_ == nullptr) return false;
+  // The caller's loop looked at it before this iteration: another look only after
+  // kInIterationTerminationPeriod (a look can count as an iteration).
+  const auto now = std::chrono::steady_clock::now();
+  if (now - lastTerminationLook_ < planner::kInIterationTerminationPeriod) return false;
+  lastTerminationLook_ = now;
+  terminationFired_ = (*ptc_)();
+  return terminationFired_;
 }
 
 JITstarStatistics JITstar::Impl::statistics() const {

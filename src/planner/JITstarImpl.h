@@ -13,6 +13,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -34,6 +35,11 @@ namespace planner {
  *  samples can be scarce, and a batch must never outlive the time budget, but a look
  *  can cost a clock read. */
 inline constexpr std::uint64_t kTerminationCheckPeriod = 256;
+/** Work inside one iteration (solution shortcuts) looks at the termination condition at
+ *  most this often. A look may count: OMPL's IterationTerminationCondition counts every
+ *  call as an iteration, so iteration budgets stay exact as long as no iteration takes
+ *  this long (box problems take microseconds); a budget of time is kept to this. */
+inline constexpr std::chrono::milliseconds kInIterationTerminationPeriod{50};
 }  // namespace planner
 
 class JITstar::Impl {
@@ -134,8 +140,12 @@ class JITstar::Impl {
    *  checked at the resolution instead. */
   ompl::base::State* certificateScratch_{nullptr};
   /** The termination condition of the running iterate() (null outside it): the work
-   *  inside one iteration that can run long (shortcuts) ends when it fires. */
+   *  inside one iteration that can run long (shortcuts) ends when it fires
+   *  (terminating()). */
   const ompl::base::PlannerTerminationCondition* ptc_{nullptr};
+  /** When terminating() last looked at ptc_ (or the iteration began); whether it fired. */
+  std::chrono::steady_clock::time_point lastTerminationLook_;
+  bool terminationFired_{false};
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};
 
@@ -258,7 +268,7 @@ class JITstar::Impl {
    *  after. */
   double shortenCandidate(std::vector<ompl::base::State*>& path);
   /** True once the running iteration's termination condition fired. */
-  bool terminating() const { return ptc_ != nullptr && (*ptc_)(); }
+  bool terminating();
   /** Tries this many shortcuts on the best path (fewer once terminating()); reports an
    *  improvement. */
   void shortenSolution(unsigned int attempts);

@@ -1,5 +1,6 @@
 // The time budget holds inside solution shortcutting: once the termination condition
-// fires, the shortcut attempts of the running iteration stop. With expensive checks (a
+// fires, the shortcut attempts of the running iteration stop (they look at it every
+// kInIterationTerminationPeriod). With expensive checks (a
 // robot of many spheres) the attempts of one solution used to run several times past a
 // budget.
 #include <gtest/gtest.h>
@@ -20,12 +21,17 @@ using Clock = std::chrono::steady_clock;
 
 /** Delegates to the problem's checker (clearance included, so the shortcuts' clearance
  *  certificate still applies), counts the calls made after `fired` is set, and burns
- *  `cost` of busy time per call. */
+ *  `cost` of busy time per call (only after `fired` with `slowAfterFired`). */
 class CountingChecker : public ob::StateValidityChecker {
  public:
   CountingChecker(const ob::SpaceInformationPtr& si, ob::StateValidityCheckerPtr inner,
-                  const std::atomic<bool>& fired, std::chrono::microseconds cost = {})
-      : ob::StateValidityChecker(si), inner_(std::move(inner)), fired_(fired), cost_(cost) {
+                  const std::atomic<bool>& fired, std::chrono::microseconds cost,
+                  bool slowAfterFired)
+      : ob::StateValidityChecker(si),
+        inner_(std::move(inner)),
+        fired_(fired),
+        cost_(cost),
+        slowAfterFired_(slowAfterFired) {
     specs_ = inner_->getSpecs();
   }
   bool isValid(const ob::State* s) const override {
@@ -40,8 +46,9 @@ class CountingChecker : public ob::StateValidityChecker {
 
  private:
   void work() const {
-    if (fired_.load()) ++after_;
-    if (cost_.count() == 0) return;
+    const bool fired = fired_.load();
+    if (fired) ++after_;
+    if (cost_.count() == 0 || (slowAfterFired_ && !fired)) return;
     const auto until = Clock::now() + cost_;
     while (Clock::now() < until) {
     }
@@ -49,17 +56,20 @@ class CountingChecker : public ob::StateValidityChecker {
   ob::StateValidityCheckerPtr inner_;
   const std::atomic<bool>& fired_;
   std::chrono::microseconds cost_;
+  bool slowAfterFired_;
   mutable std::uint64_t after_{0};
 };
 
-TEST(ShortcutBudget, NoChecksAfterTheTerminationConditionFires) {
+TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
   // The condition fires with the first solution, which JIT* reports before it shortens
-  // it: the 5,000 attempts of that solution used to run to the end all the same.
+  // it; from then on each check takes 1 ms. The 5,000 attempts of that solution used to
+  // run to the end all the same (thousands of checks); the attempts look at the
+  // condition every kInIterationTerminationPeriod (50 ms) of their work.
   const Problem problem = makeRandomRectangles(8, 1);
   auto setup = makeSetup(problem);
   std::atomic<bool> fired{false};
-  auto checker =
-      std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(), fired);
+  auto checker = std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(),
+                                                   fired, std::chrono::microseconds(1000), true);
   setup.si->setStateValidityChecker(checker);
   setup.pdef->setIntermediateSolutionCallback([&fired](const ob::Planner*,
                                                        const std::vector<const ob::State*>&,
@@ -73,8 +83,8 @@ TEST(ShortcutBudget, NoChecksAfterTheTerminationConditionFires) {
   const auto status = planner.solve(
       ob::PlannerTerminationCondition([&] { return fired.load() || Clock::now() > safety; }));
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-  // Once fired nothing more is checked (the attempts ask before each).
-  EXPECT_EQ(checker->callsAfterFired(), 0u);
+  // 50 ms of 1 ms checks, and the rest of the attempt that crossed them.
+  EXPECT_LT(checker->callsAfterFired(), 400u);
 }
 
 TEST(ShortcutBudget, SlowChecksEndWithinTheBudget) {
