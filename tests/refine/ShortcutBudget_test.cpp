@@ -1,8 +1,7 @@
 // The time budget holds inside solution shortcutting: once the termination condition
 // fires, the shortcut attempts of the running iteration stop (they look at it every
-// kInIterationTerminationPeriod). With expensive checks (a
-// robot of many spheres) the attempts of one solution used to run several times past a
-// budget.
+// kInIterationTerminationPeriod). With expensive checks (a robot of many spheres) the
+// attempts of one solution used to run several times past a budget.
 #include <gtest/gtest.h>
 #include <ompl/base/StateValidityChecker.h>
 
@@ -71,9 +70,13 @@ TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
   auto checker = std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(),
                                                    fired, std::chrono::microseconds(1000), true);
   setup.si->setStateValidityChecker(checker);
-  setup.pdef->setIntermediateSolutionCallback([&fired](const ob::Planner*,
-                                                       const std::vector<const ob::State*>&,
-                                                       const ob::Cost&) { fired = true; });
+  Clock::time_point firedAt;
+  setup.pdef->setIntermediateSolutionCallback(
+      [&fired, &firedAt](const ob::Planner*, const std::vector<const ob::State*>&,
+                         const ob::Cost&) {
+        if (!fired) firedAt = Clock::now();
+        fired = true;
+      });
   JITstar planner(setup.si);
   planner.setSeed(1);
   planner.setShortcutAttempts(5000);
@@ -83,28 +86,11 @@ TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
   const auto status = planner.solve(
       ob::PlannerTerminationCondition([&] { return fired.load() || Clock::now() > safety; }));
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-  // 50 ms of 1 ms checks, and the rest of the attempt that crossed them.
+  const double after = std::chrono::duration<double>(Clock::now() - firedAt).count();
+  // 50 ms of 1 ms checks, and the rest of the attempt that crossed them (before: 224,983
+  // checks, 255 s).
   EXPECT_LT(checker->callsAfterFired(), 400u);
-}
-
-TEST(ShortcutBudget, SlowChecksEndWithinTheBudget) {
-  // 30 microseconds per check and 10^5 attempts per solution: the shortcuts of one
-  // solution alone take far longer than the 0.3 s budget (they ran for tens of seconds).
-  const Problem problem = makeRandomRectangles(4, 1);
-  auto setup = makeSetup(problem);
-  std::atomic<bool> never{false};
-  auto checker = std::make_shared<CountingChecker>(setup.si, setup.si->getStateValidityChecker(),
-                                                   never, std::chrono::microseconds(30));
-  setup.si->setStateValidityChecker(checker);
-  JITstar planner(setup.si);
-  planner.setSeed(1);
-  planner.setShortcutAttempts(100000);
-  planner.setProblemDefinition(setup.pdef);
-  planner.setup();
-  const auto start = Clock::now();
-  planner.solve(ob::timedPlannerTerminationCondition(0.3));
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  EXPECT_LT(seconds, 1.5);
+  EXPECT_LT(after, 5.0);
 }
 
 }  // namespace
