@@ -35,11 +35,13 @@ namespace planner {
  *  samples can be scarce, and a batch must never outlive the time budget, but a look
  *  can cost a clock read. */
 inline constexpr std::uint64_t kTerminationCheckPeriod = 256;
-/** Work inside one iteration (solution shortcuts) looks at the termination condition at
- *  most this often. A look may count: OMPL's IterationTerminationCondition counts every
- *  call as an iteration, so iteration budgets stay exact as long as no iteration takes
- *  this long (box problems take microseconds); a budget of time is kept to this. */
-inline constexpr std::chrono::milliseconds kInIterationTerminationPeriod{50};
+/** Work inside one iteration (solution shortcuts) looks at the termination condition
+ *  only once it has run this long, and then this often. A look may count: OMPL's
+ *  IterationTerminationCondition counts every call as an iteration, so an iteration
+ *  budget stays exact (and a run repeatable) only while no iteration takes this long:
+ *  on box problems they take micro- to milliseconds, also under the sanitizers. A time
+ *  budget is kept to about this much. */
+inline constexpr std::chrono::milliseconds kInIterationTerminationPeriod{250};
 }  // namespace planner
 
 class JITstar::Impl {

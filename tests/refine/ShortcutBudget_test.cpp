@@ -63,7 +63,7 @@ TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
   // The condition fires with the first solution, which JIT* reports before it shortens
   // it; from then on each check takes 1 ms. The 5,000 attempts of that solution used to
   // run to the end all the same (thousands of checks); the attempts look at the
-  // condition every kInIterationTerminationPeriod (50 ms) of their work.
+  // condition every kInIterationTerminationPeriod (250 ms) of their work.
   const Problem problem = makeRandomRectangles(8, 1);
   auto setup = makeSetup(problem);
   std::atomic<bool> fired{false};
@@ -87,9 +87,9 @@ TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
       ob::PlannerTerminationCondition([&] { return fired.load() || Clock::now() > safety; }));
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
   const double after = std::chrono::duration<double>(Clock::now() - firedAt).count();
-  // 50 ms of 1 ms checks, and the rest of the attempt that crossed them (before: 224,983
-  // checks, 255 s).
-  EXPECT_LT(checker->callsAfterFired(), 400u);
+  // 250 ms of 1 ms checks, and the rest of the attempt that crossed them (before:
+  // 224,983 checks, 255 s).
+  EXPECT_LT(checker->callsAfterFired(), 1000u);
   EXPECT_LT(after, 5.0);
 }
 
