@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "Messages.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
 #include "StopOptions.h"
@@ -130,6 +131,8 @@ void checkOutputs(const CLI::App& app, const PlanOptions& o) {
 
 int runPlan(const CLI::App& app, PlanOptions& o) {
   if (o.verbose) ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+  // OMPL's and urdfdom's messages go to the verbose output, not before the error line.
+  routeLibraryMessages(o.verbose);
   checkOutputs(app, o);
   bench::PlanOptions plan;
   plan.problemFile = o.problemFile;
@@ -236,7 +239,9 @@ Command addPlanCommand(CLI::App& parent) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   addStopOptions(*app, opts->stop);
-  app->add_flag("--verbose", opts->verbose, "Show OMPL's informational messages");
+  app->add_flag("--verbose", opts->verbose,
+                "Show OMPL's and urdfdom's messages (warnings and errors included), one line "
+                "each");
 
   Command cmd;
   cmd.app = app;

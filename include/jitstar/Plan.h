@@ -111,6 +111,9 @@ struct PlanHooks {
   std::function<void(const std::string& warning)> warn;
   /** Abstract problems: called on the planner after the run (RunRequest::inspect). */
   std::function<void(const ompl::base::Planner& planner)> inspect;
+  /** Asked along with the time limit: true ends the run as at its limit
+   *  (RunRequest::interrupted). */
+  std::function<bool()> interrupted;
 };
 
 /** A robot plan's models, for summaries and views. */

@@ -80,6 +80,9 @@ struct RunRequest {
   /** Called on the planner after the run, before it is destroyed (e.g. to read its
    *  getPlannerData); optional. */
   std::function<void(const ompl::base::Planner&)> inspect;
+  /** Asked along with the time limit (by the search and the refinement): once true the
+   *  run ends as at its time limit (the Python module's Ctrl-C). Optional. */
+  std::function<bool()> interrupted;
 };
 
 /** Planner parameters by name (the planner's ParamSet: name -> value as text). */
@@ -114,8 +117,9 @@ struct RunRecord {
   bool approximate{false};
   std::optional<double> goalDistance;  ///< an approximate path's distance to the goal
   /** What ended the search: "budget", "iterations", "first solution", "cost threshold",
-   *  "converged", or "planner" (it returned on its own: a non-anytime planner's first
-   *  solution, an exhausted search, a failure). Empty in records of older versions. */
+   *  "converged", "interrupted" (RunRequest::interrupted), or "planner" (it returned on its own: a
+   * non-anytime planner's first solution, an exhausted search, a failure). Empty in records of
+   * older versions. */
   std::string stoppedBy;
   double timeLimit{0.0};
   double elapsed{0.0};  ///< wall time of setup + solve

@@ -186,6 +186,9 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
       for (const std::string& w : d.robot.warnings()) hooks.warn(w);
     }
     d.scene = loadScene(o.scene);
+    if (hooks.warn) {
+      for (const std::string& note : d.scene.notes) hooks.warn(note);
+    }
     motion = loadRequest(o.request);
   } catch (const RobotError& e) {
     throw PlanError(e.what());
@@ -380,6 +383,7 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   request.maxIterations = result.maxIterations;
   request.params = params;
   request.stop = result.stop;
+  request.interrupted = hooks.interrupted;
   if (o.robotGiven()) {
     RobotPlanDetails d = prepareRobot(o, planner, hooks);
     // num_planning_attempts: that many attempts with seeds seed, seed + 1, ..., sharing
@@ -391,9 +395,9 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
       d.instance.instance.pdef->clearSolutionPaths();
       RobotRun run = runRobotPlanner(d.instance, attempt);
       result.attemptRecords.push_back(run.record);
-      const bool better =
-          k == 0 || (run.record.exact && !d.run.record.exact) ||
-          (run.record.exact && d.run.record.exact && *run.record.finalCost < *d.run.record.finalCost);
+      const bool better = k == 0 || (run.record.exact && !d.run.record.exact) ||
+                          (run.record.exact && d.run.record.exact &&
+                           *run.record.finalCost < *d.run.record.finalCost);
       if (better) d.run = std::move(run);
     }
     result.record = d.run.record;

@@ -232,8 +232,9 @@ void refineSolution(const ob::SpaceInformationPtr& si, const ob::ProblemDefiniti
                     const CostHistory& history, RunRecord& r, double end) {
   const double start = history.now();
   const double cpuStart = threadCpuTime();
-  RunRequest::Path refined =
-      request.refine(r.path, [&history, end] { return history.now() >= end; });
+  RunRequest::Path refined = request.refine(r.path, [&history, end, &request] {
+    return history.now() >= end || (request.interrupted && request.interrupted());
+  });
   r.refineTime = history.now() - start;
   r.elapsed = history.now();
   if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
@@ -271,6 +272,10 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(searchTime);
   if (iterations != nullptr) ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
   if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
+  if (request.interrupted) {
+    ptc = ob::plannerOrTerminationCondition(ptc,
+                                            ob::PlannerTerminationCondition(request.interrupted));
+  }
   {
     CostPoller poller(history, {bestCostReader(planner), solutionReader(pdef)},
                       request.logFrequency);
@@ -351,6 +356,10 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   }
   StopWatcher watcher(history, request.stop, request.timeLimit);
   if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
+  if (request.interrupted) {
+    ptc = ob::plannerOrTerminationCondition(ptc,
+                                            ob::PlannerTerminationCondition(request.interrupted));
+  }
   // The cost threshold is also the objective's, for planners that stop on it themselves.
   const ob::OptimizationObjectivePtr objective = pdef->getOptimizationObjective();
   const std::optional<ob::Cost> objectiveThreshold =
@@ -375,8 +384,10 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   const bool iterationsSpent = iterations && iterations->getTimesCalled() >= *request.maxIterations;
   // A planner that returned on its own may have met the criteria itself (OMPL's planners
   // stop at the objective's cost threshold; RRT-Connect at its first solution).
-  if (watcher.reason() != nullptr ||
-      (watcher.active() && !budgetSpent && !iterationsSpent && watcher.check())) {
+  if (request.interrupted && request.interrupted()) {
+    r.stoppedBy = "interrupted";
+  } else if (watcher.reason() != nullptr ||
+             (watcher.active() && !budgetSpent && !iterationsSpent && watcher.check())) {
     r.stoppedBy = watcher.reason();
   } else if (iterationsSpent) {
     r.stoppedBy = "iterations";

@@ -4,9 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <utility>
-
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
@@ -120,9 +119,8 @@ TEST(CliRobotRequests, PlanningTimeAndAttemptsShapeThePlan) {
   const std::string request = dir.file("timed.yaml");
   writeFile(request, text);
   const std::string out = dir.file("r.json");
-  const std::string args = "plan --robot panda --scene " +
-                           shellQuote(mbm("box/scene0001.yaml")) + " --request " +
-                           shellQuote(request) + " --out " + shellQuote(out);
+  const std::string args = "plan --robot panda --scene " + shellQuote(mbm("box/scene0001.yaml")) +
+                           " --request " + shellQuote(request) + " --out " + shellQuote(out);
   {
     const auto r = runCli(args);
     ASSERT_EQ(r.status, 0) << r.out << r.err;
