@@ -23,6 +23,10 @@ def assert_same_result(py, cli):
             assert py["path"].dtype == np.float64
             assert py["path"].shape == (len(cli["path"]), len(cli["path"][0]))
             assert np.array_equal(py["path"], np.array(cli["path"]))
+        elif key == "attempts":  # each attempt's elapsed time differs
+            untimed = [[{k: v for k, v in a.items() if k not in TIMED} for a in r[key]]
+                       for r in (py, cli)]
+            assert untimed[0] == untimed[1], key
         else:
             assert py[key] == cli[key], key
 
