@@ -117,9 +117,10 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
     os << "path:             none\n";
   } else {
     os << "path:             " << r.path.size() << " waypoints, "
-       << (check->valid    ? "VALID (length " + formatNumber(check->length) + ")"
-           : r.approximate ? "approximate (not a solution): " + check->reason
-                           : "INVALID: " + check->reason)
+       << (r.approximate ? "approximate (not a solution)" +
+                               (check->valid ? std::string() : ": " + check->reason)
+           : check->valid ? "VALID (length " + formatNumber(check->length) + ")"
+                          : "INVALID: " + check->reason)
        << "\n";
     os << "min sigma_min:   ";
     for (const double s : sigma) os << " " << s;

@@ -281,6 +281,8 @@ void resumeAfterRefinement(const ob::PlannerPtr& planner, const ob::SpaceInforma
                       request.logFrequency);
     planner->solve(ptc);
   }
+  // The resumed search ended by the run's criteria: the run did.
+  if (watcher.reason() != nullptr) r.stoppedBy = watcher.reason();
   r.elapsed = history.now();
   if (r.cpuTime) r.cpuTime = *r.cpuTime + (threadCpuTime() - cpuStart);
   const auto pg = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());
@@ -347,6 +349,9 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
       });
   // With a refinement step the search stops early enough to leave it its share.
   const double share = request.refine ? std::clamp(request.refineShare, 0.0, 0.9) : 0.0;
+  // Before the termination conditions, which poll it on their own thread until they are
+  // destroyed.
+  StopWatcher watcher(history, request.stop, request.timeLimit);
   ob::PlannerTerminationCondition ptc =
       ob::timedPlannerTerminationCondition(request.timeLimit * (1.0 - share));
   std::optional<ob::IterationTerminationCondition> iterations;
@@ -354,7 +359,6 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
     iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
     ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
   }
-  StopWatcher watcher(history, request.stop, request.timeLimit);
   if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
   if (request.interrupted) {
     ptc = ob::plannerOrTerminationCondition(ptc,
@@ -418,15 +422,15 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
           if (request.refine && r.exact) {
             // A run stopped by its criteria refines for at most its refinement share and
             // does not resume the search.
-            const double end =
-                watcher.reason() != nullptr
-                    ? std::min(request.timeLimit, history.now() + share * request.timeLimit)
-                    : request.timeLimit;
+            const bool stoppedEarly =
+                r.stoppedBy != "budget" && r.stoppedBy != "iterations" && r.stoppedBy != "planner";
+            const double end = stoppedEarly ? std::min(request.timeLimit,
+                                                       history.now() + share * request.timeLimit)
+                                            : request.timeLimit;
             refineSolution(si, pdef, request, validate, history, r, end);
-            if (r.exact && watcher.reason() == nullptr)
+            if (r.exact && !stoppedEarly)
               resumeAfterRefinement(planner, si, pdef, request, validate, history, r,
                                     iterations ? &*iterations : nullptr, watcher);
-            if (watcher.reason() != nullptr) r.stoppedBy = watcher.reason();
           }
         } else {
           r.status = "invalid path: " + problem;
