@@ -49,7 +49,13 @@ bool plainDecimal(const std::string& t) {
   return i == n;
 }
 
-double toNumber(const YamlNode& n, const std::string& where) {
+}  // namespace
+}  // namespace jitstar
+
+// In the nodes' namespace, where scene/Yaml.h's helpers find them.
+namespace jitstar::scene {
+
+static double toNumber(const YamlNode& n, const std::string& where) {
   if (!n || !n.IsScalar()) throw SceneError(where + " must be a number");
   const std::string& text = n.Scalar();
   double v = 0.0;
@@ -66,42 +72,21 @@ double toNumber(const YamlNode& n, const std::string& where) {
   return v;
 }
 
-std::string toString(const YamlNode& n, const std::string& where) {
+static std::string toString(const YamlNode& n, const std::string& where) {
   if (!n || !n.IsScalar()) throw SceneError(where + " must be a string");
   return n.Scalar();
 }
 
-std::vector<double> toNumbers(const YamlNode& n, const std::string& where) {
-  if (!n || !n.IsSequence()) throw SceneError(where + " must be a list of numbers");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < n.size(); ++i) {
-    out.push_back(toNumber(n[i], where + "[" + std::to_string(i) + "]"));
-  }
-  return out;
-}
+}  // namespace jitstar::scene
 
-/** A list [x, y, z, ...] or a map {x: .., y: .., ...} with the given keys. */
-std::vector<double> toVector(const YamlNode& n, const std::vector<std::string>& keys,
-                             const std::string& where) {
-  if (n && n.IsMap()) {
-    std::vector<double> out;
-    for (const auto& k : keys) out.push_back(toNumber(n[k], where + "." + k));
-    return out;
-  }
-  std::vector<double> out = toNumbers(n, where);
-  if (out.size() != keys.size()) {
-    throw SceneError(where + " must have " + std::to_string(keys.size()) + " numbers (got " +
-                     std::to_string(out.size()) + ")");
-  }
-  return out;
-}
+namespace jitstar {
+namespace {
 
-/** A list that must be absent, null or empty (scene::refuseNonEmpty). */
-void refuseNonEmpty(const YamlNode& n, const std::string& where, const std::string& why) {
-  if (!n || n.IsNull()) return;
-  if (!n.IsSequence()) throw SceneError(where + " must be a list");
-  if (n.size() > 0) throw SceneError(where + ": " + why);
-}
+using scene::refuseNonEmpty;
+using scene::toNumber;
+using scene::toNumbers;
+using scene::toString;
+using scene::toVector;
 
 constexpr double kQuaternionTolerance = 1e-3;
 

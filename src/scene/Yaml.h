@@ -64,7 +64,10 @@ inline std::string toName(const YAML::Node& n, const std::string& where) {
   return s;
 }
 
-inline std::vector<double> toNumbers(const YAML::Node& n, const std::string& where) {
+/** The helpers below are written once for yaml-cpp's nodes and the scene loader's compact
+ *  ones (scene/YamlTree.h), each with its toNumber. */
+template <typename Node>
+std::vector<double> toNumbers(const Node& n, const std::string& where) {
   if (!n || !n.IsSequence()) throw SceneError(where + " must be a list of numbers");
   std::vector<double> out;
   for (std::size_t i = 0; i < n.size(); ++i) {
@@ -74,8 +77,9 @@ inline std::vector<double> toNumbers(const YAML::Node& n, const std::string& whe
 }
 
 /** A list [x, y, z, ...] or a map {x: .., y: .., ...} with the given keys. */
-inline std::vector<double> toVector(const YAML::Node& n, const std::vector<std::string>& keys,
-                                    const std::string& where) {
+template <typename Node>
+std::vector<double> toVector(const Node& n, const std::vector<std::string>& keys,
+                             const std::string& where) {
   if (n && n.IsMap()) {
     std::vector<double> out;
     for (const auto& k : keys) out.push_back(toNumber(n[k], where + "." + k));
@@ -91,7 +95,8 @@ inline std::vector<double> toVector(const YAML::Node& n, const std::vector<std::
 
 /** A list that must be absent, null or empty: input the planner cannot honour (attached
  *  objects, path constraints) is refused with `why` rather than ignored. */
-inline void refuseNonEmpty(const YAML::Node& n, const std::string& where, const std::string& why) {
+template <typename Node>
+void refuseNonEmpty(const Node& n, const std::string& where, const std::string& why) {
   if (!n || n.IsNull()) return;
   if (!n.IsSequence()) throw SceneError(where + " must be a list");
   if (n.size() > 0) throw SceneError(where + ": " + why);
