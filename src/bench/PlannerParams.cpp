@@ -44,8 +44,9 @@ void setPlannerParams(ob::Planner& planner, const std::string& name, const Plann
       throw BenchError("planner " + name + " has no parameter '" + printable(key) + "' (" +
                        valid() + ")");
     }
-    const auto spec =
-        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    const std::string& wanted = key;  // a structured binding cannot be captured (C++17)
+    const auto spec = std::find_if(specs.begin(), specs.end(),
+                                   [&wanted](const ParamSpec& s) { return s.name == wanted; });
     if (spec == specs.end()) {
       throw BenchError("parameter '" + key + "' of planner " + name +
                        " is of a type that cannot be checked, so it cannot be set here");
