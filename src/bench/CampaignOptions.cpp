@@ -108,6 +108,9 @@ BenchConfig buildConfig(const CampaignOptions& o) {
   if (o.costThreshold) c.stop.costThreshold = *o.costThreshold;
   if (o.convergeFraction) c.stop.convergeFraction = *o.convergeFraction;
   if (o.convergeWindow) c.stop.convergeWindow = *o.convergeWindow;
+  if ((o.convergeFraction || o.convergeWindow) && c.stop.rule != StopRule::Converged) {
+    throw BenchError("--converge-fraction and --converge-window go with --stop converged");
+  }
   checkStopCriteria(c.stop, true);
   return c;
 }
