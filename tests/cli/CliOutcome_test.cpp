@@ -129,6 +129,17 @@ TEST(CliOutcome, BadStopOptionsExitTwo) {
   }
 }
 
+TEST(CliOutcome, BadBenchStopOptionsExitTwo) {
+  TempDir dir;
+  for (const std::string bad : {"--stop soon", "--cost-threshold -1", "--converge-window 0.5"}) {
+    SCOPED_TRACE(bad);
+    const CliResult r = runCli("bench --problems np2 --planners JITstar --runs 1 --time 0.05 " +
+                               bad + " --out " + shellQuote(dir.file("out")));
+    EXPECT_EQ(r.status, 2) << r.out << r.err;
+    EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+  }
+}
+
 TEST(RunOutcome, StatusesMapToOutcomesAndExitStatuses) {
   using bench::Outcome;
   const auto of = [](const std::string& status, bool exact, bool approximate) {
