@@ -3,6 +3,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <time.h>
 
 #include <algorithm>
 #include <typeinfo>
@@ -205,7 +206,7 @@ void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) 
   ++counters_.iterations;
   // Held for the work of this iteration only (the condition is the caller's).
   ptc_ = &ptc;
-  lastTerminationLook_ = std::chrono::steady_clock::now();
+  lastTerminationLook_ = planner::threadCpuSeconds();
   terminationFired_ = false;
   struct Release {
     const ompl::base::PlannerTerminationCondition*& slot;
@@ -223,12 +224,22 @@ void JITstar::Impl::iterate(const ompl::base::PlannerTerminationCondition& ptc) 
   }
 }
 
+namespace planner {
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+}  // namespace planner
+
 bool JITstar::Impl::terminating() {
   if (terminationFired_) return true;
   if (ptc_ == nullptr) return false;
   // The caller's loop looked at it before this iteration: another look only after
   // kInIterationTerminationPeriod (a look can count as an iteration).
-  const auto now = std::chrono::steady_clock::now();
+  const double now = planner::threadCpuSeconds();
   if (now - lastTerminationLook_ < planner::kInIterationTerminationPeriod) return false;
   lastTerminationLook_ = now;
   terminationFired_ = (*ptc_)();

@@ -36,12 +36,15 @@ namespace planner {
  *  can cost a clock read. */
 inline constexpr std::uint64_t kTerminationCheckPeriod = 256;
 /** Work inside one iteration (solution shortcuts) looks at the termination condition
- *  only once it has run this long, and then this often. A look may count: OMPL's
- *  IterationTerminationCondition counts every call as an iteration, so an iteration
- *  budget stays exact (and a run repeatable) only while no iteration takes this long:
- *  on box problems they take micro- to milliseconds, also under the sanitizers. A time
- *  budget is kept to about this much. */
-inline constexpr std::chrono::milliseconds kInIterationTerminationPeriod{250};
+ *  only once it has run this long, and then this often, in CPU time of the planning
+ *  thread (so that a loaded machine, which stretches wall time, does not change when it
+ *  looks). A look may count: OMPL's IterationTerminationCondition counts every call as
+ *  an iteration, so an iteration budget stays exact (and a run repeatable) only while no
+ *  iteration takes this much CPU time: on box problems they take micro- to milliseconds,
+ *  also under the sanitizers. A time budget is kept to about this much. */
+inline constexpr double kInIterationTerminationPeriod = 0.25;  ///< seconds of CPU time
+/** CPU time of the calling thread, in seconds. */
+double threadCpuSeconds();
 }  // namespace planner
 
 class JITstar::Impl {
@@ -146,7 +149,7 @@ class JITstar::Impl {
    *  (terminating()). */
   const ompl::base::PlannerTerminationCondition* ptc_{nullptr};
   /** When terminating() last looked at ptc_ (or the iteration began); whether it fired. */
-  std::chrono::steady_clock::time_point lastTerminationLook_;
+  double lastTerminationLook_{0.0};  ///< threadCpuSeconds() at the last look
   bool terminationFired_{false};
   VertexId closestToGoal_{planner::kNoVertex};
   double closestDistance_{planner::kInf};

@@ -63,7 +63,7 @@ TEST(ShortcutBudget, FewChecksAfterTheTerminationConditionFires) {
   // The condition fires with the first solution, which JIT* reports before it shortens
   // it; from then on each check takes 1 ms. The 5,000 attempts of that solution used to
   // run to the end all the same (thousands of checks); the attempts look at the
-  // condition every kInIterationTerminationPeriod (250 ms) of their work.
+  // condition every kInIterationTerminationPeriod (250 ms of CPU time) of their work.
   const Problem problem = makeRandomRectangles(8, 1);
   auto setup = makeSetup(problem);
   std::atomic<bool> fired{false};
