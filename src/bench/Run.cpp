@@ -352,12 +352,21 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   // Before the termination conditions, which poll it on their own thread until they are
   // destroyed.
   StopWatcher watcher(history, request.stop, request.timeLimit);
+  std::atomic<bool> iterationsFired{false};
   ob::PlannerTerminationCondition ptc =
       ob::timedPlannerTerminationCondition(request.timeLimit * (1.0 - share));
   std::optional<ob::IterationTerminationCondition> iterations;
   if (request.maxIterations) {
     iterations.emplace(static_cast<unsigned int>(*request.maxIterations));
-    ptc = ob::plannerOrTerminationCondition(ptc, *iterations);
+    // Whether the iteration limit ended the search, seen as it answers (OMPL 2.0's
+    // condition counts in a copy of itself, so getTimesCalled() stays 0).
+    const ob::PlannerTerminationCondition limit = *iterations;
+    ptc = ob::plannerOrTerminationCondition(
+        ptc, ob::PlannerTerminationCondition([limit, &iterationsFired] {
+          if (!limit()) return false;
+          iterationsFired = true;
+          return true;
+        }));
   }
   if (watcher.active()) ptc = ob::plannerOrTerminationCondition(ptc, watcher.termination());
   if (request.interrupted) {
@@ -385,7 +394,7 @@ RunRecord runPlanner(const ob::SpaceInformationPtr& si, const ob::ProblemDefinit
   if (objective && request.stop.costThreshold) objective->setCostThreshold(*objectiveThreshold);
   const bool budgetSpent =
       status == ob::PlannerStatus::TIMEOUT || r.elapsed >= request.timeLimit * (1.0 - share);
-  const bool iterationsSpent = iterations && iterations->getTimesCalled() >= *request.maxIterations;
+  const bool iterationsSpent = iterationsFired.load();
   // A planner that returned on its own may have met the criteria itself (OMPL's planners
   // stop at the objective's cost threshold; RRT-Connect at its first solution).
   if (request.interrupted && request.interrupted()) {
