@@ -13,6 +13,7 @@ c_final the simplified one. Prints Markdown.
 Usage: scripts/robot_summary.py RESULTS.json [--per-problem]
 """
 import json
+import lzma
 import math
 import sys
 
@@ -69,7 +70,9 @@ def summarise(runs):
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
-    with open(sys.argv[1]) as f:
+    # The committed campaigns keep their raw runs compressed (results.json.xz).
+    opener = lzma.open if sys.argv[1].endswith(".xz") else open
+    with opener(sys.argv[1], "rt") as f:
         runs = json.load(f)["runs"]
     groups = {"all problems": runs}
     if "--per-problem" in sys.argv[2:]:
