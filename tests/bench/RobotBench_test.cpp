@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "hardening/Sanitizers.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotRun.h"
@@ -53,10 +54,12 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
   if (!haveMbm()) GTEST_SKIP() << "shared MotionBenchMaker data not found";
   TempDir dir;
   const auto out = dir.file("out");
-  const auto r = boxCampaign(out, "JITstar,JITstar-noMP,RRTConnect", 2, 3000);
+  // Under the sanitizers (about 10x slower) one run per planner.
+  const int runs = testing::kUnderSanitizer ? 1 : 2;
+  const auto r = boxCampaign(out, "JITstar,JITstar-noMP,RRTConnect", runs, 3000);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto results = nlohmann::json::parse(readFile(out + "/results.json"));
-  ASSERT_EQ(results.at("runs").size(), 6u);
+  ASSERT_EQ(results.at("runs").size(), 3u * runs);
   std::size_t solved = 0;
   for (const auto& run : results.at("runs")) {
     EXPECT_EQ(run.at("instance"), run.at("run"));  // run r plans on instance r
@@ -85,7 +88,7 @@ TEST(RobotBench, RunsCarrySigmaMinAndRiskAndRevalidatedPaths) {
     EXPECT_EQ(run.contains("refine_time"), mp) << run.at("planner");
     EXPECT_EQ(run.contains("unrefined_cost"), mp) << run.at("planner");
   }
-  EXPECT_GE(solved, 4u);
+  EXPECT_GE(solved, 2u * runs);
   EXPECT_NE(readFile(out + "/kpi.md").find("min sigma_min"), std::string::npos);
   EXPECT_NE(readFile(out + "/kpi.md").find("paths colliding at 0.001 rad"), std::string::npos);
   const auto record = nlohmann::json::parse(readFile(out + "/benchmark.json"));

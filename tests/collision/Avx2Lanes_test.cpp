@@ -286,12 +286,14 @@ TEST(Avx2Lanes, JitStarChecksEdgesInTheLanesAndFindsTheSamePaths) {
     std::string number;
     unsigned int iterations;
   };
-  // Problems (and budgets) that RobotPlanning_test solves with JIT* alone.
-  const std::vector<Problem> problems = {
+  // Problems (and budgets) that RobotPlanning_test solves with JIT* alone; under the
+  // sanitizers (about 10x slower) the first one only.
+  std::vector<Problem> problems = {
       {[] { return RobotModel::panda(); }, "mbm/panda/box/", "0001", 20000},
       {[] { return RobotModel::panda(); }, "mbm/panda/table_pick/", "0003", 20000},
       {[] { return RobotModel::baxter(); }, "mbm/baxter/bookshelf_tall_both_arms_easy/", "0003",
        30000}};
+  if (testing::kUnderSanitizer) problems.resize(1);
   for (const Problem& pr : problems) {
     std::vector<std::vector<double>> paths[2];
     std::uint64_t checks[2] = {0, 0};
