@@ -33,6 +33,7 @@ option(JITSTAR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(JITSTAR_TSAN "Build with ThreadSanitizer (target jitstar_tsan_tests: the concurrent tests)"
        OFF)
 option(JITSTAR_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+option(JITSTAR_WERROR "Treat compiler warnings in the project's own targets as errors (CI)" OFF)
 # The Python module (python/): with Debian's pybind11 and python3 (whose NumPy and pytest
 # it uses), not in the sanitizer and fuzzing builds (an instrumented module would need
 # the sanitizer runtime preloaded into python3).
@@ -109,6 +110,9 @@ endif()
 message(STATUS "Building against OMPL ${OMPL_VERSION}")
 
 set(JITSTAR_WARNINGS -Wall -Wextra -Wpedantic)
+if(JITSTAR_WERROR)
+  list(APPEND JITSTAR_WARNINGS -Werror)
+endif()
 
 # Generated headers (src/CMakeLists.txt gives this folder to the source that reads them).
 set(JITSTAR_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)

@@ -9,6 +9,8 @@
 # scripts/fuzz.sh then reuses);
 # JITSTAR_TSAN=1 builds only the concurrent tests (tests/hardening/CMakeLists.txt) under
 # ThreadSanitizer and runs them (default build directory build-tsan); any report fails.
+# JITSTAR_WERROR=1 makes compiler warnings in the project's targets errors (CMake option
+# JITSTAR_WERROR; .ci/run sets it).
 # JITSTAR_OMPL_PREFIX=DIR builds against the OMPL installed under DIR (for example OMPL
 # 2.0.2 unpacked there) instead of Debian's, in build-ompl2 by default.
 set -euo pipefail
@@ -40,6 +42,11 @@ elif [[ -n "${JITSTAR_OMPL_PREFIX:-}" ]]; then
 else
   build_dir=${JITSTAR_BUILD_DIR:-build}
   config=()
+fi
+if [[ "${JITSTAR_WERROR:-0}" == 1 ]]; then
+  config+=(-DJITSTAR_WERROR=ON)
+else
+  config+=(-DJITSTAR_WERROR=OFF)
 fi
 jobs=${JITSTAR_JOBS:-2}
 cd "$root"
