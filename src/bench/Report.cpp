@@ -186,9 +186,7 @@ void summaryTable(std::ostringstream& os, const std::vector<Summary>& summaries)
 
 }  // namespace
 
-std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
-                        const std::vector<std::string>& planners) {
-  (void)planners;
+std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems) {
   std::ostringstream os;
   os << "# Benchmark results\n\n"
      << "Medians over all runs with [min, max]; a run without a solution counts as ∞. "
@@ -234,16 +232,16 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
       os << '\n';
     }
     const auto jit = std::find_if(mine.begin(), mine.end(),
-                                  [](const KpiRow* r) { return r->planner == "JITstar"; });
+                                  [](const KpiRow* r) { return r->planner == kDefaultPlanner; });
     if (jit == mine.end()) continue;
     // Other planners: another base planner than JIT*'s (PlannerTraits::base); JIT*'s own
     // variants apart.
-    const std::string base = plannerTraits("JITstar").base;
+    const std::string base = plannerTraits(kDefaultPlanner).base;
     if (auto s = summaryOf(problem, mine, **jit,
                            [&base](const std::string& p) { return plannerTraits(p).base != base; }))
       summaries.push_back(*s);
     if (auto s = summaryOf(problem, mine, **jit,
-                           [](const std::string& p) { return isVariantOf(p, "JITstar"); }))
+                           [](const std::string& p) { return isVariantOf(p, kDefaultPlanner); }))
       variantSummaries.push_back(*s);
   }
   if (!summaries.empty()) {

@@ -39,8 +39,7 @@ std::vector<KpiRow> kpiRows(const std::vector<RunRecord>& records,
                             const std::vector<std::string>& planners);
 
 std::string kpiCsv(const std::vector<KpiRow>& rows);
-std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems,
-                        const std::vector<std::string>& planners);
+std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::string>& problems);
 
 /** Robot path metrics (min sigma_min per arm, largest self-collision risk) as medians
  *  over the solved runs of each problem and planner; empty when no run has metrics. */

@@ -93,7 +93,7 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
 
   const auto rows = kpiRows(records, problems, config.planners);
   writeFileAtomically(dir / "kpi.csv", kpiCsv(rows));
-  writeFileAtomically(dir / "kpi.md", kpiMarkdown(rows, problems, config.planners) +
+  writeFileAtomically(dir / "kpi.md", kpiMarkdown(rows, problems) +
                                           metricsMarkdown(records, problems, config.planners));
 
   std::error_code ec;

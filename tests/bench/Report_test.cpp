@@ -70,7 +70,7 @@ TEST(BenchReport, KpiRowsUseUnaveragedMediansAndCountFailuresAsInfinite) {
 
 TEST(BenchReport, MarkdownMarksTheBestAndReportsJitImprovement) {
   const auto rows = kpiRows(sample(), {"np4"}, {"A", "JITstar"});
-  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
+  const std::string md = kpiMarkdown(rows, {"np4"});
   EXPECT_NE(md.find("| A | 3/4 | **0.03**"), std::string::npos) << md;
   EXPECT_NE(md.find("| JITstar | **4/4** | 0.06"), std::string::npos) << md;
   // t_init: (0.03 - 0.06) / 0.03 = -100 %; c_final: A sorted 0.8 0.9 1 inf, median 1:
@@ -152,7 +152,7 @@ TEST(BenchReport, MediansWithinARelativeBillionthTie) {
   v.push_back(record("B", 0, true, 0.02, 3.46 + 1.5e-15, 3.46 + 1.5e-15));
   v.push_back(record("JITstar", 0, true, 0.03, 3.46 + 1.5e-15, 3.46 + 1.5e-15));
   const auto rows = kpiRows(v, {"np4"}, {"A", "B", "JITstar"});
-  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "B", "JITstar"});
+  const std::string md = kpiMarkdown(rows, {"np4"});
   EXPECT_NE(md.find("| A | **1/1** | **0.01** [0.01, 0.01] | **3.46**"), std::string::npos) << md;
   EXPECT_NE(md.find("| B | **1/1** | 0.02 [0.02, 0.02] | **3.46**"), std::string::npos) << md;
   EXPECT_NE(md.find("| JITstar | **1/1** | 0.03 [0.03, 0.03] | **3.46**"), std::string::npos) << md;
@@ -176,7 +176,7 @@ TEST(BenchReport, OverrunsAreNeverNegative) {
     ASSERT_TRUE(row.worstCpuOverrun);
     EXPECT_EQ(*row.worstCpuOverrun, 0.0);
   }
-  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
+  const std::string md = kpiMarkdown(rows, {"np4"});
   EXPECT_NE(md.find("| np4 | A | 0.0 | 0.0 | 0 |"), std::string::npos) << md;
   EXPECT_EQ(md.substr(md.find("## Time budgets")).find("| -"), std::string::npos) << md;
   // A real overrun is shown as it is.
@@ -193,7 +193,7 @@ TEST(BenchReport, TheBestOtherPlannerIsNeverAVariantOfJit) {
     v.push_back(record("JITstar-paper", i, true, 0.002, 0.2, 0.06));
   }
   const std::vector<std::string> planners = {"A", "JITstar", "JITstar-noMP", "JITstar-paper"};
-  const std::string md = kpiMarkdown(kpiRows(v, {"np4"}, planners), {"np4"}, planners);
+  const std::string md = kpiMarkdown(kpiRows(v, {"np4"}, planners), {"np4"});
   const auto other = md.find("## JIT* against the best other planner");
   const auto variants = md.find("## JIT* against its own variants");
   ASSERT_NE(other, std::string::npos) << md;
@@ -209,7 +209,7 @@ TEST(BenchReport, TheBestOtherPlannerIsNeverAVariantOfJit) {
   // Our EIT* counts as another planner.
   v.push_back(record("JITstar-noJIT", 0, true, 0.001, 0.1, 0.05));
   const std::vector<std::string> withEit = {"A", "JITstar", "JITstar-noJIT"};
-  const std::string md2 = kpiMarkdown(kpiRows(v, {"np4"}, withEit), {"np4"}, withEit);
+  const std::string md2 = kpiMarkdown(kpiRows(v, {"np4"}, withEit), {"np4"});
   EXPECT_NE(md2.find("(vs JITstar-noJIT)"), std::string::npos) << md2;
   EXPECT_EQ(md2.find("## JIT* against its own variants"), std::string::npos) << md2;
   EXPECT_TRUE(isVariantOf("RRTConnect-raw", "RRTConnect"));
@@ -226,10 +226,10 @@ TEST(BenchReport, SimplifiedPlannersAreMarkedAndExplained) {
   }
   const auto rows = kpiRows(v, {"np4"}, {"A", "JITstar"});
   EXPECT_EQ(rows[0].simplified, 3u);
-  const std::string md = kpiMarkdown(rows, {"np4"}, {"A", "JITstar"});
+  const std::string md = kpiMarkdown(rows, {"np4"});
   EXPECT_NE(md.find("| A (simplified) | 3/4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("OMPL's path simplifier"), std::string::npos) << md;
-  EXPECT_EQ(kpiMarkdown(kpiRows(sample(), {"np4"}, {"A"}), {"np4"}, {"A"}).find("(simplified)"),
+  EXPECT_EQ(kpiMarkdown(kpiRows(sample(), {"np4"}, {"A"}), {"np4"}).find("(simplified)"),
             std::string::npos);
   // Run files keep both costs.
   const RunRecord back = runRecordFromJson(toJson(v[0]));

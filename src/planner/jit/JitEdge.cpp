@@ -11,8 +11,8 @@
 
 namespace jitstar {
 
-using planner::kNoVertex;
-using VertexId = planner::VertexId;
+using planner::graph::kNoVertex;
+using VertexId = planner::graph::VertexId;
 
 namespace {
 // Surrogate candidates on the blocked tree edge, as fractions from a_k toward a_{k-1}.
@@ -41,7 +41,7 @@ struct JITstar::Impl::ForwardTree {
     return impl.validator_.motionValid(p, impl.graph_[t].state);
   }
   void offer(VertexId a, VertexId t) { impl.queueForward(a, t); }
-  void adopt(VertexId p, VertexId a, VertexId /*previous*/, VertexId t) {
+  void adopt(VertexId p, VertexId a, VertexId t) {
     // p lies on a validated tree edge, but the edge (a, p) has its own discretisation
     // points: check them, so the tree holds only edges checked at the resolution.
     if (!impl.validator_.fullValid(a, p)) return;
@@ -65,7 +65,7 @@ struct JITstar::Impl::ReverseTree {
   void offer(VertexId a, VertexId t) {
     impl.reverseQueue_.pushOrUpdate(a, t, impl.reverseKey(a, t));
   }
-  void adopt(VertexId p, VertexId a, VertexId /*previous*/, VertexId t) {
+  void adopt(VertexId p, VertexId a, VertexId t) {
     // p lies on a tree edge that was checked at that edge's sparse points, which are not
     // the sparse points of (a, p): check those (a record claiming them would let a later
     // full check skip them).
@@ -121,7 +121,7 @@ void JITstar::Impl::jitEdgeWalk(VertexId s, VertexId t, Tree&& tree) {
       const VertexId p = addVertex(scratch_, true);
       graph_[p].isSurrogate = true;
       ++counters_.jitEdgeSurrogates;
-      tree.adopt(p, a, previous, t);
+      tree.adopt(p, a, t);
       break;
     }
     break;
