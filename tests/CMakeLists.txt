@@ -6,6 +6,9 @@ target_include_directories(jitstar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${P
 target_link_libraries(jitstar_tests PRIVATE jitstar GTest::gtest GTest::gtest_main Boost::boost)
 target_compile_options(jitstar_tests PRIVATE ${JITSTAR_WARNINGS})
 target_compile_definitions(jitstar_tests PRIVATE JITSTAR_CLI_PATH="$<TARGET_FILE:jitstar_cli>")
+# The tests that read the repository's documentation.
+set_source_files_properties(planners/PlannerVariants_test.cpp docs/Docs_test.cpp PROPERTIES
+                            COMPILE_DEFINITIONS JITSTAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(jitstar_tests jitstar_cli)
 if(JITSTAR_PRECOMPILED_HEADERS)
   target_precompile_headers(jitstar_tests PRIVATE
@@ -19,3 +22,7 @@ gtest_discover_tests(jitstar_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME include_direction
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/include_direction.cmake)
+# Namespaces follow folders (docs/architecture.md, "Namespaces").
+add_test(NAME namespaces
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/namespaces.cmake)

@@ -42,7 +42,7 @@ struct PlanOptions {
   std::string type{"np"};
   std::int64_t dimension{4};
   std::string seedText{"1"};
-  std::string planner{"JITstar"};
+  std::string planner{kDefaultPlanner};
   double time{0.3};
   std::int64_t maxIterations{0};
   std::string out;

@@ -65,31 +65,31 @@ bool looksLikeFile(const std::string& name) {
 
 const std::vector<std::string> kPaperProblems = {"np4", "np8", "np16", "rr4", "rr8", "rr16"};
 
-/** Abstract problems: our variants (JITstar, JITstar-paper, JITstar-noShortcut and the
- *  paper's three ablations), then every baseline the OMPL in use has (JITstar-noMP,
- *  JITstar-noGoalOpt, JITstar-mpFromStart and JITstar-refineAll are JITstar there;
- * JITstar-reverseRestart, JITstar-fixedBatch, JITstar-noPartial, JITstar-impatient,
- * JITstar-fewShortcuts and AORRTC-noSimplify, single-rule ablations, and RRTConnect-raw,
- * RRT-Connect's unsimplified paths, only when named). */
+/** Abstract problems: every planner the OMPL in use has, except those the same as another
+ *  there (PlannerVariant::sameOnAbstractAs: JITstar-noMP, ...) and those run only when
+ *  named (the single-rule ablations, RRTConnect-raw). */
 std::vector<std::string> allPlanners() {
   std::vector<std::string> names;
-  for (auto& n : plannerNames()) {
-    if (n != "JITstar-noMP" && n != "JITstar-noGoalOpt" && n != "JITstar-mpFromStart" &&
-        n != "JITstar-refineAll" && n != "JITstar-reverseRestart" && n != "JITstar-fixedBatch" &&
-        n != "JITstar-noPartial" && n != "JITstar-impatient" && n != "JITstar-fewShortcuts" &&
-        n != "AORRTC-noSimplify" && n != "RRTConnect-raw")
-      names.push_back(std::move(n));
+  for (const PlannerVariant& v : plannerVariants()) {
+    if (v.available && v.sameOnAbstractAs.empty() && !v.onlyWhenNamed) names.push_back(v.name);
   }
   return names;
 }
 
-/** Robot problems: JIT* with and without motion performance, our EIT*, and OMPL's
- *  informed trees and RRT-Connect (EIT* where the OMPL in use has it). */
-std::vector<std::string> robotPlanners() {
-  std::vector<std::string> names = {"JITstar", "JITstar-noMP", "JITstar-noJIT", "ABITstar",
-                                    "AITstar", "BITstar",      "RRTConnect"};
-  const auto all = plannerNames();
-  if (std::find(all.begin(), all.end(), "EITstar") != all.end()) names.push_back("EITstar");
+/** Robot problems: the planners of the robot presets (PlannerVariant::robotPresetOrder),
+ *  in their order, that the OMPL in use has; with poseGoals also those only for pose goals
+ *  (JITstar-noGoalOpt: x*_goal's share, as an ablation). */
+std::vector<std::string> robotPlanners(bool poseGoals) {
+  std::vector<const PlannerVariant*> rows;
+  for (const PlannerVariant& v : plannerVariants()) {
+    if (v.available && v.robotPresetOrder > 0 && (poseGoals || !v.poseGoalPresetsOnly))
+      rows.push_back(&v);
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const PlannerVariant* a, const PlannerVariant* b) {
+    return a->robotPresetOrder < b->robotPresetOrder;
+  });
+  std::vector<std::string> names;
+  for (const PlannerVariant* v : rows) names.push_back(v->name);
   return names;
 }
 
@@ -182,16 +182,15 @@ BenchConfig preset(const std::string& name) {
     for (const auto& f : panda ? kPandaFamilies : kBaxterFamilies) {
       c.problems.push_back(std::string("mbm:") + (panda ? "panda/" : "baxter/") + f);
     }
-    c.planners = robotPlanners();
+    c.planners = robotPlanners(false);
     c.runs = 20;
   } else if (name == "arm-tasks") {
     // The paper's single- and dual-arm tasks (data/tasks), 30 trials as in the paper.
     const std::string dir = projectDataDirectory() + "/tasks/";
     c.problems = {"panda:" + dir + "gpit", "two-pandas:" + dir + "dopot",
                   "two-pandas:" + dir + "pwt"};
-    c.planners = robotPlanners();
     // The grasp and place stages are pose goals: x*_goal's share, as an ablation.
-    c.planners.insert(c.planners.begin() + 2, "JITstar-noGoalOpt");
+    c.planners = robotPlanners(true);
     c.runs = 30;
   } else {
     throw BenchError("unknown preset '" + name + "' (valid presets: " + joinNames(presetNames()) +

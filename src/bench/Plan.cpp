@@ -238,16 +238,16 @@ std::string choosePlanner(const PlanOptions& o, const std::optional<MotionReques
   }
   const std::string id = request ? request->plannerId : std::string();
   source = "default";
-  if (id.empty()) return "JITstar";
+  if (id.empty()) return kDefaultPlanner;
   const std::vector<std::string> names = plannerNames();
   const std::string named = plannerForId(id, names);
   if (named.empty()) {
     if (hooks.warn) {
       hooks.warn("request '" + printable(o.request) + "': planner_id '" + printable(id) +
-                 "' names no planner here: planning with JITstar (give a planner to choose "
-                 "another)");
+                 "' names no planner here: planning with " + kDefaultPlanner +
+                 " (give a planner to choose another)");
     }
-    return "JITstar";
+    return kDefaultPlanner;
   }
   source = "planner_id";
   return named;

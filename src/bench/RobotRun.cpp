@@ -8,6 +8,7 @@
 
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionPerformance.h"
+#include "jitstar/Planners.h"
 #include "jitstar/ReferenceCheck.h"
 
 namespace jitstar::bench {
@@ -48,16 +49,13 @@ std::vector<std::vector<double>> sigmaProfile(const RobotModel& robot,
 }  // namespace
 
 bool usesMotionPerformance(const std::string& planner) {
-  return planner == "JITstar" || planner == "JITstar-paper" || planner == "JITstar-noShortcut" ||
-         planner == "JITstar-edge" || planner == "JITstar-sample" ||
-         planner == "JITstar-noGoalOpt" || planner == "JITstar-mpFromStart" ||
-         planner == "JITstar-reverseRestart" || planner == "JITstar-fixedBatch" ||
-         planner == "JITstar-refineAll" || planner == "JITstar-noPartial" ||
-         planner == "JITstar-impatient" || planner == "JITstar-fewShortcuts";
+  const PlannerVariant* v = findPlannerVariant(planner);
+  return v != nullptr && v->motionPerformance;
 }
 
 bool usesGoalOptimisation(const std::string& planner) {
-  return usesMotionPerformance(planner) && planner != "JITstar-noGoalOpt";
+  const PlannerVariant* v = findPlannerVariant(planner);
+  return v != nullptr && v->motionPerformance && v->goalOptimisation;
 }
 
 std::vector<PoseTarget> poseGoalOf(const RobotModel& robot, const Eigen::VectorXd& goal) {
@@ -143,7 +141,7 @@ void addRobotMotionPerformance(RunRequest& request, std::shared_ptr<const RobotM
   PathRefinementOptions refinement = options.refinement;
   refinement.seed = request.seed;
   // The paper's refinement moves every interior state.
-  if (request.planner == "JITstar-paper" || request.planner == "JITstar-refineAll")
+  if (plannerVariant(request.planner).refinement == PathRefinementPolicy::AllInterior)
     refinement.belowEnds = false;
   request.refine = [checker, motionCheck, refinement](const RunRequest::Path& path,
                                                       const std::function<bool()>& stop) {
