@@ -42,7 +42,7 @@ BENCHMARK(BM_StateCheck)->Args({4, 0})->Args({16, 0})->Args({4, 1})->Args({16, 1
 
 void BM_FullEdgeCheck(benchmark::State& state) {
   const auto setup = jitstar::makeSetup(problemFor(state));
-  jitstar::planner::Graph graph(setup.si);
+  jitstar::planner::graph::Graph graph(setup.si);
   ompl::base::ScopedState<> a(setup.si), b(setup.si);
   for (std::size_t d = 0; d < setup.si->getStateDimension(); ++d) {
     a[d] = -0.4;
@@ -52,7 +52,7 @@ void BM_FullEdgeCheck(benchmark::State& state) {
   const auto ib = graph.add(b.get());
   std::uint64_t checks = 0;
   for (auto _ : state) {
-    jitstar::planner::EdgeValidator validator(setup.si, graph);  // no cached records
+    jitstar::planner::graph::EdgeValidator validator(setup.si, graph);  // no cached records
     benchmark::DoNotOptimize(validator.fullValid(ia, ib));
     checks += validator.counters().stateChecks;
   }
@@ -64,9 +64,9 @@ BENCHMARK(BM_FullEdgeCheck)->Args({4, 0})->Args({16, 0});
 void BM_NeighbourQuery(benchmark::State& state) {
   const auto setup =
       jitstar::makeSetup(jitstar::makeNarrowPassage(static_cast<std::size_t>(state.range(0))));
-  jitstar::planner::Graph graph(setup.si);
-  graph.setSearch(state.range(2) == 0 ? jitstar::planner::Graph::Search::Gnat
-                                      : jitstar::planner::Graph::Search::Scan);
+  jitstar::planner::graph::Graph graph(setup.si);
+  graph.setSearch(state.range(2) == 0 ? jitstar::planner::graph::Graph::Search::Gnat
+                                      : jitstar::planner::graph::Graph::Search::Scan);
   ompl::base::ScopedState<> s(setup.si);
   const auto n = static_cast<std::size_t>(state.range(1));
   for (std::size_t i = 0; i < n; ++i) {
@@ -74,17 +74,17 @@ void BM_NeighbourQuery(benchmark::State& state) {
     graph.add(s.get());
   }
   graph.setNeighbourhood(true, 1.001, setup.si->getSpaceMeasure());
-  const auto search = state.range(2) == 0 ? jitstar::planner::Graph::Search::Gnat
-                                          : jitstar::planner::Graph::Search::Scan;
-  jitstar::planner::VertexId id = 0;
+  const auto search = state.range(2) == 0 ? jitstar::planner::graph::Graph::Search::Gnat
+                                          : jitstar::planner::graph::Graph::Search::Scan;
+  jitstar::planner::graph::VertexId id = 0;
   for (auto _ : state) {
     // Drop the cache: a real query each time. After startBatch alone a scanned vertex's k
     // nearest would be updated from its cached ones, not found again; setSearch (cheap for
     // the scan, which keeps no index) forgets those too.
-    if (search == jitstar::planner::Graph::Search::Scan) graph.setSearch(search);
+    if (search == jitstar::planner::graph::Graph::Search::Scan) graph.setSearch(search);
     graph.startBatch(setup.si->getSpaceMeasure());
     benchmark::DoNotOptimize(graph.neighbours(id));
-    id = static_cast<jitstar::planner::VertexId>((id + 1) % n);
+    id = static_cast<jitstar::planner::graph::VertexId>((id + 1) % n);
   }
 }
 // Args: dimension, vertices, search (0 = GNAT, 1 = scan of packed coordinates).
@@ -93,13 +93,13 @@ BENCHMARK(BM_NeighbourQuery)->ArgsProduct({{4, 8, 14, 16}, {1000, 10000, 50000, 
 void BM_CentreCandidates(benchmark::State& state) {
   // Expansion sampling's centre choice: the nearest of 64 tree points to a target, either
   // 64 random rows of row-major double coordinates (a random number each, as before
-  // sampling::CentreWindow) or one window of the shuffled points packed by coordinate.
+  // planner::sampling::CentreWindow) or one window of the shuffled points packed by coordinate.
   constexpr std::size_t kDim = 14, kCandidates = 64;
   const auto rows = static_cast<std::size_t>(state.range(0));
   ompl::RNG rng(3);
   std::vector<double> points(rows * kDim);
   for (double& x : points) x = rng.uniformReal(-3.0, 3.0);
-  jitstar::sampling::CentreWindow window;
+  jitstar::planner::sampling::CentreWindow window;
   window.reset(rows, kDim);
   for (std::size_t r = 0; r < rows; ++r) window.setRow(r, points.data() + r * kDim);
   std::vector<double> target(kDim);

@@ -16,11 +16,11 @@
 
 namespace jitstar {
 
-namespace detail {
+namespace motion {
 void requireMatchingSpace(const RobotModel& model, const ompl::base::StateSpace& space,
                           const char* what);
 Eigen::VectorXd toConfiguration(const ompl::base::StateSpace& space, const ompl::base::State* s);
-}  // namespace detail
+}  // namespace motion
 
 std::vector<std::vector<Segment>> armLinks(const RobotModel& model, const Eigen::VectorXd& q,
                                            double minLinkLength) {
@@ -101,7 +101,7 @@ std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(
     const DangerFieldParams& params) {
   if (!model || !space) throw std::invalid_argument("danger field filter: no model or space");
   params.validate();
-  detail::requireMatchingSpace(*model, *space, "danger field filter");
+  motion::requireMatchingSpace(*model, *space, "danger field filter");
   // Called for every new collision-free sample: the arms compiled once (ArmKinematics),
   // the state's values read in place, the links in buffers of the calling thread.
   auto arms = std::make_shared<const std::vector<ArmKinematics>>(ArmKinematics::ofModel(*model));
@@ -119,7 +119,7 @@ std::function<bool(const ompl::base::State*)> makeDangerFieldFilter(
       return assessDanger(links, params).acceptable;
     };
     if (realVector) return assess(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
-    return assess(detail::toConfiguration(*space, s).data());
+    return assess(motion::toConfiguration(*space, s).data());
   };
 }
 

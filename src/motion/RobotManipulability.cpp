@@ -31,7 +31,7 @@ double minSigmaMin(const RobotModel& model, const Eigen::VectorXd& q) {
   return best;
 }
 
-namespace detail {
+namespace motion {
 void requireMatchingSpace(const RobotModel& model, const ompl::base::StateSpace& space,
                           const char* what) {
   if (space.getDimension() != model.dof())
@@ -49,14 +49,14 @@ Eigen::VectorXd toConfiguration(const ompl::base::StateSpace& space, const ompl:
   space.copyToReals(reals, s);
   return Eigen::Map<const Eigen::VectorXd>(reals.data(), static_cast<Eigen::Index>(reals.size()));
 }
-}  // namespace detail
+}  // namespace motion
 
 std::function<double(const ompl::base::State*)> makeManipulabilityPenalty(
     std::shared_ptr<const RobotModel> model, std::shared_ptr<const ompl::base::StateSpace> space,
     const ManipulabilityParams& params) {
   if (!model || !space) throw std::invalid_argument("manipulability penalty: no model or space");
   params.validate();
-  detail::requireMatchingSpace(*model, *space, "manipulability penalty");
+  motion::requireMatchingSpace(*model, *space, "manipulability penalty");
   // The planner calls this for vertices its keys need: the arms compiled once
   // (ArmKinematics: no allocation per call), the state's values read in place.
   auto arms = std::make_shared<const std::vector<ArmKinematics>>(ArmKinematics::ofModel(*model));
@@ -71,7 +71,7 @@ std::function<double(const ompl::base::State*)> makeManipulabilityPenalty(
       return total;
     };
     if (realVector) return penalty(s->as<ompl::base::RealVectorStateSpace::StateType>()->values);
-    return penalty(detail::toConfiguration(*space, s).data());
+    return penalty(motion::toConfiguration(*space, s).data());
   };
 }
 

@@ -10,8 +10,8 @@
 
 namespace jitstar {
 
-using planner::kInf;
-using planner::kNoVertex;
+using planner::graph::kInf;
+using planner::graph::kNoVertex;
 
 namespace {
 constexpr std::size_t kMaxGoals = 100;
@@ -68,8 +68,8 @@ double JITstar::Impl::cost(VertexId a, VertexId b) const {
 double JITstar::Impl::informedMeasure() const {
   const double space = si_->getSpaceMeasure();
   if (!(bestCost_ < kInf) || !phs_) return space;
-  return std::min(space,
-                  sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(), bestCost_));
+  return std::min(space, planner::sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(),
+                                                                        bestCost_));
 }
 
 bool JITstar::Impl::inInformedSet(const ompl::base::State* s) const {
@@ -149,7 +149,7 @@ bool JITstar::Impl::initialise(ompl::base::PlannerInputStates& pis,
     const auto* b = graph_[goals_.front()].state->as<RV>()->values;
     const std::vector<double> fa(a, a + dimension_), fb(b, b + dimension_);
     if (si_->distance(graph_[starts_.front()].state, graph_[goals_.front()].state) > 0.0)
-      phs_ = std::make_unique<sampling::PhsSampler>(fa, fb);
+      phs_ = std::make_unique<planner::sampling::PhsSampler>(fa, fb);
   }
   graph_.setNeighbourhood(settings_.useKNearest, settings_.rewireFactor, informedMeasure());
   // A start that already satisfies the goal is a solution of zero length.

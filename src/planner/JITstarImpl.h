@@ -49,7 +49,7 @@ double threadCpuSeconds();
 
 class JITstar::Impl {
  public:
-  using VertexId = planner::VertexId;
+  using VertexId = planner::graph::VertexId;
   /** Called with the path and cost of every better solution. */
   using SolutionFn = std::function<void(const std::vector<const ompl::base::State*>&, double)>;
 
@@ -74,7 +74,7 @@ class JITstar::Impl {
   /** The counters of this problem so far (bestCost included). */
   JITstarStatistics statistics() const;
 
-  bool hasExactSolution() const { return bestCost_ < planner::kInf; }
+  bool hasExactSolution() const { return bestCost_ < planner::graph::kInf; }
   double bestCost() const { return bestCost_; }
   /** The solution is as short as the admissible heuristic allows: it cannot improve. */
   bool provenOptimal() const;
@@ -101,8 +101,8 @@ class JITstar::Impl {
   bool realVector_{false};
 
   // ---- Graph and validity ----
-  planner::Graph graph_;
-  planner::EdgeValidator validator_;
+  planner::graph::Graph graph_;
+  planner::graph::EdgeValidator validator_;
   std::vector<VertexId> starts_;
   std::vector<VertexId> goals_;
   /** The planner's input states (starts and goals), kept for goals sampled later. */
@@ -110,19 +110,19 @@ class JITstar::Impl {
 
   // ---- Sampling ----
   ompl::RNG rng_;
-  ompl::base::StateSamplerPtr uniformSampler_;  // general state spaces
-  std::unique_ptr<sampling::PhsSampler> phs_;   // R^n, one start, one goal, length-bounded
+  ompl::base::StateSamplerPtr uniformSampler_;          // general state spaces
+  std::unique_ptr<planner::sampling::PhsSampler> phs_;  // R^n, one start, one goal, length-bounded
   ompl::base::State* scratch_{nullptr};
   std::vector<double> point_;
 
   // ---- Searches ----
-  planner::EdgeQueue reverseQueue_;
-  planner::EdgeQueue forwardQueue_;
+  planner::search::EdgeQueue reverseQueue_;
+  planner::search::EdgeQueue forwardQueue_;
   std::uint64_t reverseTag_{1};
   /** reverseTag_ as the last batch left it: a restart or pruning since changes it. */
   std::uint64_t batchReverseTag_{0};
   std::uint64_t forwardTag_{1};
-  double prunedAtCost_{planner::kInf};  ///< the best cost of the last pruning
+  double prunedAtCost_{planner::graph::kInf};  ///< the best cost of the last pruning
   std::uint32_t sparseLevel_{1};
   double batchBeforeSolution_{0.0};  ///< the size of the next batch before a solution
   /** The size of the next batch before a solution that is not stalled (first_batch_size
@@ -132,15 +132,15 @@ class JITstar::Impl {
   bool initialised_{false};
 
   // ---- Solution ----
-  double bestCost_{planner::kInf};
+  double bestCost_{planner::graph::kInf};
   /** The cost a path of the graph must beat for the searches: the graph's best path
    *  since the last pruning. Without shortcutting it is bestCost_; with it, it can be
    *  above: the best path is a shortened one, and a dearer graph path of another homotopy
    *  class can shorten to below it. */
-  double searchBound_{planner::kInf};
+  double searchBound_{planner::graph::kInf};
   std::vector<ompl::base::State*> bestPath_;
   /** Solution shortcutting (refine/SolutionShortcut.cpp); empty when off. */
-  std::unique_ptr<refine::PathShortcut> shortcut_;
+  std::unique_ptr<planner::refine::PathShortcut> shortcut_;
   /** The scratch state of the shortcuts' clearance certificate; null when its motions are
    *  checked at the resolution instead. */
   ompl::base::State* certificateScratch_{nullptr};
@@ -151,8 +151,8 @@ class JITstar::Impl {
   /** When terminating() last looked at ptc_ (or the iteration began); whether it fired. */
   double lastTerminationLook_{0.0};  ///< threadCpuSeconds() at the last look
   bool terminationFired_{false};
-  VertexId closestToGoal_{planner::kNoVertex};
-  double closestDistance_{planner::kInf};
+  VertexId closestToGoal_{planner::graph::kNoVertex};
+  double closestDistance_{planner::graph::kInf};
 
   // ---- The trees fillPlannerData hands over ----
   /** An edge of a kept tree: parent -> child, of the forward or the reverse tree. */
@@ -179,7 +179,7 @@ class JITstar::Impl {
   bool expanding_{false};           ///< this batch began stalled
   std::size_t stalledTreeSize_{0};  ///< reverse-tree size at the last stalled batch
   /** The reverse tree in the random order of the last expansion batch (R^n). */
-  sampling::CentreWindow centreWindow_;
+  planner::sampling::CentreWindow centreWindow_;
 
   /** s1 of the paper's Eq. 2: alpha * cost + (1 - alpha) * motion-performance penalty of
    *  the edge's target t, with the alpha the problem started with. */
@@ -230,7 +230,7 @@ class JITstar::Impl {
 
   // Reverse search (search/ReverseSearch.cpp).
   bool reverseValid(VertexId v) const { return graph_[v].reverseTag == reverseTag_; }
-  double h(VertexId v) const { return reverseValid(v) ? graph_[v].costToGo : planner::kInf; }
+  double h(VertexId v) const { return reverseValid(v) ? graph_[v].costToGo : planner::graph::kInf; }
   /** A goal as a root of the current reverse tree (cost-to-go, estimate and effort 0). */
   void makeReverseRoot(VertexId goal);
   void restartReverseSearch();
@@ -244,12 +244,14 @@ class JITstar::Impl {
   bool continueReverseSearch() const;
   void iterateReverseSearch();
   void expandReverse(VertexId v);
-  planner::EdgeKey reverseKey(VertexId s, VertexId t) const;
+  planner::search::EdgeKey reverseKey(VertexId s, VertexId t) const;
   void setReverseParent(VertexId child, VertexId parent, double costToGo);
 
   // Forward search (search/ForwardSearch.cpp).
   bool forwardValid(VertexId v) const { return graph_[v].forwardTag == forwardTag_; }
-  double g(VertexId v) const { return forwardValid(v) ? graph_[v].costToCome : planner::kInf; }
+  double g(VertexId v) const {
+    return forwardValid(v) ? graph_[v].costToCome : planner::graph::kInf;
+  }
   void restartForwardSearch();
   /** The vertex's queued-incoming list of the current forward search. */
   std::vector<VertexId>& queuedInto(VertexId t);
@@ -259,7 +261,7 @@ class JITstar::Impl {
   bool continueForwardSearch() const;
   void iterateForwardSearch();
   void expandForward(VertexId v);
-  planner::EdgeKey forwardKey(VertexId s, VertexId t) const;
+  planner::search::EdgeKey forwardKey(VertexId s, VertexId t) const;
   void connectForward(VertexId child, VertexId parent, double edgeCost);
   void setCostOrdered(bool on);
   void handleSolution(VertexId goal);

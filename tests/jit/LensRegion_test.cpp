@@ -10,16 +10,16 @@
 #include "planner/geometry/UnitBall.h"
 #include "support/Statistics.h"
 
-namespace jitstar::jit {
+namespace jitstar::planner::jit {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-using geometry::ballMeasure;
-using geometry::unitBallMeasure;
 using jitstar::testing::binomialTolerance;
+using planner::geometry::ballMeasure;
+using planner::geometry::unitBallMeasure;
 
 double circularSegment(double r, double h) {
   return r * r * std::acos((r - h) / r) - (r - h) * std::sqrt(2.0 * r * h - h * h);
@@ -150,7 +150,7 @@ TEST(LensRegion, LensMeasureMatchesMonteCarlo) {
     std::vector<double> x(n);
     std::size_t inside = 0;
     for (std::size_t k = 0; k < kSamples; ++k) {
-      geometry::sampleUniformInUnitBall(rng, n, x.data());
+      planner::geometry::sampleUniformInUnitBall(rng, n, x.data());
       for (std::size_t i = 0; i < n; ++i) {
         x[i] = 0.5 * (xs[i] + xt[i]) + radius * x[i];
       }
@@ -174,7 +174,7 @@ TEST(LensRegion, LensIsInsideItsBoundingBall) {
     std::vector<double> x(n);
     double maxRadius2 = 0.0;
     for (int k = 0; k < 20000; ++k) {
-      geometry::sampleUniformInUnitBall(rng, n, x.data());
+      planner::geometry::sampleUniformInUnitBall(rng, n, x.data());
       for (std::size_t i = 0; i < n; ++i) {
         x[i] = xs[i] + x[i];
       }
@@ -335,4 +335,4 @@ TEST(LensRegion, SampleCountFormula) {
 }
 
 }  // namespace
-}  // namespace jitstar::jit
+}  // namespace jitstar::planner::jit

@@ -18,8 +18,8 @@
 namespace jitstar {
 namespace {
 
-using planner::EdgeValidator;
-using planner::Graph;
+using planner::graph::EdgeValidator;
+using planner::graph::Graph;
 
 struct Fixture {
   explicit Fixture(std::vector<Box> boxes) {
@@ -32,7 +32,7 @@ struct Fixture {
     graph = std::make_unique<Graph>(setup.si);
     validator = std::make_unique<EdgeValidator>(setup.si, *graph);
   }
-  planner::VertexId add(double x, double y) {
+  planner::graph::VertexId add(double x, double y) {
     ompl::base::ScopedState<> s(setup.si);
     s[0] = x;
     s[1] = y;

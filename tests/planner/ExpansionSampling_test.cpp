@@ -19,7 +19,7 @@
 namespace jitstar {
 namespace {
 
-using planner::VertexId;
+using planner::graph::VertexId;
 
 /** R^n, bounds [-1, 1]^n, the goal at the closed end of a straight corridor along x0
  *  (interior x0 in [-half, length], |x_i| < half for the other axes, walls `wall` thick,

@@ -18,8 +18,8 @@
 namespace jitstar {
 namespace {
 
-using planner::Graph;
-using planner::VertexId;
+using planner::graph::Graph;
+using planner::graph::VertexId;
 
 struct Space {
   explicit Space(unsigned dim) : dim(dim) {

@@ -11,7 +11,7 @@
 namespace jitstar {
 namespace {
 
-using planner::VertexId;
+using planner::graph::VertexId;
 
 /** A 2-D problem whose forward tree is laid out by hand along a zig-zag chain. */
 class JitEdgeTest : public ::testing::Test {
@@ -90,10 +90,10 @@ TEST_F(JitEdgeTest, BlockedAncestorGetsAValidSurrogateOnTheTreeEdge) {
   connectGoalAndWalk();
   ASSERT_EQ(impl_->graph().size(), before + 1);
   // Find the surrogate: the one new vertex, a child of the start on the edge (start, c1).
-  VertexId surrogate = planner::kNoVertex;
+  VertexId surrogate = planner::graph::kNoVertex;
   for (VertexId id : impl_->graph().ids())
     if (impl_->graph()[id].isSurrogate) surrogate = id;
-  ASSERT_NE(surrogate, planner::kNoVertex);
+  ASSERT_NE(surrogate, planner::graph::kNoVertex);
   const auto& v = impl_->graph()[surrogate];
   EXPECT_EQ(v.forwardParent, start);
   const double along =

@@ -48,7 +48,7 @@ TEST(JitSample, AddsValidStatesInsideTheLensAndTheInformedSet) {
       if (id == s || id == t || impl.graph()[id].isStart || impl.graph()[id].isGoal) continue;
       const auto* x =
           impl.graph()[id].state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-      EXPECT_TRUE(jit::inLens(x, xs, xt, c, dim));
+      EXPECT_TRUE(planner::jit::inLens(x, xs, xt, c, dim));
       const std::vector<double> p(x, x + dim);
       EXPECT_TRUE(problem.isValid(p.data()));
       double g = 0, h = 0;

@@ -16,10 +16,10 @@
 namespace jitstar {
 namespace {
 
-using planner::EdgeKey;
-using planner::EdgeQueue;
-using planner::kInf;
-using planner::VertexId;
+using planner::graph::kInf;
+using planner::graph::VertexId;
+using planner::search::EdgeKey;
+using planner::search::EdgeQueue;
 
 // ---- EdgeQueue::minCostBound against a scan of every queued edge ----
 

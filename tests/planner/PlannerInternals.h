@@ -27,9 +27,9 @@ class JITstar::Impl::TestAccess {
   Impl& impl() { return *impl_; }
 
   // State.
-  planner::Graph& graph() { return impl_->graph_; }
-  planner::EdgeValidator& validator() { return impl_->validator_; }
-  planner::EdgeQueue& forwardQueue() { return impl_->forwardQueue_; }
+  planner::graph::Graph& graph() { return impl_->graph_; }
+  planner::graph::EdgeValidator& validator() { return impl_->validator_; }
+  planner::search::EdgeQueue& forwardQueue() { return impl_->forwardQueue_; }
   VertexId start() const { return impl_->starts_.front(); }
   VertexId goal() const { return impl_->goals_.front(); }
   double bestCost() const { return impl_->bestCost_; }
@@ -65,7 +65,7 @@ class JITstar::Impl::TestAccess {
   bool continueReverseSearch() const { return impl_->continueReverseSearch(); }
   /** Orders the forward search by cost (as after a first solution). */
   void setCostOrdered(bool on) { impl_->setCostOrdered(on); }
-  planner::EdgeQueue& reverseQueue() { return impl_->reverseQueue_; }
+  planner::search::EdgeQueue& reverseQueue() { return impl_->reverseQueue_; }
   void jitEdgeForward(VertexId s, VertexId t) { impl_->jitEdgeForward(s, t); }
   void jitEdgeReverse(VertexId s, VertexId t) { impl_->jitEdgeReverse(s, t); }
   std::size_t jitSample(VertexId s, VertexId t) { return impl_->jitSample(s, t); }

@@ -16,8 +16,8 @@ namespace ob = ompl::base;
 namespace {
 
 using Point = std::vector<double>;
-using jitstar::refine::CertificateLimits;
-using jitstar::refine::certifyMotion;
+using jitstar::planner::refine::CertificateLimits;
+using jitstar::planner::refine::certifyMotion;
 
 struct Ball {
   Point centre;
@@ -70,7 +70,7 @@ class CertificateTest : public ::testing::TestWithParam<std::size_t> {
     std::copy(p.begin(), p.end(), v);
   }
   /** Exact clearance among the balls: the distance to the nearest ball (0 inside one). */
-  jitstar::refine::ClearanceFn clearance(const std::vector<Ball>& balls) const {
+  jitstar::planner::refine::ClearanceFn clearance(const std::vector<Ball>& balls) const {
     return [this, balls](const ob::State* s) {
       const Point x = point(s);
       double best = std::numeric_limits<double>::infinity();

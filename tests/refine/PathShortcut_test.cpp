@@ -75,9 +75,9 @@ class PathShortcutTest : public ::testing::Test {
     for (auto* s : path) si_->freeState(s);
     path.clear();
   }
-  jitstar::refine::PathShortcut shortcutter(const ob::OptimizationObjectivePtr& objective,
-                                            const Box& box) {
-    return jitstar::refine::PathShortcut(
+  jitstar::planner::refine::PathShortcut shortcutter(const ob::OptimizationObjectivePtr& objective,
+                                                     const Box& box) {
+    return jitstar::planner::refine::PathShortcut(
         si_, objective,
         [this, box](const ob::State* a, const ob::State* b) {
           ++checks_;
@@ -150,7 +150,7 @@ TEST_F(PathShortcutTest, NeverRaisesTheCostOfAnotherObjective) {
   si_->setStateValidityCheckingResolution(0.05);
   si_->setup();
   for (const double partialShare : {0.0, 0.5}) {
-    jitstar::refine::PathShortcut shortcut(
+    jitstar::planner::refine::PathShortcut shortcut(
         si_, objective, [](const ob::State*, const ob::State*) { return true; },
         [](const ob::State*) { return true; }, partialShare);
     auto path = makePath({{0, 0}, {0, 3}, {5, 3.5}, {10, 3}, {10, 0}});
@@ -180,7 +180,7 @@ TEST_F(PathShortcutTest, LeavesAStraightOrBlockedPathAlone) {
   freePath(straight);
   // Every motion blocked: shortcuts are tried, none is kept.
   unsigned int tried = 0;
-  jitstar::refine::PathShortcut blocked(
+  jitstar::planner::refine::PathShortcut blocked(
       si_, objective,
       [&tried](const ob::State*, const ob::State*) {
         ++tried;
@@ -217,18 +217,18 @@ TEST_F(PathShortcutTest, CertifiedShortcutsNeverCutACornerThatDiscreteChecksMiss
   si_->setup();
   auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si_);
   const auto stateValid = [this](const ob::State* s) { return si_->isValid(s); };
-  jitstar::refine::PathShortcut discrete(
+  jitstar::planner::refine::PathShortcut discrete(
       si_, objective,
       [this](const ob::State* a, const ob::State* b) { return si_->checkMotion(a, b); },
       stateValid);
   ob::State* scratch = si_->allocState();
-  jitstar::refine::CertificateLimits limits;
+  jitstar::planner::refine::CertificateLimits limits;
   limits.minClearance = 1e-9;
   limits.maxEvaluations = 100000;
-  jitstar::refine::PathShortcut certified(
+  jitstar::planner::refine::PathShortcut certified(
       si_, objective,
       [&](const ob::State* a, const ob::State* b) {
-        return jitstar::refine::certifyMotion(
+        return jitstar::planner::refine::certifyMotion(
                    *si_, [&](const ob::State* s) { return boxDistance(point(s), box); }, a, b,
                    limits, scratch)
             .free;
@@ -280,8 +280,8 @@ class PartialShortcutTest : public ::testing::Test {
     }
     return path;
   }
-  jitstar::refine::PathShortcut shortcutter(double partialShare) const {
-    return jitstar::refine::PathShortcut(
+  jitstar::planner::refine::PathShortcut shortcutter(double partialShare) const {
+    return jitstar::planner::refine::PathShortcut(
         si_, std::make_shared<ob::PathLengthOptimizationObjective>(si_),
         [this](const ob::State* a, const ob::State* b) {
           return !segmentHitsBox(point(a), point(b), box_);

@@ -9,7 +9,7 @@
 #include <limits>
 #include <vector>
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 namespace {
 
 using Point = std::vector<double>;
@@ -89,4 +89,4 @@ TEST(CentreWindow, ResetTakesANewSetOfPoints) {
 }
 
 }  // namespace
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

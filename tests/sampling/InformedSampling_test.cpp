@@ -12,7 +12,7 @@
 #include "planner/geometry/UnitBall.h"
 #include "support/Statistics.h"
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -53,8 +53,8 @@ TEST(InformedSampling, MeasureKnownValues) {
   EXPECT_NEAR(prolateHyperspheroidMeasure(3, 3.0, 5.0), 4.0 / 3.0 * kPi * 2.5 * 4.0, 1e-12);
   // cmin = 0: the ball of radius cbest / 2.
   for (std::size_t n = 1; n <= 16; ++n) {
-    EXPECT_NEAR(prolateHyperspheroidMeasure(n, 0.0, 3.0), geometry::ballMeasure(n, 1.5),
-                1e-13 * geometry::ballMeasure(n, 1.5));
+    EXPECT_NEAR(prolateHyperspheroidMeasure(n, 0.0, 3.0), planner::geometry::ballMeasure(n, 1.5),
+                1e-13 * planner::geometry::ballMeasure(n, 1.5));
   }
   // n = 1: the segment [a - (cbest - cmin)/2, b + (cbest - cmin)/2] has length cbest.
   EXPECT_NEAR(prolateHyperspheroidMeasure(1, 1.0, 2.5), 2.5, 1e-14);
@@ -111,7 +111,7 @@ TEST(InformedSampling, UnitBallSamplerIsUniform) {
     std::size_t innerHalf = 0;  // radius^n < 1/2
     std::size_t positiveFirst = 0;
     for (std::size_t k = 0; k < kSamples; ++k) {
-      geometry::sampleUniformInUnitBall(rng, n, x.data());
+      planner::geometry::sampleUniformInUnitBall(rng, n, x.data());
       double r2 = 0.0;
       for (double v : x) {
         r2 += v * v;
@@ -232,7 +232,7 @@ TEST(InformedSampling, CoincidentFociGiveABall) {
     }
     ASSERT_LE(r2, 1.0 + 1e-12);
   }
-  EXPECT_NEAR(phs.measure(2.0), geometry::unitBallMeasure(4), 1e-14);
+  EXPECT_NEAR(phs.measure(2.0), planner::geometry::unitBallMeasure(4), 1e-14);
 }
 
 TEST(InformedSampling, DegenerateAndInvalidArguments) {
@@ -262,4 +262,4 @@ TEST(InformedSampling, DegenerateAndInvalidArguments) {
 }
 
 }  // namespace
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

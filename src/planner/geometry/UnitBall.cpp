@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace jitstar::geometry {
+namespace jitstar::planner::geometry {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -49,4 +49,4 @@ void sampleUniformInUnitBall(ompl::RNG& rng, std::size_t n, double* out) {
   }
 }
 
-}  // namespace jitstar::geometry
+}  // namespace jitstar::planner::geometry

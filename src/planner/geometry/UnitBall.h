@@ -9,7 +9,7 @@
 
 #include <cstddef>
 
-namespace jitstar::geometry {
+namespace jitstar::planner::geometry {
 
 /** zeta_n = pi^(n/2) / Gamma(n/2 + 1), the measure of the unit n-ball (zeta_0 = 1). */
 double unitBallMeasure(std::size_t n);
@@ -21,4 +21,4 @@ double ballMeasure(std::size_t n, double r);
  *  direction scaled by U^(1/n). Uses rng.gaussian01() and rng.uniform01(); no allocation. */
 void sampleUniformInUnitBall(ompl::RNG& rng, std::size_t n, double* out);
 
-}  // namespace jitstar::geometry
+}  // namespace jitstar::planner::geometry

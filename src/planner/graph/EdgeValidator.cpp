@@ -7,7 +7,7 @@
 #include "jitstar/BatchValidity.h"
 #include "jitstar/MotionCertification.h"
 
-namespace jitstar::planner {
+namespace jitstar::planner::graph {
 
 EdgeValidator::EdgeValidator(ompl::base::SpaceInformationPtr si, Graph& graph)
     : si_(std::move(si)), graph_(graph), scratch_(si_->allocState()) {}
@@ -227,4 +227,4 @@ void EdgeValidator::markValid(VertexId a, VertexId b) {
   r.invalid = false;
 }
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::graph

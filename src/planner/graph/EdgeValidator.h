@@ -22,7 +22,7 @@ class BatchValidityChecker;
 class CertifyingMotionValidator;
 }  // namespace jitstar
 
-namespace jitstar::planner {
+namespace jitstar::planner::graph {
 
 class EdgeValidator {
  public:
@@ -119,4 +119,4 @@ class EdgeValidator {
   Counters counters_;
 };
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::graph

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-namespace jitstar::planner {
+namespace jitstar::planner::graph {
 
 namespace {
 // When a scan of packed coordinates beats GNAT (benchmarks/planner_benchmarks.cpp,
@@ -301,4 +301,4 @@ void Graph::rebuildIndex() {
   added_.clear();
 }
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::graph

@@ -12,7 +12,7 @@
 
 #include "graph/Vertex.h"
 
-namespace jitstar::planner {
+namespace jitstar::planner::graph {
 
 class Graph {
  public:
@@ -141,4 +141,4 @@ std::size_t Graph::removeIf(Pred&& drop) {
   return removed;
 }
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::graph

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-namespace jitstar::planner {
+namespace jitstar::planner::graph {
 
 using VertexId = std::uint32_t;
 inline constexpr VertexId kNoVertex = std::numeric_limits<VertexId>::max();
@@ -67,4 +67,4 @@ struct Vertex {
   std::vector<VertexId> neighbourReserve;
 };
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::graph

@@ -29,17 +29,18 @@ std::size_t JITstar::Impl::jitSample(VertexId s, VertexId t) {
                                graph_[t].state->as<RV>()->values + dimension_);
   const double c = si_->distance(graph_[s].state, graph_[t].state);
   if (!(c > 0.0)) return 0;
-  const double lens = jit::lensMeasure(dimension_, c);
-  const std::size_t m = jit::lensSampleCount(settings_.jitSampleDensity, lens, graph_.size(),
-                                             informedMeasure(), settings_.maxJitSamples);
+  const double lens = planner::jit::lensMeasure(dimension_, c);
+  const std::size_t m = planner::jit::lensSampleCount(
+      settings_.jitSampleDensity, lens, graph_.size(), informedMeasure(), settings_.maxJitSamples);
   // Bound the draws: the lens takes a known fraction of its bounding ball.
-  const double acceptance = jit::lensAcceptanceRatio(dimension_);
+  const double acceptance = planner::jit::lensAcceptanceRatio(dimension_);
   const auto maxDraws =
       static_cast<std::size_t>(std::ceil(kDrawSlack * static_cast<double>(m) / acceptance));
   std::size_t added = 0;
   auto* values = scratch_->as<RV>()->values;
   for (std::size_t draw = 0; draw < maxDraws && added < m; ++draw) {
-    if (!jit::drawInLens(rng_, xs.data(), xt.data(), c, dimension_, point_.data())) continue;
+    if (!planner::jit::drawInLens(rng_, xs.data(), xt.data(), c, dimension_, point_.data()))
+      continue;
     std::copy(point_.begin(), point_.end(), values);
     if (!si_->satisfiesBounds(scratch_) || !inInformedSet(scratch_)) continue;
     if (!validator_.isValid(scratch_)) continue;

@@ -10,7 +10,7 @@
 
 #include "planner/geometry/UnitBall.h"
 
-namespace jitstar::jit {
+namespace jitstar::planner::jit {
 
 namespace {
 
@@ -38,7 +38,7 @@ double capMeasure(std::size_t n, double r, double h) {
   if (!(r > 0.0) || !(h > 0.0)) {
     return 0.0;
   }
-  const double ball = geometry::ballMeasure(n, r);
+  const double ball = planner::geometry::ballMeasure(n, r);
   if (h >= 2.0 * r) {
     return ball;
   }
@@ -56,7 +56,7 @@ double capMeasureHypergeometric(std::size_t n, double r, double h) {
   if (!(r > 0.0) || !(h > 0.0)) {
     return 0.0;
   }
-  const double ball = geometry::ballMeasure(n, r);
+  const double ball = planner::geometry::ballMeasure(n, r);
   if (h >= 2.0 * r) {
     return ball;
   }
@@ -148,11 +148,11 @@ bool drawInLens(ompl::RNG& rng, const double* xs, const double* xt, double c, st
     d2 += e * e;
   }
   const double radius = lensBoundingRadius(c, std::sqrt(d2));
-  geometry::sampleUniformInUnitBall(rng, n, out);
+  planner::geometry::sampleUniformInUnitBall(rng, n, out);
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = 0.5 * (xs[i] + xt[i]) + radius * out[i];
   }
   return inLens(out, xs, xt, c, n);
 }
 
-}  // namespace jitstar::jit
+}  // namespace jitstar::planner::jit

@@ -15,7 +15,7 @@
 
 #include <cstddef>
 
-namespace jitstar::jit {
+namespace jitstar::planner::jit {
 
 /** Measure of the n-dimensional hyperspherical cap of radius r and height h, via the regularised
  *  incomplete beta function:
@@ -75,4 +75,4 @@ bool inLens(const double* x, const double* xs, const double* xt, double c, std::
 bool drawInLens(ompl::RNG& rng, const double* xs, const double* xt, double c, std::size_t n,
                 double* out);
 
-}  // namespace jitstar::jit
+}  // namespace jitstar::planner::jit

@@ -1,6 +1,6 @@
 #include "refine/ClearanceCertificate.h"
 
-namespace jitstar::refine {
+namespace jitstar::planner::refine {
 
 Certificate certifyMotion(const ompl::base::SpaceInformation& si, const ClearanceFn& clearance,
                           const ompl::base::State* a, const ompl::base::State* b,
@@ -33,4 +33,4 @@ Certificate certifyMotion(const ompl::base::SpaceInformation& si, const Clearanc
   return c;
 }
 
-}  // namespace jitstar::refine
+}  // namespace jitstar::planner::refine

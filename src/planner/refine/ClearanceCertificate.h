@@ -19,7 +19,7 @@
 #include <cstdint>
 #include <functional>
 
-namespace jitstar::refine {
+namespace jitstar::planner::refine {
 
 /** Exact clearance of a state: the distance to the nearest invalid state (0 or less for an
  *  invalid state). */
@@ -47,4 +47,4 @@ Certificate certifyMotion(const ompl::base::SpaceInformation& si, const Clearanc
                           const ompl::base::State* a, const ompl::base::State* b,
                           const CertificateLimits& limits, ompl::base::State* scratch);
 
-}  // namespace jitstar::refine
+}  // namespace jitstar::planner::refine

@@ -7,7 +7,7 @@
 #include <tuple>
 #include <utility>
 
-namespace jitstar::refine {
+namespace jitstar::planner::refine {
 namespace {
 
 /** A shortcut must save this share of the replaced cost: rounding noise is no shortcut. */
@@ -246,4 +246,4 @@ unsigned int PathShortcut::shorten(std::vector<ompl::base::State*>& path, unsign
   return kept;
 }
 
-}  // namespace jitstar::refine
+}  // namespace jitstar::planner::refine

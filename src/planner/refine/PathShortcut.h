@@ -29,7 +29,7 @@
 #include <functional>
 #include <vector>
 
-namespace jitstar::refine {
+namespace jitstar::planner::refine {
 
 /** Check of the straight motion between two states (the end states are also checked
  *  separately). */
@@ -81,4 +81,4 @@ class PathShortcut {
   unsigned int dimension_{0};
 };
 
-}  // namespace jitstar::refine
+}  // namespace jitstar::planner::refine

@@ -28,7 +28,7 @@ void JITstar::Impl::makeShortcut() {
   // certificate needs).
   if (settings_.shortcutCertificate && exactClearance && realVector_)
     certificateScratch_ = si_->allocState();
-  shortcut_ = std::make_unique<refine::PathShortcut>(
+  shortcut_ = std::make_unique<planner::refine::PathShortcut>(
       si_, objective_,
       [this](const ompl::base::State* a, const ompl::base::State* b) {
         return shortcutMotionValid(a, b);
@@ -42,11 +42,11 @@ bool JITstar::Impl::shortcutMotionValid(const ompl::base::State* a, const ompl::
   // certificate too (MotionCertification.h).
   if (!certificateScratch_ || validator_.certified()) return validator_.motionValid(a, b);
   validator_.countEdgeCheck();
-  refine::CertificateLimits limits;
+  planner::refine::CertificateLimits limits;
   limits.minClearance = kMinRelativeClearance * si_->getMaximumExtent();
   limits.maxEvaluations =
       si_->getStateSpace()->validSegmentCount(a, b) + kExtraCertificateEvaluations;
-  const refine::Certificate c = refine::certifyMotion(
+  const planner::refine::Certificate c = planner::refine::certifyMotion(
       *si_, [this](const ompl::base::State* s) { return validator_.clearance(s); }, a, b, limits,
       certificateScratch_);
   if (c.free) ++counters_.certifiedMotions;

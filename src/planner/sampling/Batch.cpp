@@ -8,7 +8,7 @@
 
 namespace jitstar {
 
-using planner::kInf;
+using planner::graph::kInf;
 
 namespace {
 /** The sample filter biases sampling; it must not stop it. When it has rejected at least
@@ -38,8 +38,8 @@ bool JITstar::Impl::sampleInformed(ompl::base::State* out) {
   auto* values = out->as<RV>()->values;
   const auto& bounds = si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
   const bool usePhs = phs_ && bestCost_ < kInf &&
-                      sampling::prolateHyperspheroidMeasure(dimension_, phs_->minCost(),
-                                                            bestCost_) < si_->getSpaceMeasure();
+                      planner::sampling::prolateHyperspheroidMeasure(
+                          dimension_, phs_->minCost(), bestCost_) < si_->getSpaceMeasure();
   if (usePhs) {
     phs_->sample(rng_, bestCost_, point_.data());
     std::copy(point_.begin(), point_.end(), values);
@@ -69,7 +69,7 @@ void JITstar::Impl::prune() {
                      solvedTrees_.end());
   // The searches start over: with shortcutting, any path of the pruned graph is a
   // candidate again (its shortened cost can beat the best one's).
-  if (shortcut_ && settings_.shortcutCandidates) searchBound_ = planner::kInf;
+  if (shortcut_ && settings_.shortcutCandidates) searchBound_ = planner::graph::kInf;
   validator_.forgetIf([this](VertexId id) { return !graph_[id].alive; });
   // Both trees may point at removed vertices: they are invalid from here on.
   ++forwardTag_;

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 
 void CentreWindow::reset(std::size_t rows, std::size_t dimension) {
   rows_ = rows;
@@ -38,4 +38,4 @@ std::size_t CentreWindow::nearest(const double* x, std::size_t first, std::size_
   return best < head ? first + best : best - head;
 }
 
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

@@ -15,7 +15,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 
 class CentreWindow {
  public:
@@ -39,4 +39,4 @@ class CentreWindow {
   mutable std::vector<float> distances_;
 };
 
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

@@ -111,8 +111,8 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
     // and then the start, for a start in a pocket (in the tree's competition the start
     // would win most draws: it usually lies amid the space, the goal at its edge).
     // By squared distance from the graph's packed coordinates where it has them (R^n).
-    VertexId centre = planner::kNoVertex;
-    double best = planner::kInf;
+    VertexId centre = planner::graph::kNoVertex;
+    double best = planner::graph::kInf;
     const double* x = graph_.packedCoordinates()
                           ? target->as<ompl::base::RealVectorStateSpace::StateType>()->values
                           : nullptr;
@@ -136,7 +136,7 @@ unsigned int JITstar::Impl::sampleExpansion(unsigned int count,
       for (std::size_t i = 0; i < kCentreCandidates; ++i)
         consider(tree[static_cast<std::size_t>(rng_.uniformInt(0, last))]);
     }
-    if (centre == planner::kNoVertex || !(best > 0.0)) continue;
+    if (centre == planner::graph::kNoVertex || !(best > 0.0)) continue;
     if (x != nullptr) best = std::sqrt(best);
     si_->getStateSpace()->interpolate(graph_[centre].state, target,
                                       std::min(1.0, expansionStep_ / best), scratch_);

@@ -6,7 +6,7 @@
 
 #include "planner/geometry/UnitBall.h"
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 
 double prolateHyperspheroidMeasure(std::size_t n, double cmin, double cbest) {
   if (std::isnan(cmin) || std::isnan(cbest)) {
@@ -20,7 +20,7 @@ double prolateHyperspheroidMeasure(std::size_t n, double cmin, double cbest) {
   }
   // (cbest - cmin) * (cbest + cmin) avoids the cancellation in cbest^2 - cmin^2.
   const double conjugate = 0.5 * std::sqrt((cbest - cmin) * (cbest + cmin));
-  return geometry::unitBallMeasure(n) * (0.5 * cbest) *
+  return planner::geometry::unitBallMeasure(n) * (0.5 * cbest) *
          std::pow(conjugate, static_cast<double>(n) - 1.0);
 }
 
@@ -78,7 +78,7 @@ void PhsSampler::sample(ompl::RNG& rng, double cbest, double* out) const {
     }
     return;
   }
-  geometry::sampleUniformInUnitBall(rng, n, out);
+  planner::geometry::sampleUniformInUnitBall(rng, n, out);
   const double transverse = 0.5 * cbest;
   const double conjugate = 0.5 * std::sqrt((cbest - minCost_) * (cbest + minCost_));
   out[0] *= transverse;
@@ -115,4 +115,4 @@ double PhsSampler::measure(double cbest) const {
   return prolateHyperspheroidMeasure(centre_.size(), minCost_, cbest);
 }
 
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

@@ -14,7 +14,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace jitstar::sampling {
+namespace jitstar::planner::sampling {
 
 /** Lebesgue measure of the prolate hyperspheroid with focal distance cmin and transverse
  *  diameter cbest in R^n: zeta_n * (cbest / 2) * (sqrt(cbest^2 - cmin^2) / 2)^(n - 1).
@@ -64,4 +64,4 @@ class PhsSampler {
   double minCost_{0.0};
 };
 
-}  // namespace jitstar::sampling
+}  // namespace jitstar::planner::sampling

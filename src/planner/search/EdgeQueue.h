@@ -15,7 +15,11 @@
 
 #include "graph/Vertex.h"
 
-namespace jitstar::planner {
+namespace jitstar::planner::search {
+
+using graph::directedKey;
+using graph::kInf;
+using graph::VertexId;
 
 /** A lexicographic key of up to three entries; smaller is better. */
 struct EdgeKey {
@@ -226,4 +230,4 @@ class EdgeQueue {
   std::unordered_map<std::uint64_t, Slot> index_;
 };
 
-}  // namespace jitstar::planner
+}  // namespace jitstar::planner::search

@@ -9,9 +9,9 @@
 
 namespace jitstar {
 
-using planner::EdgeKey;
-using planner::kInf;
-using planner::kNoVertex;
+using planner::graph::kInf;
+using planner::graph::kNoVertex;
+using planner::search::EdgeKey;
 
 EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
   const auto& vt = graph_[t];
@@ -34,7 +34,7 @@ EdgeKey JITstar::Impl::forwardKey(VertexId s, VertexId t) const {
   return key;
 }
 
-std::vector<planner::VertexId>& JITstar::Impl::queuedInto(VertexId t) {
+std::vector<planner::graph::VertexId>& JITstar::Impl::queuedInto(VertexId t) {
   auto& v = graph_[t];
   if (v.queuedTag != forwardTag_) {
     v.queuedIncoming.clear();

@@ -9,9 +9,9 @@
 
 namespace jitstar {
 
-using planner::EdgeKey;
-using planner::kInf;
-using planner::kNoVertex;
+using planner::graph::kInf;
+using planner::graph::kNoVertex;
+using planner::search::EdgeKey;
 
 EdgeKey JITstar::Impl::reverseKey(VertexId s, VertexId t) const {
   const auto& vs = graph_[s];
