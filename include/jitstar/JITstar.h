@@ -245,7 +245,7 @@ class JITstar : public ompl::base::Planner {
   void setExpansionFraction(double f);
   double getExpansionFraction() const { return settings_.expansionFraction; }
   /** Random shortcuts tried on each new solution and once per batch on the best one
-   *  (100, the default; 0 = off, as in the paper): two points on the path joined by a
+   *  (1000, the default; 0 = off, as in the paper): two points on the path joined by a
    *  straight motion, or one waypoint pulled toward its neighbours, when that is cheaper
    *  and valid (beyond the paper; docs/planner.md). */
   void setShortcutAttempts(unsigned int n) { settings_.shortcutAttempts = n; }
