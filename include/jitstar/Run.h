@@ -182,8 +182,6 @@ constexpr int kExitPlannerFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotSolved = 3;
 int exitStatus(Outcome outcome);
-/** The planner could not work on the problem (outcome Failed). */
-bool plannerFailed(const RunRecord& record);
 
 /** Checks a returned path independently of the planner; empty string when valid. */
 using PathValidator = std::function<std::string(const std::vector<std::vector<double>>&)>;

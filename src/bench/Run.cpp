@@ -571,8 +571,6 @@ int exitStatus(Outcome o) {
   return kExitPlannerFailed;
 }
 
-bool plannerFailed(const RunRecord& r) { return outcome(r) == Outcome::Failed; }
-
 nlohmann::json toJson(const RunRecord& r, bool withPath) {
   nlohmann::json j;
   j["problem"] = r.problem;
