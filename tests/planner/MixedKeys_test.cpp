@@ -4,6 +4,7 @@
 // cannot. The hand-made graphs put an improving edge into a badly conditioned state behind
 // a non-improving one; a search that stops by its top drops it.
 #include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
 #include <cmath>

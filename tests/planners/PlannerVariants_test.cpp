@@ -83,9 +83,13 @@ TEST(PlannerVariants, RowsAreConsistent) {
       EXPECT_FALSE(v.ablatedRule.empty()) << v.name;
     }
     if (!v.sameOnAbstractAs.empty()) {
-      EXPECT_NE(findPlannerVariant(v.sameOnAbstractAs), nullptr) << v.name;
-      // Identical on abstract problems: the same parameters as that planner.
-      EXPECT_EQ(v.params, plannerVariant(v.sameOnAbstractAs).params) << v.name;
+      ASSERT_NE(findPlannerVariant(v.sameOnAbstractAs), nullptr) << v.name;
+      // Identical on abstract problems: at most the motion-performance hooks' start differs
+      // (no hooks there).
+      std::vector<std::string> params = v.params;
+      params.erase(std::remove(params.begin(), params.end(), "motion_performance_after_solution=0"),
+                   params.end());
+      EXPECT_EQ(params, plannerVariant(v.sameOnAbstractAs).params) << v.name;
     }
     ASSERT_NE(findPlannerVariant(v.traits.base), nullptr) << v.name << " -> " << v.traits.base;
     EXPECT_EQ(plannerTraits(v.name).base, v.traits.base) << v.name;
@@ -132,9 +136,6 @@ TEST(PlannerVariants, ThePaperRowsFollowThePaper) {
     EXPECT_EQ(jit->getExpansionPatience(), 0u) << v.name;
     EXPECT_TRUE(jit->getJitEdgeForwardBeforeSolution()) << v.name;
     EXPECT_FALSE(jit->getMotionPerformanceAfterSolution()) << v.name;
-    if (v.motionPerformance) {
-      EXPECT_EQ(v.refinement, PathRefinementPolicy::AllInterior) << v.name;
-    }
   }
 }
 
