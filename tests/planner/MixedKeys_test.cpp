@@ -4,6 +4,7 @@
 // cannot. The hand-made graphs put an improving edge into a badly conditioned state behind
 // a non-improving one; a search that stops by its top drops it.
 #include <gtest/gtest.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +17,10 @@
 namespace jitstar {
 namespace {
 
-using planner::EdgeKey;
-using planner::EdgeQueue;
-using planner::kInf;
-using planner::VertexId;
+using planner::graph::kInf;
+using planner::graph::VertexId;
+using planner::search::EdgeKey;
+using planner::search::EdgeQueue;
 
 // ---- EdgeQueue::minCostBound against a scan of every queued edge ----
 
