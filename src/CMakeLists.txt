@@ -6,6 +6,7 @@
 #   jitstar_robot     robots, scenes, collision, motion performance  core (+ urdfdom,
 #                                                                    TinyXML, yaml-cpp)
 #   jitstar_bench     timed runs, the robot pipeline, campaigns      core, planners, robot
+#                     (folders run <- campaign <- report <- runner <- cluster)
 #   jitstar_view      the HTML path view                             robot
 #
 # `jitstar` links them all (apps, tests and downstream projects link that one name).
@@ -89,24 +90,29 @@ target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
                                             $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench
-  bench/CampaignOptions.cpp
-  bench/Cluster.cpp
-  bench/Config.cpp
-  bench/CostLogger.cpp
-  bench/OmplLog.cpp
-  bench/Plan.cpp
-  bench/PlannerParams.cpp
-  bench/Report.cpp
-  bench/Reports.cpp
-  bench/RobotProblems.cpp
-  bench/RobotRun.cpp
-  bench/Run.cpp
-  bench/Runner.cpp
-  bench/Slurm.cpp
-  bench/Statistics.cpp
-  bench/StopRule.cpp
-  bench/Storage.cpp
-  bench/Version.cpp)
+  # One run and one plan: the timed run, the robot pipeline, stop rules, parameters.
+  bench/run/CostLogger.cpp
+  bench/run/Plan.cpp
+  bench/run/PlannerParams.cpp
+  bench/run/RobotRun.cpp
+  bench/run/Run.cpp
+  bench/run/StopRule.cpp
+  bench/run/Version.cpp
+  # What a campaign is: its config and options, its robot problems, its folder.
+  bench/campaign/CampaignOptions.cpp
+  bench/campaign/Config.cpp
+  bench/campaign/RobotProblems.cpp
+  bench/campaign/Storage.cpp
+  # A campaign's reports: tables, statistics, figures, OMPL logs, merges.
+  bench/report/OmplLog.cpp
+  bench/report/Report.cpp
+  bench/report/Reports.cpp
+  bench/report/Statistics.cpp
+  # Running a campaign: the fork pool, signals, progress.
+  bench/runner/Runner.cpp
+  # Sharded campaigns and Slurm.
+  bench/cluster/Cluster.cpp
+  bench/cluster/Slurm.cpp)
 target_link_libraries(jitstar_bench PUBLIC jitstar_core jitstar_planners jitstar_robot)
 
 add_library(jitstar_view
@@ -145,7 +151,7 @@ set_source_files_properties(view/Page.cpp PROPERTIES COMPILE_DEFINITIONS
   JITSTAR_WEB_DIR="${PROJECT_SOURCE_DIR}/web")
 # `jitstar --version`: the project version and the commit (a header generated at build
 # time by the jitstar_git_commit target, see the top-level CMakeLists.txt).
-set_source_files_properties(bench/Version.cpp PROPERTIES
+set_source_files_properties(bench/run/Version.cpp PROPERTIES
   COMPILE_DEFINITIONS JITSTAR_VERSION="${PROJECT_VERSION}"
   INCLUDE_DIRECTORIES ${JITSTAR_GENERATED_DIR})
 

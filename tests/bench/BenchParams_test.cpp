@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "bench/OmplLog.h"
+#include "bench/report/OmplLog.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Version.h"
 #include "support/CliRunner.h"

@@ -1,5 +1,5 @@
 // KPI rows, tables and the OMPL log of hand-made run records.
-#include "bench/Report.h"
+#include "bench/report/Report.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "bench/OmplLog.h"
+#include "bench/report/OmplLog.h"
 #include "support/CliRunner.h"
 
 namespace jitstar::bench {

@@ -8,7 +8,7 @@
 #include <set>
 #include <string>
 
-#include "bench/RobotProblems.h"
+#include "bench/campaign/RobotProblems.h"
 #include "jitstar/Bench.h"
 #include "jitstar/DataFiles.h"
 #include "jitstar/Files.h"

@@ -1,4 +1,4 @@
-#include "bench/RobotProblems.h"
+#include "bench/campaign/RobotProblems.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,4 +1,4 @@
-#include "bench/Storage.h"
+#include "bench/campaign/Storage.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "bench/Storage.h"
+#include "bench/campaign/Storage.h"
 
 namespace fs = std::filesystem;
 

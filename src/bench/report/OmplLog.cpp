@@ -1,4 +1,4 @@
-#include "bench/OmplLog.h"
+#include "bench/report/OmplLog.h"
 
 #include <ompl/base/PlannerStatus.h>
 

@@ -1,4 +1,4 @@
-#include "bench/Report.h"
+#include "bench/report/Report.h"
 
 #include <algorithm>
 #include <cmath>

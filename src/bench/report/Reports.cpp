@@ -7,9 +7,9 @@
 #include <iostream>
 #include <set>
 
-#include "bench/OmplLog.h"
-#include "bench/Report.h"
-#include "bench/Storage.h"
+#include "bench/campaign/Storage.h"
+#include "bench/report/OmplLog.h"
+#include "bench/report/Report.h"
 #include "jitstar/Bench.h"
 #include "jitstar/DataFiles.h"
 

@@ -1,4 +1,4 @@
-#include "bench/CostLogger.h"
+#include "bench/run/CostLogger.h"
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>

@@ -9,7 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/ParamSpec.h"
 #include "jitstar/Planners.h"

@@ -21,10 +21,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "bench/CostLogger.h"
-#include "bench/StopRule.h"
+#include "bench/run/CostLogger.h"
+#include "bench/run/StopRule.h"
 #include "jitstar/BatchValidity.h"
-#include "jitstar/Bench.h"
 #include "jitstar/JITstar.h"
 #include "jitstar/MotionCertification.h"
 #include "jitstar/Planners.h"

@@ -1,5 +1,5 @@
-// Stop rules of a run (see jitstar/Run.h and bench/StopRule.h).
-#include "bench/StopRule.h"
+// Stop rules of a run (see jitstar/Run.h and bench/run/StopRule.h).
+#include "bench/run/StopRule.h"
 
 #include <cmath>
 #include <limits>

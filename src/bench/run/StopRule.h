@@ -6,7 +6,7 @@
 
 #include <atomic>
 
-#include "bench/CostLogger.h"
+#include "bench/run/CostLogger.h"
 #include "jitstar/Run.h"
 
 namespace jitstar::bench {

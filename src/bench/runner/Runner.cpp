@@ -19,7 +19,7 @@
 #include <sstream>
 #include <thread>
 
-#include "bench/Storage.h"
+#include "bench/campaign/Storage.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 
