@@ -34,6 +34,7 @@ add_library(jitstar_core
   problems/DataFiles.cpp
   problems/Files.cpp
   problems/JsonInput.cpp
+  problems/Log.cpp
   problems/Problem.cpp
   problems/ProblemJson.cpp
   problems/ProblemSetup.cpp)

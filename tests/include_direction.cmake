@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.16)
 
 # Which library each public header and each source folder belongs to.
-set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedObjective
+set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedObjective Log
                  MotionCertification ParamSpec Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "jitstar/Files.h"
+#include "jitstar/Log.h"
 
 #ifdef JITSTAR_HAVE_CONSOLE_BRIDGE
 #include <console_bridge/console.h>
@@ -87,6 +88,17 @@ void routeLibraryMessages(bool verbose) {
   static UrdfMessages urdf;
   console_bridge::useOutputHandler(&urdf);
 #endif
+}
+
+void routeDiagnostics() {
+  setLogSink([](LogLevel level, const std::string& message) {
+    const std::lock_guard<std::mutex> lock(gMutex);
+    if (level == LogLevel::Info) {
+      std::cerr << message << '\n';
+    } else {
+      std::cerr << logLevelName(level) << ": " << message << '\n';
+    }
+  });
 }
 
 }  // namespace jitstar::cli

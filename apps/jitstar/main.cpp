@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "Commands.h"
+#include "Messages.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/Plan.h"
@@ -59,6 +60,7 @@ int run(int argc, char** argv) {
   using namespace jitstar::cli;
   try {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    jitstar::cli::routeDiagnostics();
     CLI::App app{"JIT* motion planner: benchmark problems and planning runs"};
     app.require_subcommand(0, 1);
     app.set_version_flag("--version",

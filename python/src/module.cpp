@@ -25,6 +25,7 @@
 
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
+#include "jitstar/Log.h"
 #include "jitstar/Plan.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
@@ -499,6 +500,12 @@ std::string bench(const py::kwargs& kwargs) {
 PYBIND11_MODULE(_jitstar, m) {
   m.doc() = "JIT* motion planning: plans, problems and benchmark campaigns";
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // The library's diagnostics (jitstar/Log.h) keep the default sink, standard error: a
+  // campaign reports them from its worker thread and from its runs' forked processes,
+  // where calling into Python (warnings.warn needs the interpreter's lock, which a forked
+  // child of a threaded interpreter may never get) could hang. A plan's warnings reach
+  // warnings.warn through PlanHooks::warn.
+  jitstar::setLogSink({});
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

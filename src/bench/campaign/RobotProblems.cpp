@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <regex>
 
 #include "jitstar/DangerField.h"
+#include "jitstar/Log.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
@@ -113,8 +113,8 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
     try {
       makeRobotProblem(copy, l.scene, query);  // throws if start or goal is invalid
     } catch (const SceneError& e) {
-      std::cerr << "note: " << spec << ": leaving out " << p.request.filename().string() << ": "
-                << e.what() << "\n";
+      logMessage(LogLevel::Note,
+                 spec + ": leaving out " + p.request.filename().string() + ": " + e.what());
       ++skipped;
       continue;
     }

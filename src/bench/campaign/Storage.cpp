@@ -4,10 +4,10 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 
 #include "jitstar/Files.h"
+#include "jitstar/Log.h"
 #include "jitstar/Version.h"
 
 namespace fs = std::filesystem;
@@ -69,9 +69,9 @@ void Storage::open(const nlohmann::ordered_json& identity, bool resume) const {
                        "or shard); nothing was overwritten: choose another output folder");
     }
     if (existing.value("build", nlohmann::ordered_json()) != wanted["build"]) {
-      std::cerr << "warning: '" << dir_.string() << "' was started by build "
-                << existing.value("build", nlohmann::ordered_json()).dump() << "; its runs now "
-                << "come from build " << wanted["build"].dump() << '\n';
+      logMessage(LogLevel::Warning, "'" + dir_.string() + "' was started by build " +
+                                        existing.value("build", nlohmann::ordered_json()).dump() +
+                                        "; its runs now come from build " + wanted["build"].dump());
     }
     if (!resume && !readRuns().empty()) {
       throw BenchError("'" + dir_.string() +
@@ -120,8 +120,8 @@ std::vector<RunRecord> Storage::readRuns() const {
     try {
       out.push_back(runRecordFromJson(nlohmann::json::parse(readText(entry.path()))));
     } catch (const std::exception& e) {
-      std::cerr << "warning: skipping unreadable run file '" << entry.path().string()
-                << "': " << e.what() << "\n";
+      logMessage(LogLevel::Warning,
+                 "skipping unreadable run file '" + entry.path().string() + "': " + e.what());
     }
   }
   return out;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <set>
 
 #include "bench/campaign/Storage.h"
@@ -12,6 +11,7 @@
 #include "bench/report/Report.h"
 #include "jitstar/Bench.h"
 #include "jitstar/DataFiles.h"
+#include "jitstar/Log.h"
 
 namespace fs = std::filesystem;
 
@@ -47,17 +47,18 @@ void renderFigures(const fs::path& figures) {
   const std::string script = plotScriptPath();
   std::error_code ec;
   if (script.empty() || !fs::exists(script, ec)) {
-    std::cerr << "note: figures not rendered (plot script not found); the data is in "
-              << figures.string() << "\n";
+    logMessage(LogLevel::Note,
+               "figures not rendered (plot script not found); the data is in " + figures.string());
     return;
   }
   // Debian's interpreter has Debian's matplotlib; another python3 on PATH may not.
   const std::string python = fs::exists("/usr/bin/python3", ec) ? "/usr/bin/python3" : "python3";
   const std::string cmd = python + " " + shellQuote(script) + " " + shellQuote(figures.string());
   if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "note: figures not rendered (python3 with matplotlib is needed: apt-get install "
-                 "python3-matplotlib); the data is in "
-              << figures.string() << "\n";
+    logMessage(LogLevel::Note,
+               "figures not rendered (python3 with matplotlib is needed: apt-get install "
+               "python3-matplotlib); the data is in " +
+                   figures.string());
   }
 }
 
@@ -152,8 +153,9 @@ void mergeCampaigns(const std::vector<std::string>& inputs, const std::string& o
     }
   }
   if (shardsSeen.size() != shardCount) {
-    std::cerr << "warning: merging " << shardsSeen.size() << " of " << shardCount
-              << " shards; the report is partial\n";
+    logMessage(LogLevel::Warning, "merging " + std::to_string(shardsSeen.size()) + " of " +
+                                      std::to_string(shardCount) +
+                                      " shards; the report is partial");
   }
   const BenchConfig merged = configFromJson(nlohmann::json::parse(config->dump()));
   nlohmann::ordered_json identity;

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include "bench/campaign/Storage.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
+#include "jitstar/Log.h"
 
 namespace jitstar::bench {
 namespace {
@@ -101,8 +101,8 @@ RunRequest requestFor(const BenchConfig& c, const NamedProblem& p, const RunKey&
     record.path.clear();
     storage.writeRun(record);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << key.problem << " / " << key.planner << " run " << key.run << ": "
-              << e.what() << "\n";
+    logMessage(LogLevel::Error, key.problem + " / " + key.planner + " run " +
+                                    std::to_string(key.run) + ": " + e.what());
     status = 3;
   }
   std::fflush(nullptr);
@@ -174,10 +174,11 @@ void warmUp(const BenchConfig& c, const std::vector<NamedProblem>& problems,
     }
     if (stop()) return;
     if (!returned) {
-      std::cerr << "note: the warm-up of " << printable(planner) << " on "
-                << printable(problem->name) << " did not come back within "
-                << formatDuration(deadline)
-                << " (or failed): it is not warmed up; its timed runs keep their deadline\n";
+      logMessage(LogLevel::Note, "the warm-up of " + printable(planner) + " on " +
+                                     printable(problem->name) + " did not come back within " +
+                                     formatDuration(deadline) +
+                                     " (or failed): it is not warmed up; its timed runs keep their "
+                                     "deadline");
       continue;
     }
     runPlanner(problem->make(0), r);
@@ -236,9 +237,10 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
   const std::vector<int> cpus = availableCpus();
   const bool pin = options.jobs > 1 && cpus.size() >= options.jobs;
   if (options.jobs > 1 && !pin) {
-    std::cerr << "note: --jobs " << options.jobs << " is more than the " << cpus.size()
-              << " cores this process may use: runs are not pinned to cores, and concurrent "
-                 "runs share them (their timings interfere)\n";
+    logMessage(LogLevel::Note, "--jobs " + std::to_string(options.jobs) + " is more than the " +
+                                   std::to_string(cpus.size()) +
+                                   " cores this process may use: runs are not pinned to cores, "
+                                   "and concurrent runs share them (their timings interfere)");
   }
   const bool showProgress = options.progress && isatty(STDERR_FILENO);
   std::vector<Child> running;
@@ -336,8 +338,9 @@ int runCampaign(const BenchConfig& config, const RunnerOptions& options) {
 
   writeReports(options.outDir, config, storage.readRuns(), options.figures);
   if (interrupted) {
-    std::cerr << "interrupted: " << done << " of " << total
-              << " runs are stored; rerun with --resume to continue\n";
+    logMessage(LogLevel::Info, "interrupted: " + std::to_string(done) + " of " +
+                                   std::to_string(total) +
+                                   " runs are stored; rerun with --resume to continue");
     return 130;
   }
   return 0;
