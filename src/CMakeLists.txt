@@ -111,6 +111,7 @@ add_library(jitstar_bench
   bench/report/Statistics.cpp
   # Running a campaign: the fork pool, signals, progress.
   bench/runner/Runner.cpp
+  bench/runner/SignalGuard.cpp
   # Sharded campaigns and Slurm.
   bench/cluster/Cluster.cpp
   bench/cluster/Slurm.cpp)
