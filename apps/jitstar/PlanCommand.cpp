@@ -20,6 +20,7 @@
 
 #include "Commands.h"
 #include "Messages.h"
+#include "OptionNames.h"
 #include "RobotPlan.h"
 #include "RunSummary.h"
 #include "StopOptions.h"
@@ -185,7 +186,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   try {
     result = bench::plan(plan, hooks);
   } catch (const bench::PlanError& e) {
-    throw UsageError(e.what());
+    throw UsageError(cliMessage(e));
   }
   o.planner = result.record.planner;  // as chosen
   if (o.robot.given()) return reportRobotPlan(o.robot, o.planner, result, o.out);

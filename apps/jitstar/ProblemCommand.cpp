@@ -7,6 +7,7 @@
 #include <string>
 
 #include "Commands.h"
+#include "OptionNames.h"
 #include "jitstar/Files.h"
 #include "jitstar/Plan.h"
 #include "jitstar/Problem.h"
@@ -39,7 +40,7 @@ Command addProblemCommand(CLI::App& parent) {
     try {
       p = bench::generateProblem(opts->type, opts->dimension, opts->seed);
     } catch (const bench::PlanError& e) {
-      throw UsageError(e.what());
+      throw UsageError(cliMessage(e));
     }
     const std::string text = formatJson(toOrderedJson(p));
     if (opts->out.empty()) {

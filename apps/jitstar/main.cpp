@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "Messages.h"
+#include "OptionNames.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/Plan.h"
@@ -92,7 +93,7 @@ int run(int argc, char** argv) {
   } catch (const jitstar::bench::BenchError& e) {
     return fail(e, 2);
   } catch (const jitstar::bench::PlanError& e) {
-    return fail(e, 2);
+    return fail(std::invalid_argument(jitstar::cli::cliMessage(e)), 2);
   } catch (const jitstar::ProblemError& e) {
     return fail(e, 2);
   } catch (const jitstar::FileError& e) {

@@ -1,5 +1,6 @@
 // One plan as `jitstar plan` makes it, for the CLI and the Python module alike: the
-// options checked in one place (the messages name the CLI's options), the run on an
+// options checked in one place (PlanError names them by field name, and each caller
+// spells them its way: the CLI as flags, Python as keywords), the run on an
 // abstract problem or a robot in a MoveIt scene, and the result JSON that
 // `jitstar plan --out` writes. Also the checked inputs of `jitstar problem`.
 #pragma once
@@ -16,6 +17,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "jitstar/DangerField.h"
@@ -27,10 +29,53 @@
 
 namespace jitstar::bench {
 
-/** Bad input of a plan or problem (what() names the option, as the CLI spells it). */
+/** Bad input of a plan or problem, in the library's own terms: field() names the option at
+ *  fault as the library does, PlanOptions' member in snake case ("scene", "motion_check",
+ *  "max_iterations", "dimension", "params"; empty for an error about no single option),
+ *  and the message names options by those names. what() is the message with the names as
+ *  they are ("robot needs scene"); message(spell) spells each as a caller does: the CLI
+ *  by its flags ("--robot needs --scene"), the Python module by its keywords. */
 class PlanError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /** A piece of a message: text as it is, or an option's field name (option()). */
+  struct Part {
+    Part(std::string text) : text(std::move(text)) {}
+    Part(const char* text) : text(text) {}
+    std::string text;
+    bool isOption{false};
+  };
+  static Part option(std::string field) {
+    Part p(std::move(field));
+    p.isOption = true;
+    return p;
+  }
+
+  /** About no single option: the message as it is. */
+  explicit PlanError(const std::string& message) : PlanError("", std::vector<Part>{message}) {}
+  /** About `field`: the field's name, a space, then `rest` ("must be at least 2"). */
+  PlanError(const std::string& field, const std::string& rest)
+      : PlanError(field, std::vector<Part>{option(field), " " + rest}) {}
+  /** About `field`, the message made of parts. */
+  PlanError(std::string field, std::vector<Part> parts)
+      : std::runtime_error(spelled(parts, [](const std::string& name) { return name; })),
+        field_(std::move(field)),
+        parts_(std::move(parts)) {}
+
+  const std::string& field() const { return field_; }
+  /** The message with each option named spell(field name). */
+  std::string message(const std::function<std::string(const std::string&)>& spell) const {
+    return spelled(parts_, spell);
+  }
+
+ private:
+  static std::string spelled(const std::vector<Part>& parts,
+                             const std::function<std::string(const std::string&)>& spell) {
+    std::string text;
+    for (const Part& p : parts) text += p.isOption ? spell(p.text) : p.text;
+    return text;
+  }
+  std::string field_;
+  std::vector<Part> parts_;
 };
 
 /** Time limit when only an iteration budget is given: large, so that runs are repeatable;
@@ -58,7 +103,7 @@ inline std::string formatNumber(double v) {
   return buffer;
 }
 
-/** Parses a seed: decimal digits only, at most max; throws PlanError naming --seed. */
+/** Parses a seed: decimal digits only, at most max; throws PlanError about "seed". */
 std::uint64_t parseSeed(const std::string& text, std::uint64_t max);
 
 /** `jitstar problem`: a generated problem of a type ("np", "rr", "rr-pdt") in R^dimension

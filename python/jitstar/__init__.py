@@ -10,7 +10,8 @@ campaigns as functions with the CLI's options as keyword arguments.
 - ``planners()``: the planners' names.
 
 Bad input (an unknown keyword, a wrong type, a value the CLI refuses) raises ValueError
-with the CLI's message. The GIL is released while planning and benchmarking; Ctrl-C stops
+with the CLI's message (plan() and problem() name the option by keyword, 'seed', where the
+CLI says --seed). The GIL is released while planning and benchmarking; Ctrl-C stops
 a campaign (raising KeyboardInterrupt; the finished runs are stored and reported).
 """
 

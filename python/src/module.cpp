@@ -1,7 +1,8 @@
 // The Python module jitstar._jitstar (wrapped by python/jitstar/__init__.py): plan(),
 // problem(), bench() and planners() with the CLI's options as keyword arguments. The
 // options are checked by the same library code as the CLI's (jitstar/Plan.h,
-// jitstar/Bench.h), whose messages name the CLI's options; bad input raises ValueError.
+// jitstar/Bench.h); bad input raises ValueError. A plan's errors name the option at fault
+// by its keyword (keywordOf), a campaign's still by the CLI's flag.
 #include <ompl/util/Console.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -39,6 +40,12 @@ namespace py = pybind11;
 namespace {
 
 using nlohmann::ordered_json;
+
+/** How the module names an option of the library's errors (PlanError's field names): as
+ *  its keyword, quoted like its own messages ("'seed'"; "dimension" is the keyword dim). */
+std::string keywordOf(const std::string& field) {
+  return "'" + std::string(field == "dimension" ? "dim" : field) + "'";
+}
 
 /** Bad input found by the module itself (a keyword it does not know, a wrong type). */
 class InputError : public std::invalid_argument {
@@ -510,7 +517,7 @@ PYBIND11_MODULE(_jitstar, m) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const jitstar::bench::PlanError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, e.message(keywordOf).c_str());
     } catch (const jitstar::bench::BenchError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const jitstar::ProblemError& e) {

@@ -1,4 +1,7 @@
-"""Bad input raises ValueError with the CLI's message (the same checks)."""
+"""Bad input raises ValueError with the CLI's message (the same checks); a plan's
+messages name its options as keywords ('seed') where the CLI says its flags (--seed)."""
+
+import re
 
 import pytest
 
@@ -49,7 +52,31 @@ def test_plan_errors_are_the_clis(cli, kwargs, cli_args):
     message = cli_error(cli, "plan", *cli_args)
     with pytest.raises(ValueError) as error:
         jitstar.plan(**kwargs)
-    assert str(error.value) == message
+    assert str(error.value) == as_keywords(message)
+    assert "--" not in str(error.value) or "--goal-as-pose" in str(error.value), error.value
+
+
+# The options a plan's errors name, as the CLI and as the module spell them.
+KEYWORDS = {"--seed": "'seed'", "--time": "'time'", "--max-iterations": "'max_iterations'",
+            "--dim": "'dim'", "--robot": "'robot'", "--scene": "'scene'",
+            "--request": "'request'", "--srdf": "'srdf'", "--resolution": "'resolution'"}
+
+
+def as_keywords(message):
+    """A plan's error as the module says it: the options by keyword, not by flag."""
+    return re.sub(r"--[a-z-]+(?=[ :]|$)", lambda m: KEYWORDS.get(m.group(0), m.group(0)),
+                  message)
+
+
+def test_plan_errors_name_keywords_not_flags():
+    for kwargs, expected in [
+            (dict(robot="panda"), "'robot' needs 'scene'"),
+            (dict(dim=1), "'dim' must be at least 2 (got 1)"),
+            (dict(converge_window=0.5, type="np", dim=2),
+             "'converge_fraction' and 'converge_window' go with 'stop' converged")]:
+        with pytest.raises(ValueError) as error:
+            jitstar.plan(**kwargs)
+        assert str(error.value) == expected
 
 
 def test_problem_errors_are_the_clis(cli):
@@ -60,7 +87,7 @@ def test_problem_errors_are_the_clis(cli):
         message = cli_error(cli, "problem", *args)
         with pytest.raises(ValueError) as error:
             jitstar.problem(**kwargs)
-        assert str(error.value) == message
+        assert str(error.value) == as_keywords(message)
 
 
 def test_bench_errors_are_the_clis(cli, tmp_path):

@@ -42,9 +42,9 @@ def test_stop_first_and_cost_threshold():
 
 
 @pytest.mark.parametrize("kwargs, expected", [
-    ({"stop": "fast"}, "--stop must be"),
-    ({"cost_threshold": -1.0}, "--cost-threshold must be"),
-    ({"stop": "converged", "converge_window": 2.0}, "--converge-window must be"),
+    ({"stop": "fast"}, "'stop' must be"),
+    ({"cost_threshold": -1.0}, "'cost_threshold' must be"),
+    ({"stop": "converged", "converge_window": 2.0}, "'converge_window' must be"),
 ])
 def test_bad_stop_keywords(kwargs, expected):
     with pytest.raises(ValueError, match=expected):

@@ -10,6 +10,7 @@
 #include <limits>
 #include <utility>
 
+#include "bench/run/StopRule.h"
 #include "jitstar/Files.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Planners.h"
@@ -153,7 +154,7 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
 RobotModel loadRobot(const PlanOptions& o) {
   if (RobotModel::isPreset(o.robot)) {
     if (!o.srdf.empty()) {
-      throw PlanError("--srdf goes with a URDF file, not the preset '" + o.robot + "'");
+      throw PlanError("srdf", "goes with a URDF file, not the preset '" + o.robot + "'");
     }
     return RobotModel::preset(o.robot);
   }
@@ -166,17 +167,22 @@ RobotModel loadRobot(const PlanOptions& o) {
  *  PlanError. */
 RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
                               const PlanHooks& hooks) {
-  if (o.scene.empty()) throw PlanError("--robot needs --scene");
-  if (o.request.empty()) throw PlanError("--robot needs --request");
+  if (o.scene.empty()) {
+    throw PlanError("scene", {PlanError::option("robot"), " needs ", PlanError::option("scene")});
+  }
+  if (o.request.empty()) {
+    throw PlanError("request",
+                    {PlanError::option("robot"), " needs ", PlanError::option("request")});
+  }
   if (!(std::isfinite(o.resolution) && o.resolution >= kMinResolution &&
         o.resolution <= kMaxResolution)) {
-    throw PlanError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
-                    formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
-                    ")");
+    throw PlanError("resolution", "must be between " + formatNumber(kMinResolution) + " and " +
+                                      formatNumber(kMaxResolution) + " radians (got " +
+                                      formatNumber(o.resolution) + ")");
   }
   if (o.motionCheck != "certified" && o.motionCheck != "resolution") {
-    throw PlanError("--motion-check must be 'certified' or 'resolution' (got '" +
-                    printable(o.motionCheck) + "')");
+    throw PlanError("motion_check",
+                    "must be 'certified' or 'resolution' (got '" + printable(o.motionCheck) + "')");
   }
   RobotPlanDetails d;
   MotionRequest motion;
@@ -259,7 +265,7 @@ PlannerParams parseParams(const std::vector<std::string>& texts) {
   for (const auto& t : texts) {
     const auto eq = t.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw PlanError("--param expects NAME=VALUE (got '" + printable(t) + "')");
+      throw PlanError("params", "expects NAME=VALUE (got '" + printable(t) + "')");
     }
     params.emplace_back(t.substr(0, eq), t.substr(eq + 1));
   }
@@ -270,8 +276,8 @@ PlannerParams parseParams(const std::vector<std::string>& texts) {
 
 std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {
   const auto bad = [&] {
-    return PlanError("--seed must be an integer between 0 and " + std::to_string(max) + " (got '" +
-                     text + "')");
+    return PlanError("seed", "must be an integer between 0 and " + std::to_string(max) + " (got '" +
+                                 text + "')");
   };
   if (text.empty() || text.size() > 20) throw bad();
   std::uint64_t value = 0;
@@ -286,7 +292,7 @@ std::uint64_t parseSeed(const std::string& text, std::uint64_t max) {
 
 Problem generateProblem(const std::string& type, std::int64_t dimension, const std::string& seed) {
   if (dimension < 2) {
-    throw PlanError("--dim must be at least 2 (got " + std::to_string(dimension) + ")");
+    throw PlanError("dimension", "must be at least 2 (got " + std::to_string(dimension) + ")");
   }
   return makeProblem(type, static_cast<std::size_t>(dimension),
                      parseSeed(seed, std::numeric_limits<std::uint64_t>::max()));
@@ -309,15 +315,15 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   // OMPL's time limits overflow its clock's nanoseconds beyond about 7e9 s (undefined
   // behaviour that in practice stops the planner at once), so the limit is capped.
   if (o.time && !(std::isfinite(*o.time) && *o.time > 0.0 && *o.time <= kIterationsOnlyTimeLimit)) {
-    throw PlanError("--time must be a positive number of seconds, at most " +
-                    formatNumber(kIterationsOnlyTimeLimit) + " (got " + formatNumber(*o.time) +
-                    ")");
+    throw PlanError("time", "must be a positive number of seconds, at most " +
+                                formatNumber(kIterationsOnlyTimeLimit) + " (got " +
+                                formatNumber(*o.time) + ")");
   }
   if (o.maxIterations &&
       (*o.maxIterations < 1 || *o.maxIterations > std::numeric_limits<unsigned int>::max())) {
-    throw PlanError("--max-iterations must be between 1 and " +
-                    std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
-                    std::to_string(*o.maxIterations) + ")");
+    throw PlanError("max_iterations", "must be between 1 and " +
+                                          std::to_string(std::numeric_limits<unsigned int>::max()) +
+                                          " (got " + std::to_string(*o.maxIterations) + ")");
   }
   const std::optional<MotionRequest> settings = requestSettings(o);
   // The budget: --time, else the request's allowed_planning_time, else 0.3 s (10^6 s with
@@ -337,16 +343,18 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   }
   result.attempts = settings && settings->numPlanningAttempts ? *settings->numPlanningAttempts : 1;
   try {
-    result.stop.rule = parseStopRule(o.stop, true);
+    result.stop.rule = parseStopRule(o.stop);
     result.stop.costThreshold = o.costThreshold;
     if (o.convergeFraction) result.stop.convergeFraction = *o.convergeFraction;
     if (o.convergeWindow) result.stop.convergeWindow = *o.convergeWindow;
-    checkStopCriteria(result.stop, true);
-  } catch (const BenchError& e) {
-    throw PlanError(e.what());
+    checkStopCriteria(result.stop);
+  } catch (const StopRuleError& e) {
+    throw PlanError(e.field(), e.rest());
   }
   if ((o.convergeFraction || o.convergeWindow) && result.stop.rule != StopRule::Converged) {
-    throw PlanError("--converge-fraction and --converge-window go with --stop converged");
+    throw PlanError("converge_fraction", {PlanError::option("converge_fraction"), " and ",
+                                          PlanError::option("converge_window"), " go with ",
+                                          PlanError::option("stop"), " converged"});
   }
   if (o.maxIterations) result.maxIterations = static_cast<std::uint64_t>(*o.maxIterations);
 
@@ -356,7 +364,7 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
     result.problem = loadProblem(o.problemFile);
   } else {
     if (o.dimension < 2) {
-      throw PlanError("--dim must be at least 2 (got " + std::to_string(o.dimension) + ")");
+      throw PlanError("dimension", "must be at least 2 (got " + std::to_string(o.dimension) + ")");
     }
     result.problem = makeProblem(o.type, static_cast<std::size_t>(o.dimension), result.seed);
   }
@@ -367,7 +375,8 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
     if (std::find(names.begin(), names.end(), planner) == names.end()) {
       std::string valid;
       for (const auto& n : names) valid += (valid.empty() ? "" : ", ") + n;
-      throw PlanError("unknown planner '" + planner + "' (valid planners: " + valid + ")");
+      throw PlanError("planner", std::vector<PlanError::Part>{"unknown planner '" + planner +
+                                                              "' (valid planners: " + valid + ")"});
     }
   }
   // Parameters are checked on a fresh planner before planning (an unknown name or a value

@@ -35,27 +35,34 @@ std::string fieldName(std::string name, bool optionNames) {
 
 }  // namespace
 
+StopRuleError::StopRuleError(const std::string& field, const std::string& rest, bool optionNames)
+    : BenchError(fieldName(field, optionNames) + " " + rest), field_(field), rest_(rest) {}
+
 StopRule parseStopRule(const std::string& name, bool optionNames) {
   for (const StopRule rule : {StopRule::Budget, StopRule::First, StopRule::Converged}) {
     if (name == stopRuleName(rule)) return rule;
   }
-  throw BenchError(fieldName("stop", optionNames) +
-                   " must be 'budget', 'first' or 'converged' (got '" + printable(name) + "')");
+  throw StopRuleError("stop",
+                      "must be 'budget', 'first' or 'converged' (got '" + printable(name) + "')",
+                      optionNames);
 }
 
 void checkStopCriteria(const StopCriteria& stop, bool optionNames) {
   if (stop.costThreshold && !(std::isfinite(*stop.costThreshold) && *stop.costThreshold > 0.0)) {
-    throw BenchError(fieldName("cost_threshold", optionNames) +
-                     " must be a finite positive cost (got " + formatNumber(*stop.costThreshold) +
-                     ")");
+    throw StopRuleError(
+        "cost_threshold",
+        "must be a finite positive cost (got " + formatNumber(*stop.costThreshold) + ")",
+        optionNames);
   }
   if (!(stop.convergeFraction > 0.0 && stop.convergeFraction < 1.0)) {
-    throw BenchError(fieldName("converge_fraction", optionNames) + " must be in (0, 1) (got " +
-                     formatNumber(stop.convergeFraction) + ")");
+    throw StopRuleError("converge_fraction",
+                        "must be in (0, 1) (got " + formatNumber(stop.convergeFraction) + ")",
+                        optionNames);
   }
   if (!(stop.convergeWindow > 0.0 && stop.convergeWindow <= 1.0)) {
-    throw BenchError(fieldName("converge_window", optionNames) + " must be in (0, 1] (got " +
-                     formatNumber(stop.convergeWindow) + ")");
+    throw StopRuleError("converge_window",
+                        "must be in (0, 1] (got " + formatNumber(stop.convergeWindow) + ")",
+                        optionNames);
   }
 }
 
