@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.16)
 
 # Which library each public header and each source folder belongs to.
-set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedObjective
+set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedObjective Log
                  MotionCertification ParamSpec Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
@@ -24,6 +24,14 @@ set(robot_may core robot)
 set(bench_may core planners robot bench)
 set(view_may core robot view)
 set(libraries core planners robot bench view)
+# Within jitstar_bench, its folders (src/bench/FOLDER) are layered the same way: each may
+# include the headers of its own folder and of the folders before it in this list.
+set(bench_folders run campaign report runner cluster)
+set(bench_run_headers GitCommit Plan RobotRun Run Version)
+set(bench_campaign_headers Bench)
+set(bench_report_headers Statistics)
+set(bench_runner_headers)
+set(bench_cluster_headers Cluster)
 
 function(library_of_include include out)
   set(result "")
@@ -61,6 +69,69 @@ function(check_file file lib)
     endif()
   endforeach()
 endfunction()
+
+# The bench folder (its index in bench_folders) of an include: "" for none, -1 for a bench
+# header that no folder claims.
+function(bench_folder_of_include include out)
+  set(result "")
+  if(include MATCHES "^jitstar/([A-Za-z]+)\\.h$")
+    set(name ${CMAKE_MATCH_1})
+    if(name IN_LIST bench_headers)
+      set(result -1)
+      foreach(folder IN LISTS bench_folders)
+        if(name IN_LIST bench_${folder}_headers)
+          list(FIND bench_folders ${folder} result)
+        endif()
+      endforeach()
+    endif()
+  elseif(include MATCHES "^bench/([a-z]+)/")
+    list(FIND bench_folders ${CMAKE_MATCH_1} result)
+  elseif(include MATCHES "^bench/")
+    set(result -1)
+  endif()
+  set(${out} "${result}" PARENT_SCOPE)
+endfunction()
+
+function(check_bench_file file folder)
+  list(FIND bench_folders ${folder} own)
+  file(STRINGS "${file}" lines REGEX "^#include \"")
+  foreach(line IN LISTS lines)
+    string(REGEX REPLACE "^#include \"([^\"]+)\".*" "\\1" include "${line}")
+    bench_folder_of_include("${include}" target)
+    if("${target}" STREQUAL "-1")
+      message(SEND_ERROR "${file}: includes ${include}, which no folder of jitstar_bench claims "
+                         "(bench_folders in tests/include_direction.cmake)")
+    elseif(NOT "${target}" STREQUAL "" AND target GREATER own)
+      list(GET bench_folders ${target} other)
+      message(SEND_ERROR "${file} (src/bench/${folder}) includes ${include} (src/bench/${other})")
+    endif()
+  endforeach()
+endfunction()
+
+file(GLOB_RECURSE bench_files "${SOURCE_DIR}/src/bench/*.h" "${SOURCE_DIR}/src/bench/*.cpp")
+foreach(f IN LISTS bench_files)
+  file(RELATIVE_PATH relative "${SOURCE_DIR}/src/bench" "${f}")
+  if(relative MATCHES "^([a-z]+)/" AND CMAKE_MATCH_1 IN_LIST bench_folders)
+    check_bench_file("${f}" ${CMAKE_MATCH_1})
+  else()
+    message(SEND_ERROR "src/bench/${relative}: in no folder of bench_folders "
+                       "(tests/include_direction.cmake)")
+  endif()
+endforeach()
+foreach(folder IN LISTS bench_folders)
+  foreach(h IN LISTS bench_${folder}_headers)
+    if(EXISTS "${SOURCE_DIR}/include/jitstar/${h}.h")
+      check_bench_file("${SOURCE_DIR}/include/jitstar/${h}.h" ${folder})
+    endif()
+  endforeach()
+endforeach()
+foreach(h IN LISTS bench_headers)
+  bench_folder_of_include("jitstar/${h}.h" folder)
+  if("${folder}" STREQUAL "-1")
+    message(SEND_ERROR "include/jitstar/${h}.h: no folder of jitstar_bench claims it "
+                       "(tests/include_direction.cmake)")
+  endif()
+endforeach()
 
 foreach(lib IN LISTS libraries)
   foreach(dir IN LISTS ${lib}_dirs)

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "Commands.h"
+#include "Messages.h"
+#include "OptionNames.h"
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
 #include "jitstar/Plan.h"
@@ -59,6 +61,7 @@ int run(int argc, char** argv) {
   using namespace jitstar::cli;
   try {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    jitstar::cli::routeDiagnostics();
     CLI::App app{"JIT* motion planner: benchmark problems and planning runs"};
     app.require_subcommand(0, 1);
     app.set_version_flag("--version",
@@ -90,7 +93,7 @@ int run(int argc, char** argv) {
   } catch (const jitstar::bench::BenchError& e) {
     return fail(e, 2);
   } catch (const jitstar::bench::PlanError& e) {
-    return fail(e, 2);
+    return fail(std::invalid_argument(jitstar::cli::cliMessage(e)), 2);
   } catch (const jitstar::ProblemError& e) {
     return fail(e, 2);
   } catch (const jitstar::FileError& e) {

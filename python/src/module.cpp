@@ -1,7 +1,8 @@
 // The Python module jitstar._jitstar (wrapped by python/jitstar/__init__.py): plan(),
 // problem(), bench() and planners() with the CLI's options as keyword arguments. The
 // options are checked by the same library code as the CLI's (jitstar/Plan.h,
-// jitstar/Bench.h), whose messages name the CLI's options; bad input raises ValueError.
+// jitstar/Bench.h); bad input raises ValueError. A plan's errors name the option at fault
+// by its keyword (keywordOf), a campaign's still by the CLI's flag.
 #include <ompl/util/Console.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -25,6 +26,7 @@
 
 #include "jitstar/Bench.h"
 #include "jitstar/Files.h"
+#include "jitstar/Log.h"
 #include "jitstar/Plan.h"
 #include "jitstar/Planners.h"
 #include "jitstar/Problem.h"
@@ -38,6 +40,12 @@ namespace py = pybind11;
 namespace {
 
 using nlohmann::ordered_json;
+
+/** How the module names an option of the library's errors (PlanError's field names): as
+ *  its keyword, quoted like its own messages ("'seed'"; "dimension" is the keyword dim). */
+std::string keywordOf(const std::string& field) {
+  return "'" + std::string(field == "dimension" ? "dim" : field) + "'";
+}
 
 /** Bad input found by the module itself (a keyword it does not know, a wrong type). */
 class InputError : public std::invalid_argument {
@@ -499,11 +507,17 @@ std::string bench(const py::kwargs& kwargs) {
 PYBIND11_MODULE(_jitstar, m) {
   m.doc() = "JIT* motion planning: plans, problems and benchmark campaigns";
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  // The library's diagnostics (jitstar/Log.h) keep the default sink, standard error: a
+  // campaign reports them from its worker thread and from its runs' forked processes,
+  // where calling into Python (warnings.warn needs the interpreter's lock, which a forked
+  // child of a threaded interpreter may never get) could hang. A plan's warnings reach
+  // warnings.warn through PlanHooks::warn.
+  jitstar::setLogSink({});
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const jitstar::bench::PlanError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, e.message(keywordOf).c_str());
     } catch (const jitstar::bench::BenchError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const jitstar::ProblemError& e) {
