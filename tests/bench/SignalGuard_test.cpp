@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <stdexcept>
 
+#include "bench/campaign/Storage.h"
 #include "jitstar/Bench.h"
 #include "support/CliRunner.h"
 
@@ -69,23 +70,30 @@ TEST(SignalGuard, RestoresThePreviousHandlersOnAThrow) {
 
 TEST(SignalGuard, AThrowingCampaignLeavesSigintsHandlerAsItWas) {
   const TestHandler handlers(SIGINT);
-  // Run 1 of first seed 2^32 - 1 needs a seed beyond 32 bits: the campaign throws when it
-  // comes to that run, after run 0 ran with the campaign's handlers installed.
   bench::BenchConfig config;
   config.problems = {"np4"};
   config.planners = {"RRTConnect"};
   config.runs = 2;
-  config.seed = 4294967295u;
   config.time = 10.0;
   config.maxIterations = 50;
   config.warmupTime = 0.0;
   TempDir dir;
   bench::RunnerOptions options;
   options.outDir = dir.file("campaign");
+  options.jobs = 2;
+  options.resume = true;
   options.figures = false;
+  // The campaign's folder, with a file where its runs' records go: a run's child cannot
+  // write its record, and then neither can the campaign write the run's failed record,
+  // so the campaign throws while its runs are under way (its handlers installed).
+  nlohmann::ordered_json identity;
+  identity["config"] = bench::toJson(config);
+  identity["shard"] = {1, 1};
+  bench::Storage(options.outDir).open(identity, false);
+  writeFile(options.outDir + "/runs/np4", "in the way");
   EXPECT_THROW(bench::runCampaign(config, options), bench::BenchError);
   EXPECT_EQ(currentHandler(SIGINT), testHandler);
-  // Run 0's child was reaped: none is left.
+  // Both runs' children were reaped: none is left.
   errno = 0;
   EXPECT_EQ(waitpid(-1, nullptr, WNOHANG), -1);
   EXPECT_EQ(errno, ECHILD);
