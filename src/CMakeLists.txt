@@ -64,10 +64,12 @@ add_library(jitstar_robot
   motion/SegmentDistance.cpp
   robot/ArmKinematics.cpp
   robot/DhLoader.cpp
+  robot/GeneratedSrdf.cpp
   robot/InputFile.cpp
   robot/Presets.cpp
   robot/RobotBuilder.cpp
   robot/RobotModel.cpp
+  robot/SelfCollisionPairs.cpp
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp

@@ -35,6 +35,15 @@ struct UrdfLoadOptions {
    *  unless this is set; then the link is kept without collision geometry and a warning
    *  names it (RobotModel::warnings). */
   bool allowUnspherized{false};
+  /** Without an SRDF: the self-collision pairs to skip are found as MoveIt's Setup
+   *  Assistant finds them, on the collision spheres (SelfCollisionPairs.h, its default
+   *  options), and applied with the arm groups and a virtual joint from frame "world" as
+   *  an SRDF would be (the SRDF `jitstar srdf` writes). The SRDF is cached in the user's
+   *  cache folder ($JITSTAR_CACHE_DIR, else $XDG_CACHE_HOME/jitstar, else
+   *  ~/.cache/jitstar; subfolder srdf/), named by a hash of the URDF, its sphere model and
+   *  the options; a warning says that it was generated or read from the cache, and where,
+   *  and another one when the cache cannot be written. */
+  bool autoSelfCollisionPairs{false};
 };
 
 /** One arm: the kinematic chain from baseLink to tipLink (the end effector). */

@@ -14,6 +14,10 @@ SrdfContents readSrdf(const std::string& path) {
   } catch (const InputFileError& e) {
     throw RobotError(e.what());
   }
+  return parseSrdf(text, path);
+}
+
+SrdfContents parseSrdf(const std::string& text, const std::string& path) {
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) throw RobotError("cannot read SRDF '" + path + "': " + doc.ErrorDesc());
@@ -28,6 +32,8 @@ SrdfContents readSrdf(const std::string& path) {
       throw RobotError("SRDF '" + path + "': <disable_collisions> without link1/link2");
     }
     out.disabledPairs.emplace_back(a, b);
+    const char* reason = e->Attribute("reason");
+    out.disabledReasons.emplace_back(reason ? reason : "");
   }
   for (const TiXmlElement* e = robot->FirstChildElement("virtual_joint"); e;
        e = e->NextSiblingElement("virtual_joint")) {

@@ -10,6 +10,7 @@ namespace jitstar {
 struct SrdfContents {
   /** <disable_collisions link1 link2>, as written (links not checked against a URDF). */
   std::vector<std::pair<std::string, std::string>> disabledPairs;
+  std::vector<std::string> disabledReasons;  ///< each pair's reason attribute ("" if none)
   /** <virtual_joint>: how the robot's root link is attached to a frame outside it. */
   struct VirtualJoint {
     std::string name, parentFrame, childLink;
@@ -26,5 +27,7 @@ struct SrdfContents {
 
 /** Reads an SRDF file (readInputFile limits); throws RobotError naming the file. */
 SrdfContents readSrdf(const std::string& path);
+/** The same for SRDF text; `path` names it in messages. */
+SrdfContents parseSrdf(const std::string& text, const std::string& path);
 
 }  // namespace jitstar

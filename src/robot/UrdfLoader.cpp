@@ -9,6 +9,7 @@
 #include <set>
 
 #include "jitstar/Robot.h"
+#include "robot/GeneratedSrdf.h"
 #include "robot/InputFile.h"
 #include "robot/RobotBuilder.h"
 #include "robot/SrdfReader.h"
@@ -228,14 +229,30 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
   }
   std::set<std::string> names;
   for (const Link& l : links) names.insert(l.name);
-  const SrdfContents srdf = srdfPath.empty() ? SrdfContents{} : readSrdf(srdfPath);
-  const auto disabled = knownPairs(srdf, names, srdfPath, warnings);
   std::string name = model->getName();
   if (name.empty()) {
     const auto slash = urdfPath.find_last_of('/');
     name = urdfPath.substr(slash == std::string::npos ? 0 : slash + 1);
     name = name.substr(0, name.find('.'));
   }
+  SrdfContents srdf;
+  std::string srdfName = srdfPath;  // names the SRDF in messages
+  if (!srdfPath.empty()) {
+    srdf = readSrdf(srdfPath);
+  } else if (options.autoSelfCollisionPairs) {
+    RobotModel bare;
+    try {
+      bare = RobotBuilder::build(name, links, arms, {});
+    } catch (const RobotError& e) {
+      throw RobotError("URDF '" + urdfPath + "': " + e.what());
+    }
+    std::string note;
+    const std::string generated = generatedSrdf(bare, text, note, warnings);
+    srdfName = "generated for '" + urdfPath + "'";
+    srdf = parseSrdf(generated, srdfName);
+    warnings.push_back(note);
+  }
+  const auto disabled = knownPairs(srdf, names, srdfName, warnings);
   if (!continuous.empty()) {
     warnings.push_back("URDF '" + urdfPath + "': continuous joint" +
                        (continuous.size() == 1 ? " " : "s ") + listNames(continuous, kNamesShown) +
@@ -252,7 +269,7 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
   // Warned about when the SRDF's pairs (not the joints alone) leave nothing to check.
   if (!disabled.empty() && noSelfChecks(m) &&
       !noSelfChecks(RobotBuilder::build(name, links, arms, {}))) {
-    warnings.push_back("SRDF '" + srdfPath +
+    warnings.push_back("SRDF '" + srdfName +
                        "': its <disable_collisions> pairs exclude every pair of links with "
                        "collision spheres: no self-collisions are checked");
   }
@@ -272,7 +289,7 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
     if (m.isWorldFrame(v.childLink)) {
       if (!m.isWorldFrame(v.parentFrame)) m.worldFrames_.push_back(v.parentFrame);
     } else {
-      warnings.push_back("SRDF '" + srdfPath + "': virtual joint '" + v.name + "' attaches link '" +
+      warnings.push_back("SRDF '" + srdfName + "': virtual joint '" + v.name + "' attaches link '" +
                          v.childLink + "', which is not the URDF's root link; frame '" +
                          v.parentFrame + "' is not taken as the world frame");
     }
