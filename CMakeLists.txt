@@ -90,6 +90,8 @@ find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
+# Collision meshes (STL, OBJ, COLLADA) of a URDF, for spherisation.
+find_package(assimp REQUIRED)
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 # Shared robots and benchmark problems (not part of the repository), beside the clone.

@@ -11,7 +11,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
+  liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev libassimp-dev
   python3 python3-matplotlib python3-numpy ompl-demos sqlite3
   pybind11-dev python3-pybind11 python3-pytest
   strace

@@ -4,7 +4,8 @@
 #   jitstar_core      the planner and the abstract problems          OMPL, Eigen, JSON
 #   jitstar_planners  the planner registry (JIT* variants, OMPL's)   core
 #   jitstar_robot     robots, scenes, collision, motion performance  core (+ urdfdom,
-#                                                                    TinyXML, yaml-cpp)
+#                                                                    TinyXML, yaml-cpp,
+#                                                                    assimp)
 #   jitstar_bench     timed runs, the robot pipeline, campaigns      core, planners, robot
 #   jitstar_view      the HTML path view                             robot
 #
@@ -67,6 +68,7 @@ add_library(jitstar_robot
   robot/InputFile.cpp
   robot/Presets.cpp
   robot/RobotBuilder.cpp
+  robot/RobotGeometry.cpp
   robot/RobotModel.cpp
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
@@ -78,14 +80,15 @@ add_library(jitstar_robot
   scene/SceneLoader.cpp
   scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
-# URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private (installed:
-# jitstar::RobotFormats, made by jitstarConfig.cmake).
+# URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp) and meshes (assimp) stay
+# private (installed: jitstar::RobotFormats, made by jitstarConfig.cmake).
 target_include_directories(jitstar_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
                                                         ${TINYXML_INCLUDE_DIR})
 foreach(dependency IN LISTS urdfdom_LIBRARIES TINYXML_LIBRARY)
   target_link_libraries(jitstar_robot PRIVATE "$<BUILD_INTERFACE:${dependency}>")
 endforeach()
 target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
+                                            $<BUILD_INTERFACE:assimp::assimp>
                                             $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench

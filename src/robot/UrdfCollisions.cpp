@@ -38,12 +38,36 @@ std::vector<double> attributeNumbers(const TiXmlElement& e, const char* attribut
   return out;
 }
 
+/** URDF's rpy: fixed-axis roll about x, then pitch about y, then yaw about z. */
+Eigen::Matrix3d rpyRotation(const std::vector<double>& rpy) {
+  return (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+/** The shape's size attributes (box size; cylinder, capsule radius and length). */
+std::vector<double> shapeDims(const TiXmlElement& shape, const std::string& kind,
+                              const std::string& where) {
+  if (kind == "box") return attributeNumbers(shape, "size", 3, where, {});
+  if (kind == "cylinder" || kind == "capsule") {
+    const auto radius = attributeNumbers(shape, "radius", 1, where, {});
+    const auto length = attributeNumbers(shape, "length", 1, where, {});
+    if (radius.empty() || length.empty()) return {};
+    return {radius[0], length[0]};
+  }
+  return {};
+}
+
 void addCollision(const TiXmlElement& collision, const std::string& where, LinkCollisions& out) {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   if (const TiXmlElement* origin = collision.FirstChildElement("origin")) {
     const auto xyz = attributeNumbers(*origin, "xyz", 3, where, {0.0, 0.0, 0.0});
-    attributeNumbers(*origin, "rpy", 3, where, {0.0, 0.0, 0.0});  // a sphere ignores it
-    centre = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+    const auto rpy = attributeNumbers(*origin, "rpy", 3, where, {0.0, 0.0, 0.0});
+    centre = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);  // a sphere ignores the rotation
+    pose.linear() = rpyRotation(rpy);
+    pose.translation() = centre;
   }
   const TiXmlElement* geometry = collision.FirstChildElement("geometry");
   const TiXmlElement* shape = geometry ? geometry->FirstChildElement() : nullptr;
@@ -56,6 +80,16 @@ void addCollision(const TiXmlElement& collision, const std::string& where, LinkC
     out.spheres.push_back({centre, radius});
   } else if (kind == "mesh" || kind == "box" || kind == "cylinder" || kind == "capsule") {
     out.unchecked.push_back(kind);
+    CollisionShape s;
+    s.kind = kind;
+    s.origin = pose;
+    s.dims = shapeDims(*shape, kind, where);
+    if (kind == "mesh") {
+      if (const char* file = shape->Attribute("filename")) s.filename = file;
+      const auto scale = attributeNumbers(*shape, "scale", 3, where, {1.0, 1.0, 1.0});
+      s.scale = Eigen::Vector3d(scale[0], scale[1], scale[2]);
+    }
+    out.shapes.push_back(std::move(s));
   } else {
     throw RobotError(where + ": collision geometry <" + kind + "> is not a URDF shape");
   }
@@ -75,7 +109,9 @@ std::map<std::string, LinkCollisions> readUrdfCollisions(const std::string& urdf
     const char* name = link->Attribute("name");
     if (!name) continue;  // urdfdom refuses it
     const std::string where = "link '" + std::string(name) + "'";
+    const bool first = out.count(name) == 0;  // urdfdom refuses a repeated name
     LinkCollisions& c = out[name];
+    if (first) c.order = out.size() - 1;
     for (const TiXmlElement* e = link->FirstChildElement("collision"); e;
          e = e->NextSiblingElement("collision")) {
       addCollision(*e, where, c);

@@ -1,6 +1,7 @@
 // The collision spheres of a URDF, read strictly from its <collision> elements.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <map>
 #include <string>
 #include <vector>
@@ -9,10 +10,23 @@
 
 namespace jitstar {
 
+/** A <collision> element that is not a sphere, its numbers read strictly. */
+struct CollisionShape {
+  std::string kind;                                         ///< mesh, box, cylinder or capsule
+  Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  ///< in the link frame
+  /** box: size (3); cylinder, capsule: radius, length; mesh: none. Empty when the shape
+   *  lacks the attribute. */
+  std::vector<double> dims;
+  std::string filename;                            ///< mesh
+  Eigen::Vector3d scale{Eigen::Vector3d::Ones()};  ///< mesh (1 1 1 when not given)
+};
+
 /** The collision geometry of one link. */
 struct LinkCollisions {
+  std::size_t order{0};                ///< the link's place in the document
   std::vector<LinkSphere> spheres;     ///< centre in the link frame
   std::vector<std::string> unchecked;  ///< other geometry kinds: mesh, box, cylinder, capsule
+  std::vector<CollisionShape> shapes;  ///< the other geometry (unchecked's elements)
 };
 
 /** Reads every link's <collision> elements. urdfdom drops an element it cannot parse (a
