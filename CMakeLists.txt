@@ -86,7 +86,7 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization)
 find_package(Threads REQUIRED)
 # Robots and scenes: URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp); FCL
-# only for the collision checker's cross-check in the tests.
+# for the mesh check (MeshCheck.h) and the collision checker's cross-check in the tests.
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)

@@ -49,6 +49,7 @@ add_library(jitstar_robot
   collision/CollisionChecker.cpp
   collision/FloatLanes.cpp
   collision/LaneChecker.cpp
+  collision/MeshCheck.cpp
   collision/MotionCertificate.cpp
   collision/OmplCheckers.cpp
   collision/SceneGroups.cpp
@@ -82,8 +83,8 @@ add_library(jitstar_robot
   scene/SceneLoader.cpp
   scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
-# URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp) and meshes (assimp) stay
-# private (installed: jitstar::RobotFormats, made by jitstarConfig.cmake).
+# URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp), meshes (assimp) and the
+# mesh check's FCL stay private (installed: jitstar::RobotFormats, made by jitstarConfig.cmake).
 target_include_directories(jitstar_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
                                                         ${TINYXML_INCLUDE_DIR})
 foreach(dependency IN LISTS urdfdom_LIBRARIES TINYXML_LIBRARY)
@@ -91,6 +92,7 @@ foreach(dependency IN LISTS urdfdom_LIBRARIES TINYXML_LIBRARY)
 endforeach()
 target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
                                             $<BUILD_INTERFACE:assimp::assimp>
+                                            $<BUILD_INTERFACE:fcl>
                                             $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench

@@ -146,6 +146,9 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.motionPerformance = o.robot.motionPerformance;
   plan.allowUnspherized = o.robot.allowUnspherized;
   plan.goalAsPose = o.robot.goalAsPose;
+  plan.meshCheck = o.robot.meshCheck;
+  if (o.robot.meshCheck) plan.meshCheckStep = o.robot.meshStep;  // --mesh-step needs it
+  plan.meshUrdf = o.robot.meshUrdf;
   plan.motionCheck = o.robot.motionCheck;
   plan.seed = o.seedText;
   // Without --planner a robot request's planner_id may choose (bench::plan).

@@ -15,6 +15,7 @@
 #include "RunSummary.h"
 #include "jitstar/DangerField.h"
 #include "jitstar/Files.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
@@ -64,7 +65,19 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
       "motion-performance module, the null-space goal optimisation, never worse "
       "conditioned than the given goal");
-  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose}) {
+  auto* mesh = app.add_flag(
+      "--mesh-check", o.meshCheck,
+      "Check the returned path against the robot's original collision geometry (its "
+      "meshes, with FCL; a preset's mesh URDF) and the scene, every --mesh-step: a line "
+      "of the summary and mesh_check in --out");
+  auto* meshStep =
+      app.add_option("--mesh-step", o.meshStep, "The mesh check's step in radians (default 0.002)");
+  auto* meshUrdf =
+      app.add_option("--mesh-urdf", o.meshUrdf,
+                     "The URDF whose collision geometry --mesh-check uses (default: the robot's)");
+  meshStep->needs(mesh);
+  meshUrdf->needs(mesh);
+  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose, mesh}) {
     opt->needs(robot);
   }
   return robot;
@@ -139,6 +152,33 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
     }
   }
 
+  if (o.meshCheck) {
+    os << "mesh check:       ";
+    if (!details.meshCheck) {
+      os << "no path\n";
+    } else {
+      const MeshPathCheck& m = *details.meshCheck;
+      os << m.states << " states every " << m.step << " rad against " << printable(details.meshUrdf)
+         << ": ";
+      if (m.valid()) {
+        os << "no contact";
+      } else {
+        os << m.collidingStates << " with scene contacts";
+        if (m.firstContact) {
+          os << " (first " << printable(m.firstContact->link) << " and object '"
+             << printable(m.firstContact->object) << "', segment " << m.firstContact->segment
+             << ")";
+        }
+        os << ", " << m.selfCollidingStates << " with self contacts";
+        if (m.firstSelfContact) {
+          os << " (first " << printable(m.firstSelfContact->link) << " and "
+             << printable(m.firstSelfContact->object) << ")";
+        }
+      }
+      if (m.minDistance) os << ", min distance " << *m.minDistance << " m";
+      os << "\n";
+    }
+  }
   if (!out.empty()) writeFileAtomically(out, formatJson(result.json));
   if (!o.view.empty() && !r.path.empty()) {
     PathViewOptions view;

@@ -23,11 +23,15 @@ struct RobotPlanOptions {
   bool motionPerformance{true};          ///< off: --no-motion-performance
   bool allowUnspherized{false};          ///< --allow-unspherized (UrdfLoadOptions)
   bool goalAsPose{false};                ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
+  bool meshCheck{false};                 ///< --mesh-check (bench::PlanOptions::meshCheck)
+  double meshStep{0.002};                ///< --mesh-step
+  std::string meshUrdf;                  ///< --mesh-urdf
   bool given() const { return !robot.empty(); }
 };
 
 /** Adds --robot, --srdf, --scene, --request, --resolution, --no-motion-performance,
- *  --allow-unspherized, --goal-as-pose; returns the --robot option. */
+ *  --allow-unspherized, --goal-as-pose, --mesh-check, --mesh-step, --mesh-urdf; returns
+ *  the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Prints the summary of a robot plan, writes its result JSON to out (unless empty) and
  *  the view; returns the exit status. */

@@ -35,6 +35,9 @@ constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;
 /** Campaigns check every exact robot path independently every this many radians
  *  (RobotPlanOptions::fineCheckStep) and report the paths with a colliding state. */
 constexpr double kCampaignFineCheckStep = 1e-3;
+/** With a config's mesh_check, every exact robot path is checked against the robot's
+ *  original collision geometry (MeshCheck.h) every this many radians. */
+constexpr double kCampaignMeshCheckStep = 2e-3;
 
 /** A campaign: problems x planners x runs. */
 struct BenchConfig {
@@ -54,6 +57,11 @@ struct BenchConfig {
    *  "certified" (proven free, the default) or "resolution" (states 0.03 rad apart;
    *  MotionCheckMode, OmplCheckers.h). Written to every campaign record. */
   std::string motionCheck{"certified"};
+  /** Robot problems: check every exact path against the robot's original collision
+   *  geometry (its mesh URDF, meshGeometryUrdf) every kCampaignMeshCheckStep, recorded as
+   *  the runs' mesh_* metrics and reported as the fraction of mesh-valid paths
+   *  ("mesh_check": true). An error for a campaign without robot problems. */
+  bool meshCheck{false};
   /** Parameters per planner ("params": {"PLANNER": {"name": value}}), set on every run
    *  (and warm-up) of that planner, in name order (JSON objects have no order). */
   std::map<std::string, PlannerParams> params;

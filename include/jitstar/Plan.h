@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "jitstar/DangerField.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/Problem.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotRun.h"
@@ -84,6 +86,14 @@ struct PlanOptions {
   bool motionPerformance{true};
   bool allowUnspherized{false};
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
+  /** Checks the returned path against the robot's original collision geometry
+   *  (MeshCheck.h, --mesh-check): the result's mesh_check. */
+  bool meshCheck{false};
+  /** rad, positive and at most 0.5 (--mesh-step); default 0.002. Only with meshCheck. */
+  std::optional<double> meshCheckStep;
+  /** The URDF whose collision geometry is checked (--mesh-urdf); empty: the robot's own
+   *  URDF, for a preset its original mesh URDF (meshGeometryUrdf). */
+  std::string meshUrdf;
   // Both.
   std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)
   /** The planner; empty: a robot request's planner_id when it names one of ours (a
@@ -122,6 +132,11 @@ struct RobotPlanDetails {
   Scene scene;
   RobotInstance instance;
   RobotRun run;
+  /** --mesh-check: the geometry's URDF, and the check of the returned path (none without
+   *  a path). */
+  std::string meshUrdf;
+  std::shared_ptr<const std::vector<LinkGeometry>> meshGeometry;
+  std::optional<MeshPathCheck> meshCheck;
 };
 
 /** What a plan did. */

@@ -14,6 +14,7 @@
 
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/DangerField.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
 #include "jitstar/RobotProblem.h"
@@ -68,6 +69,12 @@ struct RobotPlanOptions {
    *  (finePathCheck, ReferenceCheck.h) at this step (rad): fine_colliding_states and
    *  fine_min_clearance (m). Campaigns set 0.001. */
   double fineCheckStep{0.0};
+  /** When positive, and with meshGeometry, the metrics of every exact path add a check
+   *  against the robot's original collision geometry (MeshChecker::checkPath, MeshCheck.h)
+   *  at this step (rad): mesh_check_step, mesh_colliding_states (scene contacts),
+   *  mesh_self_colliding_states and mesh_valid (neither). A bench config's mesh_check. */
+  double meshCheckStep{0.0};
+  std::shared_ptr<const std::vector<LinkGeometry>> meshGeometry;
   /** JIT*'s motion-performance module, for the planners that usesMotionPerformance. */
   bool motionPerformance{true};
   /** The danger field's parameters (fitDangerField fits them to a robot) ... */

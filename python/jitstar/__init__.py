@@ -36,7 +36,9 @@ def plan(**options):
     preset: "panda", "baxter", "two-pandas"), ``srdf``, ``scene``, ``request``,
     ``resolution``, ``motion_check`` ("certified", the default: every motion proven
     free; or "resolution": states checked ``resolution`` apart), ``motion_performance``
-    (bool), ``allow_unspherized`` (bool), ``goal_as_pose`` (bool). Both:
+    (bool), ``allow_unspherized`` (bool), ``goal_as_pose`` (bool), ``mesh_check`` (bool:
+    the path checked against the robot's meshes, the result's ``mesh_check``),
+    ``mesh_step``, ``mesh_urdf``. Both:
     ``planner``, ``time``, ``max_iterations``, ``params`` (a dict of planner parameters).
     """
     return _jitstar.plan(**options)

@@ -324,8 +324,9 @@ void checkExclusions(const Keywords& k) {
   excludes("problem", "type");
   excludes("problem", "dim");
   for (const char* abstract : {"problem", "type", "dim"}) excludes("robot", abstract);
-  for (const char* robotOnly : {"srdf", "scene", "request", "resolution", "motion_check",
-                                "motion_performance", "allow_unspherized", "goal_as_pose"}) {
+  for (const char* robotOnly :
+       {"srdf", "scene", "request", "resolution", "motion_check", "motion_performance",
+        "allow_unspherized", "goal_as_pose", "mesh_check", "mesh_step", "mesh_urdf"}) {
     if (k.has(robotOnly) && !k.has("robot")) {
       throw InputError(std::string(k.function()) + "(): '" + robotOnly + "' needs 'robot'");
     }
@@ -347,6 +348,9 @@ py::dict plan(const py::kwargs& kwargs) {
                     "motion_performance",
                     "allow_unspherized",
                     "goal_as_pose",
+                    "mesh_check",
+                    "mesh_step",
+                    "mesh_urdf",
                     "planner",
                     "time",
                     "max_iterations",
@@ -377,6 +381,9 @@ py::dict plan(const py::kwargs& kwargs) {
   if (auto v = k.flag("motion_performance")) o.motionPerformance = *v;
   if (auto v = k.flag("allow_unspherized")) o.allowUnspherized = *v;
   if (auto v = k.flag("goal_as_pose")) o.goalAsPose = *v;
+  if (auto v = k.flag("mesh_check")) o.meshCheck = *v;
+  o.meshCheckStep = k.number("mesh_step");
+  if (auto v = k.path("mesh_urdf")) o.meshUrdf = *v;
   if (auto v = k.text("planner")) o.planner = *v;
   o.time = k.number("time");
   o.maxIterations = k.integer("max_iterations");

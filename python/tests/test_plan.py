@@ -131,6 +131,23 @@ def test_robot_plan_motion_check(tasks, panda):
         jitstar.plan(type="rr", dim=2, motion_check="certified")
 
 
+def test_robot_plan_mesh_check(tasks, panda):
+    args = dict(robot=panda, scene=tasks / "gpit" / "scene.yaml",
+                request=tasks / "gpit" / "request.yaml", max_iterations=800,
+                motion_performance=False)
+    assert "mesh_check" not in jitstar.plan(**args)
+    result = jitstar.plan(mesh_check=True, mesh_step=0.01, **args)
+    check = result["mesh_check"]
+    assert check["step"] == 0.01
+    assert check["states"] > len(result["path"])
+    assert check["valid"] == (check["colliding_states"] == 0
+                              and check["self_colliding_states"] == 0)
+    with pytest.raises(ValueError, match="--mesh-step goes with --mesh-check"):
+        jitstar.plan(mesh_step=0.01, **args)
+    with pytest.raises(ValueError, match="'mesh_check' needs 'robot'"):
+        jitstar.plan(type="rr", dim=2, mesh_check=True)
+
+
 def test_robot_plan_to_the_goal_pose_equals_cli(cli, tmp_path, panda):
     # A MotionBenchMaker request (a joint goal) from the shared data, planned to the pose
     # its goal reaches.

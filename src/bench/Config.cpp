@@ -203,17 +203,17 @@ BenchConfig preset(const std::string& name) {
 BenchConfig configFromJson(const nlohmann::json& j) {
   if (!j.is_object()) throw BenchError("benchmark config: expected a JSON object");
   static const std::set<std::string> kKeys = {
-      "preset", "problems",       "planners",          "runs",
-      "time",   "params",         "max_iterations",    "log_frequency",
-      "seed",   "warmup_time",    "goal_as_pose",      "motion_check",
-      "stop",   "cost_threshold", "converge_fraction", "converge_window"};
+      "preset",          "problems",       "planners",      "runs",           "time",
+      "params",          "max_iterations", "log_frequency", "seed",           "warmup_time",
+      "goal_as_pose",    "motion_check",   "stop",          "cost_threshold", "converge_fraction",
+      "converge_window", "mesh_check"};
   for (const auto& [key, value] : j.items()) {
     (void)value;
     if (!kKeys.count(key)) {
       throw BenchError("benchmark config: unknown field '" + key + "' (valid fields: problems, " +
                        "planners, params, runs, time, max_iterations, log_frequency, seed, " +
                        "warmup_time, goal_as_pose, motion_check, stop, cost_threshold, " +
-                       "converge_fraction, converge_window, preset)");
+                       "converge_fraction, converge_window, mesh_check, preset)");
     }
   }
   BenchConfig c;
@@ -243,6 +243,7 @@ BenchConfig configFromJson(const nlohmann::json& j) {
     c.warmupTime = fieldAs<double>(j, "warmup_time", "a number of seconds");
   }
   if (j.contains("goal_as_pose")) c.goalAsPose = fieldAs<bool>(j, "goal_as_pose", "true or false");
+  if (j.contains("mesh_check")) c.meshCheck = fieldAs<bool>(j, "mesh_check", "true or false");
   if (j.contains("motion_check")) {
     c.motionCheck = fieldAs<std::string>(j, "motion_check", "\"certified\" or \"resolution\"");
     checkMotionCheckName(c.motionCheck, "motion_check");
@@ -314,6 +315,7 @@ nlohmann::ordered_json toJson(const BenchConfig& c) {
   j["warmup_time"] = c.warmupTime;
   if (c.goalAsPose) j["goal_as_pose"] = true;  // absent when off: older configs read the same
   j["motion_check"] = c.motionCheck;
+  if (c.meshCheck) j["mesh_check"] = true;  // absent when off: older configs read the same
   j["stop"] = stopRuleName(c.stop.rule);
   j["cost_threshold"] = c.stop.costThreshold ? nlohmann::ordered_json(*c.stop.costThreshold)
                                              : nlohmann::ordered_json(nullptr);
@@ -469,6 +471,9 @@ std::vector<NamedProblem> resolveProblems(const BenchConfig& c) {
       return instance;
     };
     out.push_back(std::move(np));
+  }
+  if (c.meshCheck && robotProblems == 0) {
+    throw BenchError("mesh_check applies to robot problems, and the campaign has none");
   }
   if (c.goalAsPose && robotProblems == 0) {
     throw BenchError(

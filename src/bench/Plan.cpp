@@ -11,8 +11,10 @@
 #include <utility>
 
 #include "jitstar/Files.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Planners.h"
+#include "jitstar/RobotGeometry.h"
 
 namespace jitstar::bench {
 
@@ -150,6 +152,35 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
   return j;
 }
 
+nlohmann::ordered_json contactJson(const std::optional<MeshContact>& c) {
+  if (!c) return nullptr;
+  nlohmann::ordered_json j;
+  j["state"] = c->state;
+  j["segment"] = c->segment;
+  j["t"] = c->t;
+  j["link"] = c->link;
+  j["object"] = c->object;
+  return j;
+}
+
+/** The result's mesh_check: null fields without a path. */
+nlohmann::ordered_json meshCheckJson(const RobotPlanDetails& d) {
+  nlohmann::ordered_json j;
+  j["urdf"] = d.meshUrdf;
+  const std::optional<MeshPathCheck>& c = d.meshCheck;
+  j["step"] = c ? nlohmann::ordered_json(c->step) : nlohmann::ordered_json(nullptr);
+  j["states"] = c ? nlohmann::ordered_json(c->states) : nlohmann::ordered_json(nullptr);
+  j["colliding_states"] =
+      c ? nlohmann::ordered_json(c->collidingStates) : nlohmann::ordered_json(nullptr);
+  j["self_colliding_states"] =
+      c ? nlohmann::ordered_json(c->selfCollidingStates) : nlohmann::ordered_json(nullptr);
+  j["min_distance"] = c ? orNull(c->minDistance) : nlohmann::ordered_json(nullptr);
+  j["first_contact"] = c ? contactJson(c->firstContact) : nlohmann::ordered_json(nullptr);
+  j["first_self_contact"] = c ? contactJson(c->firstSelfContact) : nlohmann::ordered_json(nullptr);
+  j["valid"] = c ? nlohmann::ordered_json(c->valid()) : nlohmann::ordered_json(nullptr);
+  return j;
+}
+
 RobotModel loadRobot(const PlanOptions& o) {
   if (RobotModel::isPreset(o.robot)) {
     if (!o.srdf.empty()) {
@@ -195,6 +226,23 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
     throw PlanError(e.what());
   } catch (const SceneError& e) {
     throw PlanError(e.what());
+  }
+  if (o.meshCheck) {
+    const double step = o.meshCheckStep.value_or(MeshCheckOptions{}.step);
+    if (!(std::isfinite(step) && step > 0.0 && step <= kMaxResolution)) {
+      throw PlanError("--mesh-step must be a positive number of radians, at most " +
+                      formatNumber(kMaxResolution) + " (got " + formatNumber(step) + ")");
+    }
+    d.meshUrdf = o.meshUrdf.empty() ? meshGeometryUrdf(o.robot) : o.meshUrdf;
+    try {
+      d.meshGeometry =
+          std::make_shared<const std::vector<LinkGeometry>>(loadCollisionGeometry(d.meshUrdf));
+    } catch (const RobotError& e) {
+      throw PlanError(std::string("--mesh-check: ") + e.what());
+    }
+  } else if (!o.meshUrdf.empty() || o.meshCheckStep) {
+    throw PlanError(std::string(o.meshCheckStep ? "--mesh-step" : "--mesh-urdf") +
+                    " goes with --mesh-check");
   }
   RobotPlanOptions options;
   options.resolution = o.resolution;
@@ -402,7 +450,18 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
       if (better) d.run = std::move(run);
     }
     result.record = d.run.record;
+    if (d.meshGeometry && !d.run.record.path.empty()) {
+      MeshChecker mesh(*d.instance.robot, *d.meshGeometry, d.scene);
+      if (hooks.warn) {
+        for (const std::string& w : mesh.warnings()) hooks.warn(w);
+      }
+      MeshCheckOptions check;
+      check.step = o.meshCheckStep.value_or(check.step);
+      check.distance = MeshCheckOptions::Distance::Waypoints;  // a distance costs ~20 checks
+      d.meshCheck = mesh.checkPath(d.run.record.path, check);
+    }
     result.json = robotJson(o, planner, result.seed, result.stop, d);
+    if (o.meshCheck) result.json["mesh_check"] = meshCheckJson(d);
     result.json["planner_source"] = result.plannerSource;
     result.json["time_source"] = result.timeSource;
     result.json["planning_time"] = result.timeLimit;

@@ -280,6 +280,39 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
   return os.str();
 }
 
+std::string meshCheckMarkdown(const std::vector<RunRecord>& records,
+                              const std::vector<std::string>& problems,
+                              const std::vector<std::string>& planners) {
+  const bool any = std::any_of(records.begin(), records.end(),
+                               [](const RunRecord& r) { return r.metrics.contains("mesh_valid"); });
+  if (!any) return "";
+  std::ostringstream os;
+  os << "\n## Paths against the original collision geometry\n\n"
+     << "The solved runs' paths checked every 0.002 rad against the robot's meshes (its "
+        "original URDF, FCL) and the scene (MeshCheck.h): how many are free of scene and "
+        "self contacts, and how many states collide with the scene and between links.\n\n"
+     << "| problem | planner | mesh-valid paths | fraction | paths with scene contacts | "
+        "paths with self contacts |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const auto& problem : problems) {
+    for (const auto& planner : planners) {
+      std::size_t checked = 0, valid = 0, scene = 0, self = 0;
+      for (const RunRecord* r : select(records, problem, planner)) {
+        if (!r->exact || !r->metrics.contains("mesh_valid")) continue;
+        ++checked;
+        valid += r->metrics.at("mesh_valid").get<bool>();
+        scene += r->metrics.at("mesh_colliding_states").get<std::size_t>() > 0;
+        self += r->metrics.at("mesh_self_colliding_states").get<std::size_t>() > 0;
+      }
+      if (checked == 0) continue;
+      os << "| " << problem << " | " << planner << " | " << valid << "/" << checked << " | "
+         << num(static_cast<double>(valid) / static_cast<double>(checked)) << " | " << scene
+         << " | " << self << " |\n";
+    }
+  }
+  return os.str();
+}
+
 std::string metricsMarkdown(const std::vector<RunRecord>& records,
                             const std::vector<std::string>& problems,
                             const std::vector<std::string>& planners) {

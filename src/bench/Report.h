@@ -44,6 +44,13 @@ std::string kpiMarkdown(const std::vector<KpiRow>& rows, const std::vector<std::
 
 /** Robot path metrics (min sigma_min per arm, largest self-collision risk) as medians
  *  over the solved runs of each problem and planner; empty when no run has metrics. */
+/** The mesh check of the exact robot paths (a config's mesh_check): per problem and
+ *  planner, the paths valid against the original collision geometry, of those checked;
+ *  empty when no run was checked. */
+std::string meshCheckMarkdown(const std::vector<RunRecord>& records,
+                              const std::vector<std::string>& problems,
+                              const std::vector<std::string>& planners);
+
 std::string metricsMarkdown(const std::vector<RunRecord>& records,
                             const std::vector<std::string>& problems,
                             const std::vector<std::string>& planners);

@@ -94,7 +94,8 @@ void writeReports(const std::string& outDir, const BenchConfig& config,
   const auto rows = kpiRows(records, problems, config.planners);
   writeFileAtomically(dir / "kpi.csv", kpiCsv(rows));
   writeFileAtomically(dir / "kpi.md", kpiMarkdown(rows, problems, config.planners) +
-                                          metricsMarkdown(records, problems, config.planners));
+                                          metricsMarkdown(records, problems, config.planners) +
+                                          meshCheckMarkdown(records, problems, config.planners));
 
   std::error_code ec;
   fs::create_directories(dir / "figures", ec);

@@ -7,8 +7,10 @@
 #include <regex>
 
 #include "jitstar/DangerField.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Robot.h"
+#include "jitstar/RobotGeometry.h"
 #include "jitstar/RobotProblem.h"
 #include "jitstar/RobotRun.h"
 #include "jitstar/Scene.h"
@@ -133,6 +135,15 @@ std::optional<NamedProblem> robotProblem(const std::string& spec, const BenchCon
   options.motionCheck =
       config.motionCheck == "resolution" ? MotionCheckMode::Resolution : MotionCheckMode::Certified;
   options.fineCheckStep = kCampaignFineCheckStep;
+  if (config.meshCheck) {
+    try {
+      options.meshGeometry = std::make_shared<const std::vector<LinkGeometry>>(
+          loadCollisionGeometry(meshGeometryUrdf(robotName)));
+    } catch (const RobotError& e) {
+      throw BenchError("robot problem '" + spec + "': mesh_check: " + e.what());
+    }
+    options.meshCheckStep = kCampaignMeshCheckStep;
+  }
   const bool goalAsPose = config.goalAsPose;
   np.make = [robot, loaded, options, goalAsPose](std::size_t index) {
     const Loaded& l = loaded->at(index);

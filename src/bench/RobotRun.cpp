@@ -7,8 +7,10 @@
 #include <utility>
 
 #include "jitstar/JITstar.h"
+#include "jitstar/MeshCheck.h"
 #include "jitstar/MotionPerformance.h"
 #include "jitstar/ReferenceCheck.h"
+#include "jitstar/RobotGeometry.h"
 
 namespace jitstar::bench {
 namespace {
@@ -217,8 +219,10 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
   };
   const auto world = std::make_shared<const Scene>(scene);
   const double fine = options.fineCheckStep;
-  instance.metrics = [model, query, resolution, world,
-                      fine](const std::vector<std::vector<double>>& path) {
+  const double meshStep = options.meshGeometry ? options.meshCheckStep : 0.0;
+  const auto meshGeometry = options.meshGeometry;
+  instance.metrics = [model, query, resolution, world, fine, meshStep,
+                      meshGeometry](const std::vector<std::vector<double>>& path) {
     nlohmann::json m = robotPathMetrics(*model, path, resolution);
     m.update(poseGoalMetrics(*model, query, path));
     if (fine > 0.0) {
@@ -226,6 +230,17 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
       m["fine_check_step"] = fine;
       m["fine_colliding_states"] = c.colliding;
       m["fine_min_clearance"] = c.minClearance;
+    }
+    if (meshStep > 0.0) {
+      // One checker per path: its FCL objects are moved, and runs may be concurrent.
+      MeshChecker mesh(*model, *meshGeometry, *world);
+      MeshCheckOptions check;
+      check.step = meshStep;
+      const MeshPathCheck c = mesh.checkPath(path, check);
+      m["mesh_check_step"] = meshStep;
+      m["mesh_colliding_states"] = c.collidingStates;
+      m["mesh_self_colliding_states"] = c.selfCollidingStates;
+      m["mesh_valid"] = c.valid();
     }
     return m;
   };
