@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/Report.h"
 #include "jitstar/Bench.h"
 #include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
@@ -104,6 +105,28 @@ TEST(CliMeshCheck, RobotRunsRecordMeshMetricsWhenAsked) {
   // Off by default.
   const bench::RobotInstance plain = bench::makeRobotInstance(robot, scene, request);
   EXPECT_FALSE(plain.instance.metrics(path).contains("mesh_valid"));
+}
+
+TEST(CliMeshCheck, TheReportGivesTheFractionOfMeshValidPaths) {
+  const auto record = [](bool exact, bool valid, std::size_t scene, std::size_t self) {
+    bench::RunRecord r;
+    r.problem = "panda-box";
+    r.planner = "JITstar";
+    r.exact = exact;
+    if (exact) {
+      r.metrics = {{"mesh_valid", valid},
+                   {"mesh_colliding_states", scene},
+                   {"mesh_self_colliding_states", self}};
+    }
+    return r;
+  };
+  // No run checked: no section.
+  EXPECT_EQ(bench::meshCheckMarkdown({record(false, false, 0, 0)}, {"panda-box"}, {"JITstar"}), "");
+  const std::string md = bench::meshCheckMarkdown(
+      {record(true, true, 0, 0), record(true, false, 3, 0), record(true, false, 0, 2),
+       record(true, true, 0, 0), record(false, false, 0, 0)},
+      {"panda-box"}, {"JITstar"});
+  EXPECT_NE(md.find("| panda-box | JITstar | 2/4 | 0.5 | 1 | 1 |"), std::string::npos) << md;
 }
 
 }  // namespace
