@@ -87,10 +87,12 @@ find_package(nlohmann_json 3.9 REQUIRED)
 find_package(Boost REQUIRED COMPONENTS serialization)
 find_package(Threads REQUIRED)
 # Robots and scenes: URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp); FCL
-# only for the collision checker's cross-check in the tests.
+# for the mesh check (MeshCheck.h) and the collision checker's cross-check in the tests.
 find_package(urdfdom REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(fcl REQUIRED)
+# Collision meshes (STL, OBJ, COLLADA) of a URDF, for spherisation.
+find_package(assimp REQUIRED)
 find_path(TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
 find_library(TINYXML_LIBRARY tinyxml REQUIRED)
 # Shared robots and benchmark problems (not part of the repository), beside the clone.

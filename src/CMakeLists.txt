@@ -4,7 +4,8 @@
 #   jitstar_core      the planner and the abstract problems          OMPL, Eigen, JSON
 #   jitstar_planners  the planner registry (JIT* variants, OMPL's)   core
 #   jitstar_robot     robots, scenes, collision, motion performance  core (+ urdfdom,
-#                                                                    TinyXML, yaml-cpp)
+#                                                                    TinyXML, yaml-cpp,
+#                                                                    assimp)
 #   jitstar_bench     timed runs, the robot pipeline, campaigns      core, planners, robot
 #                     (folders run <- campaign <- report <- runner <- cluster)
 #   jitstar_view      the HTML path view                             robot
@@ -50,6 +51,7 @@ add_library(jitstar_robot
   collision/CollisionChecker.cpp
   collision/FloatLanes.cpp
   collision/LaneChecker.cpp
+  collision/MeshCheck.cpp
   collision/MotionCertificate.cpp
   collision/OmplCheckers.cpp
   collision/SceneGroups.cpp
@@ -66,10 +68,13 @@ add_library(jitstar_robot
   motion/SegmentDistance.cpp
   robot/ArmKinematics.cpp
   robot/DhLoader.cpp
+  robot/GeneratedSrdf.cpp
   robot/InputFile.cpp
   robot/Presets.cpp
   robot/RobotBuilder.cpp
+  robot/RobotGeometry.cpp
   robot/RobotModel.cpp
+  robot/SelfCollisionPairs.cpp
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp
@@ -80,14 +85,16 @@ add_library(jitstar_robot
   scene/SceneLoader.cpp
   scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
-# URDF (urdfdom), SRDF (TinyXML) and MoveIt scene YAML (yaml-cpp) stay private (installed:
-# jitstar::RobotFormats, made by jitstarConfig.cmake).
+# URDF (urdfdom), SRDF (TinyXML), MoveIt scene YAML (yaml-cpp), meshes (assimp) and the
+# mesh check's FCL stay private (installed: jitstar::RobotFormats, made by jitstarConfig.cmake).
 target_include_directories(jitstar_robot SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS}
                                                         ${TINYXML_INCLUDE_DIR})
 foreach(dependency IN LISTS urdfdom_LIBRARIES TINYXML_LIBRARY)
   target_link_libraries(jitstar_robot PRIVATE "$<BUILD_INTERFACE:${dependency}>")
 endforeach()
 target_link_libraries(jitstar_robot PRIVATE $<BUILD_INTERFACE:yaml-cpp>
+                                            $<BUILD_INTERFACE:assimp::assimp>
+                                            $<BUILD_INTERFACE:fcl>
                                             $<INSTALL_INTERFACE:jitstar::RobotFormats>)
 
 add_library(jitstar_bench
