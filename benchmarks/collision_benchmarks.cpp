@@ -179,6 +179,34 @@ void BM_StateCheckLanes(benchmark::State& state) {
 }
 BENCHMARK(BM_StateCheckLanes)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 
+/** Per-state cost of validMany (lanes 1: 4 double lanes, 2: AVX2) on 10,000 uniform
+ *  states (colliding ones too), against isValid one state at a time (lanes 0): the
+ *  Python module's Scene.valid(robot, Q). */
+void BM_ValidMany(benchmark::State& state) {
+  const Setup& s = robotSetup(state.range(0));
+  const LaneVariant variant(state, state.range(1));
+  if (variant.skipped) return;
+  const std::size_t n = s.robot.dof(), count = 10000;
+  std::vector<double> packed;
+  for (std::uint32_t seed = 1; packed.size() < count * n; ++seed) {
+    for (const auto& q : states(s, false, seed))
+      packed.insert(packed.end(), q.data(), q.data() + n);
+  }
+  packed.resize(count * n);
+  std::unique_ptr<bool[]> out(new bool[count]);
+  for (auto _ : state) {
+    if (state.range(1) == 0) {
+      for (std::size_t k = 0; k < count; ++k) out[k] = s.checker->isValid(packed.data() + k * n);
+    } else {
+      s.checker->validMany(packed.data(), count, out.get());
+    }
+    benchmark::DoNotOptimize(out.get());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * count));
+  state.SetLabel(std::string(kRobotNames[state.range(0)]) + kLaneNames[state.range(1)]);
+}
+BENCHMARK(BM_ValidMany)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
+
 /** 0.3 rad motions (10 steps at 0.03 rad) from free states, the scalar validator (rake 0)
  *  against the rake (rake 1: 4 double lanes, 2: AVX2, 8 lanes) on the same 1024 motions. */
 void BM_MotionCheckRake(benchmark::State& state) {

@@ -75,6 +75,7 @@ add_library(jitstar_robot
   scene/ReferenceCheck.cpp
   scene/RequestLoader.cpp
   scene/RobotProblem.cpp
+  scene/SceneEdit.cpp
   scene/SceneLoader.cpp
   scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
@@ -95,6 +96,7 @@ add_library(jitstar_bench
   bench/CostLogger.cpp
   bench/OmplLog.cpp
   bench/Plan.cpp
+  bench/Planning.cpp
   bench/PlannerParams.cpp
   bench/Report.cpp
   bench/Reports.cpp

@@ -50,6 +50,10 @@ class CollisionChecker {
    *  clear decided by inCollision (JITSTAR_AVX2_LANES=0 turns this off); otherwise 4
    *  double lanes. Either way each state's verdict is inCollision's. */
   bool anyInCollision(const double* states, std::size_t count) const;
+  /** Each state's verdict: out[i] = isValid(states + i * robot().dof()) for `count` states
+   *  (state after state), checked laneWidth() states at a time in the SIMD lanes of
+   *  anyInCollision (states outside the joint limits left out of the lanes). */
+  void validMany(const double* states, std::size_t count, bool* out) const;
   /** The states anyInCollision checks together (8 on the AVX2 path, else 4). */
   static std::size_t laneWidth();
   bool sceneCollision(const Eigen::VectorXd& q) const;

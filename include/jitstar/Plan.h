@@ -58,6 +58,9 @@ inline std::string formatNumber(double v) {
   return buffer;
 }
 
+/** The most attempts one plan may make. */
+constexpr std::int64_t kMaxPlanAttempts = 1000;
+
 /** Parses a seed: decimal digits only, at most max; throws PlanError naming --seed. */
 std::uint64_t parseSeed(const std::string& text, std::uint64_t max);
 
@@ -94,11 +97,14 @@ struct PlanOptions {
   /** Seconds; default: a robot request's allowed_planning_time, else 0.3. */
   std::optional<double> time;
   std::optional<std::int64_t> maxIterations;  ///< at least 1
-  std::vector<std::string> params;            ///< planner parameters as NAME=VALUE, in order
-  std::string stop{"budget"};                 ///< a stop rule's name (StopRule, Run.h)
-  std::optional<double> costThreshold;        ///< stop at a solution this short
-  std::optional<double> convergeFraction;     ///< StopRule::Converged (default 0.01)
-  std::optional<double> convergeWindow;       ///< StopRule::Converged (default 0.1)
+  /** Seeded attempts sharing the budget (1 to kMaxPlanAttempts); default: a robot
+   *  request's num_planning_attempts, else 1. */
+  std::optional<std::int64_t> attempts;
+  std::vector<std::string> params;         ///< planner parameters as NAME=VALUE, in order
+  std::string stop{"budget"};              ///< a stop rule's name (StopRule, Run.h)
+  std::optional<double> costThreshold;     ///< stop at a solution this short
+  std::optional<double> convergeFraction;  ///< StopRule::Converged (default 0.01)
+  std::optional<double> convergeWindow;    ///< StopRule::Converged (default 0.1)
   bool robotGiven() const { return !robot.empty(); }
 };
 

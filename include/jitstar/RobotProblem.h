@@ -43,10 +43,13 @@ struct RobotProblem {
  *  camera) would need transforms the scene does not carry. */
 void requireWorldFrame(const RobotModel& robot, const Scene& scene);
 constexpr double kDefaultJointResolution = 0.03;  ///< radians (L2 in joint space)
+/** checker: one already built for this robot (its fixed joint values included) and scene,
+ *  which repeated problems on one scene share; null: one is built. */
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               const MotionCheck& motionCheck,
                               const PoseGoalOptions& poseGoalOptions = {},
-                              const std::vector<Eigen::VectorXd>& poseGoalSeeds = {});
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds = {},
+                              std::shared_ptr<const CollisionChecker> checker = nullptr);
 /** The same with certified motions at that resolution. */
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               double resolution = kDefaultJointResolution,

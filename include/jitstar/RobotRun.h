@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -80,6 +81,12 @@ struct RobotPlanOptions {
    *  samples whose sigma_min is below the given goal's on any arm are not used. */
   bool goalAsPose{false};
   PoseGoalOptions poseGoal;  ///< the goal region of pose goals (seeded per run)
+  /** What repeated plans on one robot and scene share (PlanningRobot, Planning.h), given
+   *  the request's robot (with its fixed joint values): the collision checker of that
+   *  robot in the scene, and fitDangerField's fit of it. Unset: built for each instance. */
+  std::function<std::shared_ptr<const CollisionChecker>(const RobotModel&, const Scene&)>
+      checkerFor;
+  std::function<DangerFieldFit(const RobotModel&)> dangerFieldFor;
 };
 
 /** One robot request, ready for runs. */

@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,7 +28,22 @@ struct ScenePrimitive {
   /** The object's header.frame_id; empty when not given. The pose is in this frame, which
    *  makeRobotProblem requires to be the robot's world frame (RobotModel::worldFrames). */
   std::string frame;
+  /** The pose of its object and its pose in the object's frame (pose = objectPose *
+   *  local): what Scene::move moves. Identity both unless the loader or Scene's editing
+   *  functions set them. */
+  Eigen::Isometry3d objectPose{Eigen::Isometry3d::Identity()};
+  Eigen::Isometry3d local{Eigen::Isometry3d::Identity()};
 };
+
+/** A new scene version: a process-wide counter, so that two scenes have the same version
+ *  only when one is an unedited copy of the other. */
+std::uint64_t nextSceneVersion();
+
+/** A pose from a position and a quaternion (x, y, z, w) as the scene loader reads them:
+ *  every value finite and the quaternion of unit norm within 1e-3 (then normalised).
+ *  Throws SceneError naming `where` ("where.position", "where.orientation"). */
+Eigen::Isometry3d scenePose(const Eigen::Vector3d& position, const Eigen::Vector4d& xyzw,
+                            const std::string& where);
 
 struct Scene {
   std::vector<ScenePrimitive> primitives;
@@ -35,6 +51,35 @@ struct Scene {
   /** What loading changed without changing the world (exact duplicates dropped), one
    *  sentence each, for warnings. */
   std::vector<std::string> notes{};
+  /** Changed by every edit below (nextSceneVersion): caches of what is built from a scene
+   *  (a robot's collision checker) compare it. Code that edits primitives itself calls
+   *  touch(). */
+  std::uint64_t version{nextSceneVersion()};
+
+  // Named objects, in memory. Names are non-empty and unique (add refuses a name in use;
+  // move and remove refuse one that is not); sizes positive and finite, poses as
+  // scenePose reads them. Each throws SceneError naming the object and the argument at
+  // fault and leaves the scene unchanged.
+  /** A box of full side lengths size (x, y, z). */
+  void addBox(const std::string& name, const Eigen::Vector3d& size, const Eigen::Isometry3d& pose);
+  /** A cylinder along its local z. */
+  void addCylinder(const std::string& name, double height, double radius,
+                   const Eigen::Isometry3d& pose);
+  void addSphere(const std::string& name, double radius, const Eigen::Vector3d& position);
+  /** A point cloud: `count` points (x, y, z each, world frame) as spheres of `radius`,
+   *  one object (its pose the identity). */
+  void addPoints(const std::string& name, const double* xyz, std::size_t count, double radius);
+  /** Moves an object: its pose becomes `pose` (every primitive keeps its pose within the
+   *  object). */
+  void move(const std::string& name, const Eigen::Isometry3d& pose);
+  /** The pose of an object (its first primitive's objectPose). */
+  Eigen::Isometry3d objectPose(const std::string& name) const;
+  void remove(const std::string& name);
+  /** The objects' names (non-empty ones), in the order they were added, each once. */
+  std::vector<std::string> names() const;
+  bool has(const std::string& name) const;
+  /** A new version (after editing primitives directly). */
+  void touch() { version = nextSceneVersion(); }
 };
 
 /** A scene has at most this many collision objects and this many primitives: the

@@ -8,6 +8,11 @@ campaigns as functions with the CLI's options as keyword arguments.
 - ``bench(**options)``: a campaign, as ``jitstar bench`` (``out`` is required); returns
   the rows of its ``kpi.csv`` as dicts.
 - ``planners()``: the planners' names.
+- ``Robot``, ``Scene``, ``PoseGoal``: a robot loaded once and a world built in code;
+  ``plan(robot=Robot, scene=Scene, start=q0, goal=q1 or PoseGoal)`` plans on them,
+  ``scene.valid(robot, Q)`` and ``scene.motion_valid(robot, qa, qb)`` check
+  configurations and motions as the planner does, ``robot.fk(q)``, ``robot.spheres(q)``
+  and ``robot.sigma_min(q)`` give kinematics.
 
 Bad input (an unknown keyword, a wrong type, a value the CLI refuses) raises ValueError
 with the CLI's message. The GIL is released while planning and benchmarking; Ctrl-C stops
@@ -22,7 +27,51 @@ from . import _jitstar
 __version__ = _jitstar.__version__
 version = _jitstar.version
 
-__all__ = ["plan", "problem", "bench", "planners", "__version__", "version"]
+Robot = _jitstar.Robot
+Scene = _jitstar.Scene
+
+__all__ = ["plan", "problem", "bench", "planners", "Robot", "Scene", "PoseGoal", "__version__",
+           "version"]
+
+
+class PoseGoal:
+    """A pose goal for one arm: its tip ``link`` at ``position`` (m, world frame) with
+    ``orientation`` (quaternion x, y, z, w), within ``position_tolerance`` (m, the radius
+    of a sphere) and ``orientation_tolerance`` (rad, a number or one per axis), the axis
+    errors read as ``parameterization`` ("xyz_euler_angles", MoveIt's default, or
+    "rotation_vector"). Give a list of them for several arms; a dict with these keys does
+    as well."""
+
+    def __init__(self, link, position, orientation=(0.0, 0.0, 0.0, 1.0),
+                 position_tolerance=1e-3, orientation_tolerance=1e-3,
+                 parameterization="xyz_euler_angles"):
+        self.link = link
+        self.position = position
+        self.orientation = orientation
+        self.position_tolerance = position_tolerance
+        self.orientation_tolerance = orientation_tolerance
+        self.parameterization = parameterization
+
+    def as_dict(self):
+        return {"link": self.link, "position": self.position, "orientation": self.orientation,
+                "position_tolerance": self.position_tolerance,
+                "orientation_tolerance": self.orientation_tolerance,
+                "parameterization": self.parameterization}
+
+    def __repr__(self):
+        return "jitstar.PoseGoal(%r)" % (self.as_dict(),)
+
+
+def _goal_value(goal):
+    if isinstance(goal, PoseGoal):
+        return goal.as_dict()
+    if isinstance(goal, (list, tuple)) and goal and isinstance(goal[0], (PoseGoal, dict)):
+        return [g.as_dict() if isinstance(g, PoseGoal) else g for g in goal]
+    return goal
+
+
+_FILE_ONLY = ("request", "srdf", "allow_unspherized", "problem", "type", "dim")
+
 
 _KPI_INTEGERS = {"runs"}
 _KPI_TEXT = {"problem", "planner"}
@@ -38,8 +87,37 @@ def plan(**options):
     free; or "resolution": states checked ``resolution`` apart), ``motion_performance``
     (bool), ``allow_unspherized`` (bool), ``goal_as_pose`` (bool). Both:
     ``planner``, ``time``, ``max_iterations``, ``params`` (a dict of planner parameters).
+
+    In memory: ``robot`` a ``Robot`` (or a preset name), ``scene`` a ``Scene`` (or None:
+    an empty world), ``start`` a joint vector and ``goal`` a joint vector, a ``PoseGoal``
+    (or a list of them, one per arm; dicts do too); the other options as above, and
+    ``attempts`` (seeded attempts sharing the budget). Returns the same dict, with
+    ``problem.scene`` and ``problem.request`` None.
     """
-    return _jitstar.plan(**options)
+    in_memory = ("start" in options or "goal" in options
+                 or isinstance(options.get("robot"), Robot)
+                 or isinstance(options.get("scene"), Scene))
+    if not in_memory:
+        return _jitstar.plan(**options)
+    for name in _FILE_ONLY:
+        if name in options:
+            raise ValueError("plan(): '%s' goes with a robot file and a request file, not with "
+                             "start and goal" % name)
+    options = dict(options)
+    robot = options.pop("robot", None)
+    if robot is None:
+        raise ValueError("plan(): 'robot' is required with 'start' and 'goal'")
+    if isinstance(robot, str):
+        robot = Robot(robot)
+    elif not isinstance(robot, Robot):
+        raise ValueError("plan(): 'robot' must be a jitstar.Robot or a preset name (got %s)"
+                         % type(robot).__name__)
+    scene = options.pop("scene", None)
+    if isinstance(scene, (str, _os.PathLike)):
+        scene = Scene.load(_os.fspath(scene))
+    start = options.pop("start", None)
+    goal = _goal_value(options.pop("goal", None))
+    return _jitstar.plan_in_memory(robot, scene, start, goal, **options)
 
 
 def problem(**options):

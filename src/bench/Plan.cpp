@@ -13,6 +13,7 @@
 #include "jitstar/Files.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Planners.h"
+#include "jitstar/Planning.h"
 
 namespace jitstar::bench {
 
@@ -63,9 +64,15 @@ nlohmann::ordered_json abstractJson(const Problem& problem, const std::string& p
   return j;
 }
 
-nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planner,
-                                 std::uint32_t seed, const StopCriteria& stop,
-                                 const RobotPlanDetails& d) {
+/** What a robot plan's result names as its inputs: files, or null for objects given in
+ *  memory. */
+struct RobotInputNames {
+  nlohmann::ordered_json robot, srdf, scene, request;
+};
+
+nlohmann::ordered_json robotJson(const PlanOptions& o, const RobotInputNames& names,
+                                 const std::string& planner, std::uint32_t seed,
+                                 const StopCriteria& stop, const RobotPlanDetails& d) {
   using nlohmann::ordered_json;
   const RunRecord& r = d.run.record;
   const RobotQuery& query = d.instance.problem.query;
@@ -75,10 +82,10 @@ nlohmann::ordered_json robotJson(const PlanOptions& o, const std::string& planne
   j["planner"] = planner;
   ordered_json p;
   p["type"] = "robot";
-  p["robot"] = o.robot;
-  p["srdf"] = o.srdf.empty() ? ordered_json(nullptr) : ordered_json(o.srdf);
-  p["scene"] = o.scene;
-  p["request"] = o.request;
+  p["robot"] = names.robot;
+  p["srdf"] = names.srdf;
+  p["scene"] = names.scene;
+  p["request"] = names.request;
   p["resolution"] = d.instance.problem.resolution;
   p["motion_check"] = motionCheckName(d.instance.problem.motionCheck.mode);
   p["start"] = std::vector<double>(query.start.data(), query.start.data() + query.start.size());
@@ -162,22 +169,27 @@ RobotModel loadRobot(const PlanOptions& o) {
   return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
 }
 
+/** The robot options of a plan (--resolution and --motion-check checked). */
+RobotPlanOptions robotPlanOptions(const PlanOptions& o, const std::string& planner) {
+  RobotPlanOptions options;
+  const MotionCheck check = motionCheckOf(o.motionCheck, o.resolution);
+  options.resolution = check.resolution;
+  options.motionCheck = check.mode;
+  options.motionPerformance = o.motionPerformance;
+  options.goalAsPose = o.goalAsPose;
+  // The danger field fitted to the robot (only when the module runs: it costs a few
+  // thousand self checks).
+  options.fitDangerField = o.motionPerformance && usesMotionPerformance(planner);
+  return options;
+}
+
 /** Loads the robot, scene and request and builds the instance; bad input throws
  *  PlanError. */
 RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
                               const PlanHooks& hooks) {
   if (o.scene.empty()) throw PlanError("--robot needs --scene");
   if (o.request.empty()) throw PlanError("--robot needs --request");
-  if (!(std::isfinite(o.resolution) && o.resolution >= kMinResolution &&
-        o.resolution <= kMaxResolution)) {
-    throw PlanError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
-                    formatNumber(kMaxResolution) + " radians (got " + formatNumber(o.resolution) +
-                    ")");
-  }
-  if (o.motionCheck != "certified" && o.motionCheck != "resolution") {
-    throw PlanError("--motion-check must be 'certified' or 'resolution' (got '" +
-                    printable(o.motionCheck) + "')");
-  }
+  const RobotPlanOptions options = robotPlanOptions(o, planner);
   RobotPlanDetails d;
   MotionRequest motion;
   try {
@@ -195,14 +207,6 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
   } catch (const SceneError& e) {
     throw PlanError(e.what());
   }
-  RobotPlanOptions options;
-  options.resolution = o.resolution;
-  options.motionCheck = parseMotionCheck(o.motionCheck);
-  options.motionPerformance = o.motionPerformance;
-  options.goalAsPose = o.goalAsPose;
-  // The danger field fitted to the robot (only when the module runs: it costs a few
-  // thousand self checks).
-  options.fitDangerField = o.motionPerformance && usesMotionPerformance(planner);
   try {
     d.instance = makeRobotInstance(d.robot, d.scene, motion, options);
   } catch (const RobotError& e) {
@@ -292,8 +296,16 @@ Problem generateProblem(const std::string& type, std::int64_t dimension, const s
                      parseSeed(seed, std::numeric_limits<std::uint64_t>::max()));
 }
 
-PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
-  PlanResult result;
+namespace {
+
+/** The checks and settings every plan shares: the seed (OMPL's global seed set), the
+ *  budget, the stop rule, the planner and its parameters; fills result and request and
+ *  returns the planner. settingsOf: the request's planner_id, allowed_planning_time and
+ *  num_planning_attempts, when there is a request (read after the seed and the budget's
+ *  options are checked). */
+std::string preparePlan(const PlanOptions& o,
+                        const std::function<std::optional<MotionRequest>()>& settingsOf,
+                        const PlanHooks& hooks, PlanResult& result, RunRequest& request) {
   result.seed =
       static_cast<std::uint32_t>(parseSeed(o.seed, std::numeric_limits<std::uint32_t>::max()));
   // Before anything creates an OMPL RNG. OMPL cannot use seed 0: that run is unseeded.
@@ -319,7 +331,11 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
                     std::to_string(std::numeric_limits<unsigned int>::max()) + " (got " +
                     std::to_string(*o.maxIterations) + ")");
   }
-  const std::optional<MotionRequest> settings = requestSettings(o);
+  if (o.attempts && (*o.attempts < 1 || *o.attempts > kMaxPlanAttempts)) {
+    throw PlanError("attempts must be between 1 and " + std::to_string(kMaxPlanAttempts) +
+                    " (got " + std::to_string(*o.attempts) + ")");
+  }
+  const std::optional<MotionRequest> settings = settingsOf();
   // The budget: --time, else the request's allowed_planning_time, else 0.3 s (10^6 s with
   // an iteration limit alone).
   if (o.time) {
@@ -336,6 +352,7 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
     result.timeSource = "default";
   }
   result.attempts = settings && settings->numPlanningAttempts ? *settings->numPlanningAttempts : 1;
+  if (o.attempts) result.attempts = static_cast<unsigned>(*o.attempts);
   try {
     result.stop.rule = parseStopRule(o.stop, true);
     result.stop.costThreshold = o.costThreshold;
@@ -376,7 +393,6 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   checkPlannerParams(planner, params);
   if (hooks.checked) hooks.checked(result.problem);
 
-  RunRequest request;
   request.planner = planner;
   request.seed = result.seed;
   request.timeLimit = result.timeLimit;
@@ -384,38 +400,59 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   request.params = params;
   request.stop = result.stop;
   request.interrupted = hooks.interrupted;
+  return planner;
+}
+
+/** The attempts of a robot plan on its instance, and the result JSON. */
+void planRobot(const PlanOptions& o, const RobotInputNames& names, const std::string& planner,
+               RobotPlanDetails d, const RunRequest& request, PlanResult& result) {
+  // num_planning_attempts: that many attempts with seeds seed, seed + 1, ..., sharing
+  // the budget, and the best kept (solved before not solved, then the shortest).
+  RunRequest shared = request;
+  shared.timeLimit = result.timeLimit / result.attempts;
+  for (unsigned k = 0; k < result.attempts; ++k) {
+    RunRequest attempt = shared;
+    if (result.seed != 0) attempt.seed = result.seed + k;  // 0: every attempt unseeded
+    d.instance.instance.pdef->clearSolutionPaths();
+    RobotRun run = runRobotPlanner(d.instance, attempt);
+    result.attemptRecords.push_back(run.record);
+    const bool better =
+        k == 0 || (run.record.exact && !d.run.record.exact) ||
+        (run.record.exact && d.run.record.exact && *run.record.finalCost < *d.run.record.finalCost);
+    if (better) d.run = std::move(run);
+  }
+  result.record = d.run.record;
+  result.json = robotJson(o, names, planner, result.seed, result.stop, d);
+  result.json["planner_source"] = result.plannerSource;
+  result.json["time_source"] = result.timeSource;
+  result.json["planning_time"] = result.timeLimit;
+  nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
+  for (const RunRecord& a : result.attemptRecords) {
+    nlohmann::ordered_json e;
+    e["seed"] = a.seed;
+    e["outcome"] = outcomeName(outcome(a));
+    e["final_cost"] = orNull(a.finalCost);
+    e["elapsed"] = a.elapsed;
+    attempts.push_back(e);
+  }
+  result.json["attempts"] = attempts;
+  result.robot = std::move(d);
+}
+
+}  // namespace
+
+PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
+  PlanResult result;
+  RunRequest request;
+  const std::string planner = preparePlan(
+      o, [&o] { return requestSettings(o); }, hooks, result, request);
   if (o.robotGiven()) {
-    RobotPlanDetails d = prepareRobot(o, planner, hooks);
-    // num_planning_attempts: that many attempts with seeds seed, seed + 1, ..., sharing
-    // the budget, and the best kept (solved before not solved, then the shortest).
-    request.timeLimit = result.timeLimit / result.attempts;
-    for (unsigned k = 0; k < result.attempts; ++k) {
-      RunRequest attempt = request;
-      if (result.seed != 0) attempt.seed = result.seed + k;  // 0: every attempt unseeded
-      d.instance.instance.pdef->clearSolutionPaths();
-      RobotRun run = runRobotPlanner(d.instance, attempt);
-      result.attemptRecords.push_back(run.record);
-      const bool better = k == 0 || (run.record.exact && !d.run.record.exact) ||
-                          (run.record.exact && d.run.record.exact &&
-                           *run.record.finalCost < *d.run.record.finalCost);
-      if (better) d.run = std::move(run);
-    }
-    result.record = d.run.record;
-    result.json = robotJson(o, planner, result.seed, result.stop, d);
-    result.json["planner_source"] = result.plannerSource;
-    result.json["time_source"] = result.timeSource;
-    result.json["planning_time"] = result.timeLimit;
-    nlohmann::ordered_json attempts = nlohmann::ordered_json::array();
-    for (const RunRecord& a : result.attemptRecords) {
-      nlohmann::ordered_json e;
-      e["seed"] = a.seed;
-      e["outcome"] = outcomeName(outcome(a));
-      e["final_cost"] = orNull(a.finalCost);
-      e["elapsed"] = a.elapsed;
-      attempts.push_back(e);
-    }
-    result.json["attempts"] = attempts;
-    result.robot = std::move(d);
+    RobotInputNames names;
+    names.robot = o.robot;
+    names.srdf = o.srdf.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.srdf);
+    names.scene = o.scene;
+    names.request = o.request;
+    planRobot(o, names, planner, prepareRobot(o, planner, hooks), request, result);
     return result;
   }
   request.inspect = hooks.inspect;
@@ -423,6 +460,80 @@ PlanResult plan(const PlanOptions& o, const PlanHooks& hooks) {
   result.json = abstractJson(result.problem, planner, result.seed, result.stop, result.record);
   result.json["planner_source"] = result.plannerSource;
   result.json["time_source"] = result.timeSource;
+  return result;
+}
+
+MotionCheck motionCheckOf(const std::string& mode, double resolution) {
+  if (!(std::isfinite(resolution) && resolution >= kMinResolution &&
+        resolution <= kMaxResolution)) {
+    throw PlanError("--resolution must be between " + formatNumber(kMinResolution) + " and " +
+                    formatNumber(kMaxResolution) + " radians (got " + formatNumber(resolution) +
+                    ")");
+  }
+  if (mode != "certified" && mode != "resolution") {
+    throw PlanError("--motion-check must be 'certified' or 'resolution' (got '" + printable(mode) +
+                    "')");
+  }
+  MotionCheck check;
+  check.mode = parseMotionCheck(mode);
+  check.resolution = resolution;
+  return check;
+}
+
+PlanResult planInMemory(const PlanningRobot& robot, const Scene& scene, const PlanQuery& query,
+                        const PlanOptions& o, const PlanHooks& hooks) {
+  if (o.robotGiven() || !o.srdf.empty() || !o.scene.empty() || !o.request.empty() || o.problem ||
+      !o.problemFile.empty()) {
+    throw PlanError(
+        "planInMemory: the robot, scene, start and goal are given as objects, "
+        "not as files");
+  }
+  PlanResult result;
+  RunRequest request;
+  const std::string planner = preparePlan(
+      o, [] { return std::optional<MotionRequest>(); }, hooks, result, request);
+  RobotPlanOptions options = robotPlanOptions(o, planner);
+  const RobotModel& model = robot.model();
+  checkConfiguration(model, query.start.data(), static_cast<std::size_t>(query.start.size()),
+                     "start");
+  const bool poseGoal = !query.poseGoal.empty();
+  if (poseGoal == (query.goal.size() > 0)) {
+    throw PlanError("goal: give a joint goal or pose targets (one of them)");
+  }
+  if (!poseGoal) {
+    checkConfiguration(model, query.goal.data(), static_cast<std::size_t>(query.goal.size()),
+                       "goal");
+  }
+  MotionRequest motion;
+  for (std::size_t i = 0; i < model.dof(); ++i) {
+    const auto e = static_cast<Eigen::Index>(i);
+    motion.start.emplace_back(model.jointNames()[i], query.start[e]);
+    if (!poseGoal) motion.goal.emplace_back(model.jointNames()[i], query.goal[e]);
+  }
+  motion.poseGoal = query.poseGoal;
+  options.checkerFor = [&robot](const RobotModel& resolved, const Scene& world) {
+    return robot.checkerFor(resolved, world);
+  };
+  // The robot's own fit: a request in memory sets no joint of it.
+  options.dangerFieldFor = [&robot](const RobotModel&) { return robot.dangerField(); };
+  RobotPlanDetails d;
+  d.robot = model;
+  d.scene = scene;
+  try {
+    d.instance = makeRobotInstance(d.robot, d.scene, motion, options);
+  } catch (const RobotError& e) {
+    throw PlanError(e.what());
+  } catch (const SceneError& e) {
+    throw PlanError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw PlanError(std::string("goal: ") + e.what());
+  }
+  RobotInputNames names;
+  names.robot = robot.description();
+  names.srdf = nullptr;
+  names.scene = nullptr;
+  names.request = nullptr;
+  planRobot(o, names, planner, std::move(d), request, result);
   return result;
 }
 

@@ -200,10 +200,12 @@ RobotInstance makeRobotInstance(const RobotModel& robot, const Scene& scene,
   MotionCheck motionCheck;
   motionCheck.mode = options.motionCheck;
   motionCheck.resolution = options.resolution;
-  out.problem = makeRobotProblem(*model, scene, query, motionCheck, poseGoal, seeds);
+  out.problem = makeRobotProblem(*model, scene, query, motionCheck, poseGoal, seeds,
+                                 options.checkerFor ? options.checkerFor(*model, scene) : nullptr);
   out.options = options;
   if (options.fitDangerField) {
-    out.dangerFieldFit = jitstar::fitDangerField(*model);
+    out.dangerFieldFit =
+        options.dangerFieldFor ? options.dangerFieldFor(*model) : jitstar::fitDangerField(*model);
     out.options.dangerField = out.dangerFieldFit->params;
   }
   Instance& instance = out.instance;

@@ -177,6 +177,44 @@ struct CollisionChecker::Impl {
     return false;
   }
 
+  /** validMany on the AVX2 path: the float filter clears lanes, the scalar check decides
+   *  the others. out[i] is already false for states outside the limits, which are left
+   *  out of the lanes. */
+  void validManyAvx2(const double* states, std::size_t count, bool* out) const {
+    constexpr std::size_t W = collision::kAvx2Lanes;
+    const std::size_t n = robot.dof();
+    thread_local std::vector<double> q;
+    thread_local std::vector<std::size_t> index;
+    q.resize(n * W);
+    index.resize(W);
+    std::size_t next = 0;
+    while (next < count) {
+      // The next W states within the limits.
+      std::size_t lanes = 0;
+      while (lanes < W && next < count) {
+        if (out[next]) index[lanes++] = next;
+        ++next;
+      }
+      if (lanes == 0) break;
+      for (std::size_t l = 0; l < W; ++l) {
+        const double* state = states + index[std::min(l, lanes - 1)] * n;
+        for (std::size_t i = 0; i < n; ++i) q[i * W + l] = state[i];
+      }
+      // The filter may stop at the first lanes it cannot clear: asked again for the rest.
+      unsigned active = (1u << lanes) - 1u;
+      while (active != 0) {
+        const unsigned uncertain = floats->uncertainLanes(q.data(), active);
+        if (uncertain == 0) break;
+        for (std::size_t l = 0; l < lanes; ++l) {
+          if (uncertain & (1u << l)) {
+            out[index[l]] = !check(states + index[l] * n, kScene | kSelf).found;
+          }
+        }
+        active &= ~uncertain;
+      }
+    }
+  }
+
   void place(std::size_t slot, Scratch& s) const {
     if (s.placed[slot]) return;
     spheres.placeSpheres(slot, s.frames.data(), s.x.data(), s.y.data(), s.z.data());
@@ -409,6 +447,46 @@ bool CollisionChecker::anyInCollision(const double* states, std::size_t count) c
     if (impl_->lanes.anyInCollision(q.data())) return true;
   }
   return false;
+}
+
+void CollisionChecker::validMany(const double* states, std::size_t count, bool* out) const {
+  const std::size_t n = impl_->robot.dof();
+  const auto& lo = impl_->robot.lowerLimits();
+  const auto& hi = impl_->robot.upperLimits();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double* q = states + k * n;
+    bool within = true;
+    for (std::size_t i = 0; i < n && within; ++i) {
+      const auto e = static_cast<Eigen::Index>(i);
+      within = q[i] >= lo[e] && q[i] <= hi[e];
+    }
+    out[k] = within;
+  }
+  if (collision::avx2LanesActive()) {
+    impl_->validManyAvx2(states, count, out);
+    return;
+  }
+  // The double lanes answer per group: a group with a contact is decided state by state.
+  constexpr std::size_t W = collision::kLanes;
+  thread_local std::vector<double> q;
+  thread_local std::vector<std::size_t> index;
+  q.resize(n * W);
+  index.resize(W);
+  std::size_t next = 0;
+  while (next < count) {
+    std::size_t lanes = 0;
+    while (lanes < W && next < count) {
+      if (out[next]) index[lanes++] = next;
+      ++next;
+    }
+    if (lanes == 0) break;
+    for (std::size_t l = 0; l < W; ++l) {
+      const double* state = states + index[std::min(l, lanes - 1)] * n;
+      for (std::size_t i = 0; i < n; ++i) q[i * W + l] = state[i];
+    }
+    if (!impl_->lanes.anyInCollision(q.data())) continue;
+    for (std::size_t l = 0; l < lanes; ++l) out[index[l]] = !inCollision(states + index[l] * n);
+  }
 }
 
 bool CollisionChecker::isValid(const double* q) const {

@@ -60,14 +60,15 @@ RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const
 RobotProblem makeRobotProblem(const RobotModel& robot, const Scene& scene, const RobotQuery& query,
                               const MotionCheck& motionCheck,
                               const PoseGoalOptions& poseGoalOptions,
-                              const std::vector<Eigen::VectorXd>& poseGoalSeeds) {
+                              const std::vector<Eigen::VectorXd>& poseGoalSeeds,
+                              std::shared_ptr<const CollisionChecker> checker) {
   const double resolution = motionCheck.resolution;
   if (!(std::isfinite(resolution) && resolution > 0.0)) {
     throw SceneError("motion resolution must be a positive number of radians");
   }
   requireWorldFrame(robot, scene);
   RobotProblem p;
-  p.checker = std::make_shared<const CollisionChecker>(robot, scene);
+  p.checker = checker ? std::move(checker) : std::make_shared<const CollisionChecker>(robot, scene);
   p.query = query;
   p.resolution = resolution;
   p.motionCheck = motionCheck;

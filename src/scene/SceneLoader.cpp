@@ -88,21 +88,12 @@ using scene::toNumbers;
 using scene::toString;
 using scene::toVector;
 
-constexpr double kQuaternionTolerance = 1e-3;
-
 Eigen::Isometry3d toPose(const YamlNode& n, const std::string& where) {
   if (!n || !n.IsMap()) throw SceneError(where + " must be a map with position and orientation");
   const auto p = toVector(n["position"], {"x", "y", "z"}, where + ".position");
   const auto q = toVector(n["orientation"], {"x", "y", "z", "w"}, where + ".orientation");
-  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-  if (std::abs(norm - 1.0) > kQuaternionTolerance) {
-    throw SceneError(where + ".orientation is not a unit quaternion (norm " + std::to_string(norm) +
-                     ", tolerance 1e-3)");
-  }
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
-  t.translation() = Eigen::Vector3d(p[0], p[1], p[2]);
-  return t;
+  return scenePose(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector4d(q[0], q[1], q[2], q[3]),
+                   where);
 }
 
 ScenePrimitive::Type toType(const YamlNode& n, const std::string& where) {
@@ -204,7 +195,9 @@ void addObject(const YamlNode& obj, std::size_t index, const std::string& source
     for (const double d : p.dimensions) {
       if (!(d > 0.0)) throw SceneError(pw + ".dimensions must be positive");
     }
-    p.pose = objectPose * toPose(poses[i], where + ".primitive_poses[" + std::to_string(i) + "]");
+    p.objectPose = objectPose;
+    p.local = toPose(poses[i], where + ".primitive_poses[" + std::to_string(i) + "]");
+    p.pose = objectPose * p.local;
     p.object = id;
     p.frame = frame;
     out.add(std::move(p), pw);
