@@ -51,9 +51,8 @@ def main():
     print("valid fraction %.3f; batch %.1fx faster than the loop"
           % (scene.valid(robot, Q).mean(), lo1 / lo))
 
-    # The request's robot: group panda_arm, fingers at 0.065, two attempts.
-    arm = jitstar.Robot("panda", group="panda_arm",
-                        fixed_joints={"panda_finger_joint1": 0.065, "panda_finger_joint2": 0.065})
+    # The request's robot (group panda_arm) and its two attempts.
+    arm = jitstar.Robot("panda", group="panda_arm")
     for iterations in (1, 300):
         mem = lambda: jitstar.plan(robot=arm, scene=scene, start=START, goal=GOAL, attempts=2,
                                    max_iterations=iterations, seed=1, planner="JITstar")

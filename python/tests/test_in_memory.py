@@ -63,9 +63,8 @@ def panda():
 def test_in_memory_scene_gives_the_file_plan():
     files = jitstar.plan(robot="panda", scene=str(SCENE), request=str(REQUEST),
                          max_iterations=300, seed=1)
-    robot = jitstar.Robot("panda", group="panda_arm",
-                          fixed_joints={"panda_finger_joint1": 0.065,
-                                        "panda_finger_joint2": 0.065})
+    # The request's group; its finger values change nothing (fixed joints in this URDF).
+    robot = jitstar.Robot("panda", group="panda_arm")
     memory = jitstar.plan(robot=robot, scene=box_scene(), start=START, goal=GOAL,
                           max_iterations=300, seed=1, attempts=2)
     assert files["solved"] and memory["solved"]
@@ -167,28 +166,29 @@ def test_fk_spheres_and_sigma_min(panda):
     assert sigma.shape == (1,) and sigma[0] > 0
 
 
+@needs_data
 def test_checks_run_while_another_thread_plans(panda):
-    scene = jitstar.Scene()
+    scene = box_scene()
     done = threading.Event()
     checks = [0]
-    plan_started = threading.Event()
+    elapsed = []
 
     def plan():
-        plan_started.set()
-        jitstar.plan(robot=panda, scene=scene, start=START, goal=GOAL, time=1.0,
-                     stop="budget", seed=2)
+        t0 = time.monotonic()
+        r = jitstar.plan(robot=panda, scene=scene, start=START, goal=GOAL, time=1.0, seed=2)
+        elapsed.append(time.monotonic() - t0)
+        assert r["time_limit"] == 1.0
         done.set()
 
     scene.valid(panda, START)  # the checker, built
     t = threading.Thread(target=plan)
     t.start()
-    plan_started.wait()
-    time.sleep(0.2)
     while not done.is_set():
         scene.valid(panda, START)
         checks[0] += 1
     t.join()
-    # Checks waiting for the plan would run a handful of times at most, after it.
+    assert elapsed and elapsed[0] >= 0.9
+    # Checks that waited for the plan would run a handful of times at most, after it.
     assert checks[0] > 100, checks[0]
 
 
@@ -226,7 +226,9 @@ def test_checks_run_while_another_thread_plans(panda):
     (lambda r, s: s.move("shelf", orientation=[0, 0, 0.5, 0.5]), "unit quaternion"),
     (lambda r, s: jitstar.Robot("pandas"), "unknown preset 'pandas'"),
     (lambda r, s: jitstar.Robot("panda", fixed_joints={"panda_joint1": 0.1}), "planned joint"),
-    (lambda r, s: jitstar.Robot("panda", fixed_joints={"panda_finger_joint1": 5.0}), "limits"),
+    (lambda r, s: jitstar.Robot("panda", fixed_joints={"panda_finger_joint1": 0.02}),
+     "is a fixed joint"),
+    (lambda r, s: jitstar.Robot("panda", fixed_joints={"no_joint": 0.02}), "no joint 'no_joint'"),
     (lambda r, s: jitstar.Robot("panda", group="no_such_group"), "no_such_group"),
 ])
 def test_bad_input_is_a_value_error_naming_it(panda, call, words):

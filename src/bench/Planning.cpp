@@ -87,6 +87,10 @@ PlanningRobot PlanningRobot::load(const std::string& robot, const std::string& s
       }
       bool mimic = false;
       for (const RobotModel::Link& l : model.links()) {
+        if (l.jointName == joint && l.type == RobotModel::JointType::Fixed) {
+          throw PlanError("fixed_joints: '" + joint + "' is a fixed joint of robot '" +
+                          model.name() + "' (it has no value to set)");
+        }
         if (l.jointName != joint || l.type == RobotModel::JointType::Fixed) continue;
         mimic = !l.mimicJoint.empty();
         if (!(value >= l.lower && value <= l.upper)) {

@@ -65,11 +65,9 @@ Scene boxScene() {
   return s;
 }
 
-/** The Panda as request0001 plans it: group panda_arm, fingers at the start's 0.065. */
-PlanningRobot requestPanda() {
-  return PlanningRobot::load("panda", "", "panda_arm",
-                             {{"panda_finger_joint1", 0.065}, {"panda_finger_joint2", 0.065}});
-}
+/** The Panda as request0001 plans it: group panda_arm (its fingers are fixed joints, whose
+ *  start values the request gives in vain). */
+PlanningRobot requestPanda() { return PlanningRobot::load("panda", "", "panda_arm"); }
 
 Eigen::VectorXd requestStart() {
   Eigen::VectorXd q(7);
@@ -211,6 +209,16 @@ TEST(InMemoryPlan, RefusesBadStartsAndGoals) {
   q.goal.resize(0);
   q.poseGoal = {t};
   expectPlanError([&] { bench::planInMemory(robot, scene, q, o); }, "panda_link3");
+  expectPlanError(
+      [] {
+        PlanningRobot::load("panda", "", "", {{"panda_finger_joint1", 0.02}});
+      },
+      "'panda_finger_joint1' is a fixed joint");
+  expectPlanError(
+      [] {
+        PlanningRobot::load("panda", "", "", {{"panda_joint1", 0.02}});
+      },
+      "planned joint");
 }
 
 TEST(InMemoryScene, RefusesBadObjects) {
@@ -361,15 +369,13 @@ TEST(ForwardKinematics, AgreesWithUrdfdomsModel) {
   text << in.rdbuf();
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
   ASSERT_TRUE(model);
-  const PlanningRobot robot = PlanningRobot::load("panda", "", "", {{"panda_finger_joint1", 0.02}});
+  const PlanningRobot robot = PlanningRobot::load("panda");
   const std::vector<double> states = randomStates(robot.model(), 50);
   for (std::size_t k = 0; k < 50; ++k) {
     const Eigen::Map<const Eigen::VectorXd> q(states.data() + k * 7, 7);
     std::map<std::string, double> values;
     for (std::size_t i = 0; i < 7; ++i)
       values[robot.model().jointNames()[i]] = q[static_cast<Eigen::Index>(i)];
-    values["panda_finger_joint1"] = 0.02;
-    values["panda_finger_joint2"] = 0.02;  // mimics finger 1
     const auto reference = urdfdomPoses(*model, values);
     const auto poses = bench::forwardKinematics(robot.model(), q);
     ASSERT_EQ(poses.size(), reference.size());
