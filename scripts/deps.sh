@@ -5,6 +5,7 @@ set -euo pipefail
 
 # clang, libclang-rt-dev (libFuzzer and sanitizer runtimes), llvm (symbolizer): scripts/fuzz.sh.
 # pybind11-dev, python3-pybind11, python3-numpy, python3-pytest: the Python module (python/).
+# liborocos-kdl-dev: the tests' independent forward kinematics (tests/bench/Planning_test.cpp).
 packages=(
   build-essential cmake ccache
   libompl-dev
@@ -12,6 +13,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   liburdfdom-dev liburdfdom-headers-dev libtinyxml-dev libyaml-cpp-dev libfcl-dev
+  liborocos-kdl-dev
   python3 python3-matplotlib python3-numpy ompl-demos sqlite3
   pybind11-dev python3-pybind11 python3-pytest
   strace

@@ -4,9 +4,18 @@ file(GLOB_RECURSE JITSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_
 add_executable(jitstar_tests ${JITSTAR_TEST_SOURCES})
 target_include_directories(jitstar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/planner)
 target_link_libraries(jitstar_tests PRIVATE jitstar GTest::gtest GTest::gtest_main Boost::boost)
-# urdfdom for the independent forward kinematics of bench/Planning_test.cpp.
+# urdfdom and Orocos KDL (a test-only dependency: scripts/deps.sh installs it; without it
+# the KDL test skips) for the independent forward kinematics of bench/Planning_test.cpp.
 target_include_directories(jitstar_tests SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(jitstar_tests PRIVATE ${urdfdom_LIBRARIES})
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  target_include_directories(jitstar_tests SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(jitstar_tests PRIVATE ${orocos_kdl_LIBRARIES})
+  target_compile_definitions(jitstar_tests PRIVATE JITSTAR_HAVE_KDL=1)
+else()
+  message(STATUS "Orocos KDL not found: the forward-kinematics test against KDL skips")
+endif()
 target_compile_options(jitstar_tests PRIVATE ${JITSTAR_WARNINGS})
 target_compile_definitions(jitstar_tests PRIVATE JITSTAR_CLI_PATH="$<TARGET_FILE:jitstar_cli>")
 add_dependencies(jitstar_tests jitstar_cli)

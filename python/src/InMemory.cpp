@@ -376,7 +376,13 @@ Robot(urdf="robot.urdf", srdf="robot.srdf"), or Robot(urdf_string=..., srdf_stri
 group= an SRDF group to plan, fixed_joints= values of joints that are not planned (fingers),
 allow_unspherized=. Caches the collision checker of each scene it is used with.)doc")
       .def(py::init([](const py::object& name, const py::kwargs& kwargs) {
-             return makeRobot(name, kwargs);
+             PlanningRobot robot = makeRobot(name, kwargs);
+             // What loading skipped or tolerated, as plan() warns of it for files.
+             const py::object warn = py::module_::import("warnings").attr("warn");
+             for (const std::string& w : robot.model().warnings()) {
+               warn(w, py::module_::import("builtins").attr("RuntimeWarning"));
+             }
+             return robot;
            }),
            py::arg("name") = py::none())
       .def_property_readonly("dof", &PlanningRobot::dof)
