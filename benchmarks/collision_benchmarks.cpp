@@ -179,9 +179,9 @@ void BM_StateCheckLanes(benchmark::State& state) {
 }
 BENCHMARK(BM_StateCheckLanes)->ArgNames({"robot", "lanes"})->ArgsProduct({{0, 1, 2}, {0, 1, 2}});
 
-/** Per-state cost of validMany (lanes 1: 4 double lanes, 2: AVX2) on 10,000 uniform
- *  states (colliding ones too), against isValid one state at a time (lanes 0): the
- *  Python module's Scene.valid(robot, Q). */
+/** Per-state cost of validMany (lanes 1: without AVX2, state by state; 2: the AVX2 float
+ *  filter, 8 states at a time) on 10,000 uniform states (colliding ones too), against
+ *  isValid one state at a time (lanes 0): the Python module's Scene.valid(robot, Q). */
 void BM_ValidMany(benchmark::State& state) {
   const Setup& s = robotSetup(state.range(0));
   const LaneVariant variant(state, state.range(1));

@@ -51,8 +51,11 @@ class CollisionChecker {
    *  double lanes. Either way each state's verdict is inCollision's. */
   bool anyInCollision(const double* states, std::size_t count) const;
   /** Each state's verdict: out[i] = isValid(states + i * robot().dof()) for `count` states
-   *  (state after state), checked laneWidth() states at a time in the SIMD lanes of
-   *  anyInCollision (states outside the joint limits left out of the lanes). */
+   *  (state after state). Where anyInCollision uses its AVX2 lanes, 8 states at a time
+   *  through its float filter (states outside the joint limits left out), each state it
+   *  cannot clear decided by inCollision (some 0.4 us per Panda state against 0.6 us for
+   *  isValid one by one); otherwise state by state (the 4 double lanes, which answer only
+   *  per group, are slower than that). */
   void validMany(const double* states, std::size_t count, bool* out) const;
   /** The states anyInCollision checks together (8 on the AVX2 path, else 4). */
   static std::size_t laneWidth();

@@ -466,26 +466,10 @@ void CollisionChecker::validMany(const double* states, std::size_t count, bool* 
     impl_->validManyAvx2(states, count, out);
     return;
   }
-  // The double lanes answer per group: a group with a contact is decided state by state.
-  constexpr std::size_t W = collision::kLanes;
-  thread_local std::vector<double> q;
-  thread_local std::vector<std::size_t> index;
-  q.resize(n * W);
-  index.resize(W);
-  std::size_t next = 0;
-  while (next < count) {
-    std::size_t lanes = 0;
-    while (lanes < W && next < count) {
-      if (out[next]) index[lanes++] = next;
-      ++next;
-    }
-    if (lanes == 0) break;
-    for (std::size_t l = 0; l < W; ++l) {
-      const double* state = states + index[std::min(l, lanes - 1)] * n;
-      for (std::size_t i = 0; i < n; ++i) q[i * W + l] = state[i];
-    }
-    if (!impl_->lanes.anyInCollision(q.data())) continue;
-    for (std::size_t l = 0; l < lanes; ++l) out[index[l]] = !inCollision(states + index[l] * n);
+  // Without AVX2 the 4 double lanes answer only per group and are slower than the scalar
+  // check (as for motions: defaultMotionCheckOrder), so each state is checked alone.
+  for (std::size_t k = 0; k < count; ++k) {
+    if (out[k]) out[k] = !inCollision(states + k * n);
   }
 }
 

@@ -299,7 +299,7 @@ void expectBatchEqualsSingle(bool avx2) {
   EXPECT_LT(valid, n - n / 10);
 }
 
-TEST(ValidMany, EqualsIsValidInDoubleLanes) { expectBatchEqualsSingle(false); }
+TEST(ValidMany, EqualsIsValidWithoutAvx2) { expectBatchEqualsSingle(false); }
 TEST(ValidMany, EqualsIsValidInAvx2Lanes) { expectBatchEqualsSingle(true); }
 
 TEST(MotionValid, IsThePlannersMotionCheck) {
