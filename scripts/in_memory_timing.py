@@ -57,7 +57,8 @@ def main():
         mem = lambda: jitstar.plan(robot=arm, scene=scene, start=START, goal=GOAL, attempts=2,
                                    max_iterations=iterations, seed=1, planner="JITstar")
         mem()
-        lo_m, med_m = best(mem, 10)
+        repeat = 10 if iterations == 1 else 3
+        lo_m, med_m = best(mem, repeat)
         with tempfile.TemporaryDirectory() as d:
             cmd = [cli, "plan", "--robot", "panda", "--scene", str(SCENE), "--request",
                    str(REQUEST), "--max-iterations", str(iterations), "--seed", "1",
@@ -65,7 +66,7 @@ def main():
             run = lambda: subprocess.run(cmd, check=False, stdout=subprocess.DEVNULL,
                                          stderr=subprocess.DEVNULL)
             run()
-            lo_c, med_c = best(run, 10)
+            lo_c, med_c = best(run, repeat)
         print("plan, %d iterations: in memory %.1f ms (median %.1f); CLI %.1f ms (median %.1f)"
               % (iterations, lo_m * 1e3, med_m * 1e3, lo_c * 1e3, med_c * 1e3))
     print("command:", " ".join(cmd))
