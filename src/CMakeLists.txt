@@ -82,6 +82,7 @@ add_library(jitstar_robot
   scene/ReferenceCheck.cpp
   scene/RequestLoader.cpp
   scene/RobotProblem.cpp
+  scene/SceneEdit.cpp
   scene/SceneLoader.cpp
   scene/YamlTree.cpp)
 target_link_libraries(jitstar_robot PUBLIC jitstar_core)
@@ -101,6 +102,7 @@ add_library(jitstar_bench
   # One run and one plan: the timed run, the robot pipeline, stop rules, parameters.
   bench/run/CostLogger.cpp
   bench/run/Plan.cpp
+  bench/run/Planning.cpp
   bench/run/PlannerParams.cpp
   bench/run/RobotRun.cpp
   bench/run/Run.cpp

@@ -11,7 +11,7 @@ set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
                   MeshCheck MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotGeometry
                   RobotProblem Scene SelfCollisionPairs)
-set(bench_headers Bench Cluster GitCommit Plan RobotRun Run Statistics Version)  # GitCommit.h: generated
+set(bench_headers Bench Cluster GitCommit Plan Planning RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)
 set(planners_dirs planners)
@@ -28,7 +28,7 @@ set(libraries core planners robot bench view)
 # Within jitstar_bench, its folders (src/bench/FOLDER) are layered the same way: each may
 # include the headers of its own folder and of the folders before it in this list.
 set(bench_folders run campaign report runner cluster)
-set(bench_run_headers GitCommit Plan RobotRun Run Version)
+set(bench_run_headers GitCommit Plan Planning RobotRun Run Version)
 set(bench_campaign_headers Bench)
 set(bench_report_headers Statistics)
 set(bench_runner_headers)
