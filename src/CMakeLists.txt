@@ -70,6 +70,9 @@ add_library(jitstar_robot
   robot/RobotBuilder.cpp
   robot/RobotGeometry.cpp
   robot/RobotModel.cpp
+  robot/SphereCache.cpp
+  robot/Spherize.cpp
+  robot/SpherizedUrdf.cpp
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp

@@ -10,7 +10,7 @@ set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedOb
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
                   MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotGeometry
-                  RobotProblem Scene)
+                  RobotProblem Scene Spherize)
 set(bench_headers Bench Cluster GitCommit Plan RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)

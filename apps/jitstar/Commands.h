@@ -35,6 +35,7 @@ struct Command {
 Command addProblemCommand(CLI::App& parent);
 Command addPlanCommand(CLI::App& parent);
 Command addBenchCommand(CLI::App& parent);
+Command addSpherizeCommand(CLI::App& parent);
 
 /** Refuses an empty value of an option that was given (`--out ""`). */
 inline void requireNonEmpty(const CLI::App& app, const char* option, const std::string& value) {

@@ -145,6 +145,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.resolution = o.robot.resolution;
   plan.motionPerformance = o.robot.motionPerformance;
   plan.allowUnspherized = o.robot.allowUnspherized;
+  plan.packagePath = o.robot.packagePath;
   plan.goalAsPose = o.robot.goalAsPose;
   plan.motionCheck = o.robot.motionCheck;
   plan.seed = o.seedText;

@@ -36,8 +36,9 @@ std::string countString(const std::optional<T>& v) {
 
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   auto* robot = app.add_option("--robot", o.robot,
-                               "Robot URDF (spherized collision model), or a preset: panda, "
-                               "baxter, two-pandas (instead of --problem/--type/--dim)");
+                               "Robot URDF (links without collision spheres are spherized, "
+                               "cached), or a preset: panda, baxter, two-pandas (instead of "
+                               "--problem/--type/--dim)");
   auto* srdf = app.add_option("--srdf", o.srdf, "SRDF with the disabled collision pairs");
   auto* scene = app.add_option("--scene", o.scene, "MoveIt PlanningScene YAML (with --robot)");
   auto* request =
@@ -57,14 +58,20 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
   auto* unspherized = app.add_flag(
       "--allow-unspherized", o.allowUnspherized,
       "Plan with a URDF whose links have mesh, box or cylinder collision geometry but no "
-      "spheres: those links are then not checked for collisions (a warning names them)");
+      "spheres without spherising them: those links are then not checked for collisions (a "
+      "warning names them)");
+  auto* packages = app.add_option(
+      "--package-path", o.packagePath,
+      "A folder of packages for the URDF's package://PKG/... mesh names (DIR/PKG/...; "
+      "repeatable), searched before JITSTAR_PACKAGE_PATH and the URDF's folders");
+  packages->allow_extra_args(false);
   auto* asPose = app.add_flag(
       "--goal-as-pose", o.goalAsPose,
       "Plan a joint-space request to the end-effector pose its goal reaches (within 1e-4 m "
       "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
       "motion-performance module, the null-space goal optimisation, never worse "
       "conditioned than the given goal");
-  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose}) {
+  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, packages, asPose}) {
     opt->needs(robot);
   }
   return robot;

@@ -22,12 +22,13 @@ struct RobotPlanOptions {
   std::string view;                      ///< --view FILE.html (registered by the plan command)
   bool motionPerformance{true};          ///< off: --no-motion-performance
   bool allowUnspherized{false};          ///< --allow-unspherized (UrdfLoadOptions)
+  std::vector<std::string> packagePath;  ///< --package-path (UrdfLoadOptions)
   bool goalAsPose{false};                ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
   bool given() const { return !robot.empty(); }
 };
 
 /** Adds --robot, --srdf, --scene, --request, --resolution, --no-motion-performance,
- *  --allow-unspherized, --goal-as-pose; returns the --robot option. */
+ *  --allow-unspherized, --package-path, --goal-as-pose; returns the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Prints the summary of a robot plan, writes its result JSON to out (unless empty) and
  *  the view; returns the exit status. */

@@ -68,6 +68,7 @@ int run(int argc, char** argv) {
     const Command problem = addProblemCommand(app);
     const Command plan = addPlanCommand(app);
     const Command bench = addBenchCommand(app);
+    const Command spherize = addSpherizeCommand(app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -83,6 +84,7 @@ int run(int argc, char** argv) {
     if (problem.app->parsed()) return problem.run();
     if (plan.app->parsed()) return plan.run();
     if (bench.app->parsed()) return bench.run();
+    if (spherize.app->parsed()) return spherize.run();
     std::cout << app.help();
     return 0;
   } catch (const UsageError& e) {

@@ -83,6 +83,8 @@ struct PlanOptions {
   std::string motionCheck{"certified"};
   bool motionPerformance{true};
   bool allowUnspherized{false};
+  /** Package folders for a URDF's `package://` mesh names (UrdfLoadOptions::packagePath). */
+  std::vector<std::string> packagePath;
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
   // Both.
   std::string seed{"1"};  ///< as text (decimal digits, at most 2^32 - 1; 0: unseeded)

@@ -28,13 +28,26 @@ constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t{64} << 20;
  *  bound, or a lower limit above the upper one is an error naming the joint. */
 constexpr double kMaxJointLimit = 1e4;
 
-/** How RobotModel::fromUrdf treats collision geometry it cannot check. */
+/** The most spheres spherisation gives one link by default (SpherizeOptions). */
+constexpr std::size_t kDefaultMaxSpheresPerLink = 8;
+
+/** How RobotModel::fromUrdf treats collision geometry the sphere checker cannot check. */
 struct UrdfLoadOptions {
-  /** A link whose collision geometry is a mesh, box or cylinder and has no <sphere> has no
-   *  collision model here (the checker checks spheres only): an error naming the link,
-   *  unless this is set; then the link is kept without collision geometry and a warning
-   *  names it (RobotModel::warnings). */
+  /** A link whose collision geometry is a mesh, box or cylinder and has no <sphere> is
+   *  spherised (Spherize.h): spheres covering its surface become its collision model,
+   *  cached in the user's cache folder (SphereCache: $JITSTAR_CACHE_DIR/spheres, else
+   *  $XDG_CACHE_HOME/jitstar/spheres or ~/.cache/jitstar/spheres) by a hash of the
+   *  geometry, so the next load reads them; warnings() names the links. With this set the
+   *  link is kept without collision geometry instead, and a warning names it. A link
+   *  with both spheres and other geometry keeps its spheres as its model either way, and
+   *  a warning names its unchecked geometry. */
   bool allowUnspherized{false};
+  /** Package folders for `package://` mesh names (GeometryOptions::packagePath). */
+  std::vector<std::string> packagePath;
+  /** The most spheres a spherised link gets (SpherizeOptions::maxSpheresPerLink). */
+  std::size_t maxSpheresPerLink{kDefaultMaxSpheresPerLink};
+  /** Reads and writes the sphere cache (off: every load spherises again). */
+  bool sphereCache{true};
 };
 
 /** One arm: the kinematic chain from baseLink to tipLink (the end effector). */
@@ -82,7 +95,7 @@ class RobotModel {
    *  left_gripper_base, then right). Collision spheres are the URDF's <sphere>s; every
    *  <collision> element must load (a sphere radius or origin that is not a finite number
    *  is an error naming the link, where urdfdom would only drop the element), and a link
-   *  with only non-sphere collision geometry is an error (see UrdfLoadOptions). SRDF
+   *  with only non-sphere collision geometry is spherised (see UrdfLoadOptions). SRDF
    *  <disable_collisions> pairs naming links the URDF lacks are skipped with a warning, and
    *  an SRDF that disables every pair of links with collision spheres warns that no self
    *  collisions are checked. Joint limits must be finite, within kMaxJointLimit, lower <=

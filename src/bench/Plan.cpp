@@ -159,6 +159,7 @@ RobotModel loadRobot(const PlanOptions& o) {
   }
   UrdfLoadOptions load;
   load.allowUnspherized = o.allowUnspherized;
+  load.packagePath = o.packagePath;
   return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
 }
 

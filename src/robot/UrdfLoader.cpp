@@ -1,5 +1,6 @@
 // RobotModel::fromUrdf: urdfdom for the kinematics, a strict reader for the collision
-// spheres (UrdfCollisions.h) and the SRDF's disabled pairs and virtual joint.
+// spheres (UrdfCollisions.h), spheres covering the links that have none (Spherize.h,
+// cached: SphereCache.h), and the SRDF's disabled pairs and virtual joint.
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -9,8 +10,11 @@
 #include <set>
 
 #include "jitstar/Robot.h"
+#include "jitstar/RobotGeometry.h"
+#include "jitstar/Spherize.h"
 #include "robot/InputFile.h"
 #include "robot/RobotBuilder.h"
+#include "robot/SphereCache.h"
 #include "robot/SrdfReader.h"
 #include "robot/UrdfCollisions.h"
 
@@ -103,14 +107,16 @@ std::string listNames(const std::vector<std::string>& names, std::size_t shown) 
 constexpr std::size_t kNamesShown = 8;       ///< links or pairs listed in one message
 constexpr std::size_t kLinkNamesShown = 16;  ///< unknown SRDF link names listed
 
-/** Links whose collision geometry the sphere checker cannot see: an error, or warnings. */
-void checkSpherized(const std::map<std::string, LinkCollisions>& collisions,
-                    const UrdfLoadOptions& options, std::vector<std::string>& warnings) {
+/** Links whose collision geometry the sphere checker cannot see: spherised (their
+ *  spheres set in `collisions`), or, allowed unspherized, warned about. A link with
+ *  spheres and other geometry keeps its spheres, and a warning names the rest. */
+void spherizeLinks(const std::string& urdfPath, std::map<std::string, LinkCollisions>& collisions,
+                   const UrdfLoadOptions& options, std::vector<std::string>& warnings) {
   std::vector<std::string> unspherized;
   for (const auto& [link, c] : collisions) {
     if (c.unchecked.empty()) continue;
     if (c.spheres.empty()) {
-      unspherized.push_back("'" + link + "' (" + c.unchecked.front() + ")");
+      unspherized.push_back(link);
     } else {
       warnings.push_back("link '" + link + "': its " + c.unchecked.front() +
                          " collision geometry is not checked, only its " +
@@ -118,16 +124,57 @@ void checkSpherized(const std::map<std::string, LinkCollisions>& collisions,
     }
   }
   if (unspherized.empty()) return;
-  const std::string links =
-      std::to_string(unspherized.size()) + " link" + (unspherized.size() == 1 ? " has" : "s have") +
-      " collision geometry but no <sphere>: " + listNames(unspherized, kNamesShown);
-  if (!options.allowUnspherized) {
-    throw RobotError(links +
-                     "; the collision checker checks spheres only (use a spherized URDF, or "
-                     "allow unspherized links, --allow-unspherized, to plan without their "
-                     "collision geometry)");
+  std::sort(unspherized.begin(), unspherized.end(),
+            [&](const std::string& a, const std::string& b) {
+              return collisions.at(a).order < collisions.at(b).order;  // the URDF's order
+            });
+  std::vector<std::string> quoted;
+  for (const std::string& l : unspherized) {
+    quoted.push_back("'" + l + "' (" + collisions.at(l).unchecked.front() + ")");
   }
-  warnings.push_back(links + "; they are not checked for collisions");
+  if (options.allowUnspherized) {
+    warnings.push_back(std::to_string(unspherized.size()) + " link" +
+                       (unspherized.size() == 1 ? " has" : "s have") +
+                       " collision geometry but no <sphere>: " + listNames(quoted, kNamesShown) +
+                       "; they are not checked for collisions (allowed unspherized)");
+    return;
+  }
+  GeometryOptions geometryOptions;
+  geometryOptions.packagePath = options.packagePath;
+  geometryOptions.spheresOnlyWhereGiven = true;
+  std::vector<LinkGeometry> geometry;
+  try {
+    geometry = loadCollisionGeometry(urdfPath, geometryOptions);
+  } catch (const RobotError& e) {
+    throw RobotError(std::string(e.what()) +
+                     " (its links are spherized for the sphere checker; --allow-unspherized "
+                     "plans without the collision geometry of links without <sphere>s)");
+  }
+  std::map<std::string, std::vector<LinkGeometry>> byLink;
+  for (LinkGeometry& g : geometry) byLink[g.link].push_back(std::move(g));
+  SpherizeOptions spherize;
+  spherize.maxSpheresPerLink = options.maxSpheresPerLink;
+  const std::string folder = options.sphereCache ? sphereCacheDirectory() : "";
+  std::vector<std::string> cached, computed;
+  std::size_t spheres = 0;
+  for (const std::string& link : unspherized) {
+    bool fromCache = false;
+    const SpherizedLink s = cachedCovering(byLink.at(link), spherize, folder, fromCache, warnings);
+    collisions.at(link).spheres = s.spheres;
+    spheres += s.spheres.size();
+    (fromCache ? cached : computed)
+        .push_back("'" + link + "' (" + std::to_string(s.spheres.size()) + ")");
+  }
+  std::string message = "URDF '" + urdfPath + "': spherized " + std::to_string(unspherized.size()) +
+                        " link" + (unspherized.size() == 1 ? "" : "s") +
+                        " without <sphere>s into " + std::to_string(spheres) + " covering spheres";
+  if (!computed.empty()) {
+    message += "; computed" + std::string(folder.empty() ? "" : " and cached") + ": " +
+               listNames(computed, kNamesShown);
+  }
+  if (!cached.empty()) message += "; from the cache: " + listNames(cached, kNamesShown);
+  if (!folder.empty()) message += " (cache " + folder + ")";
+  warnings.push_back(message);
 }
 
 /** The SRDF pairs between links of the URDF; the others are skipped with one warning. */
@@ -212,10 +259,10 @@ RobotModel RobotModel::fromUrdf(const std::string& urdfPath, const std::string& 
   std::vector<std::string> warnings;
   try {
     collisions = readUrdfCollisions(text);
-    checkSpherized(collisions, options, warnings);
   } catch (const RobotError& e) {
     throw RobotError("URDF '" + urdfPath + "': " + e.what());
   }
+  spherizeLinks(urdfPath, collisions, options, warnings);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text);
   if (!model || !model->getRoot()) throw RobotError("URDF '" + urdfPath + "' does not parse");
   std::vector<Link> links;

@@ -2,6 +2,7 @@
 // <collision> element loads or the link is named in an error; links without spheres are
 // refused unless allowed; unknown SRDF pairs are warned about; files are read with limits.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -10,6 +11,7 @@
 
 #include "jitstar/Robot.h"
 #include "robot/RobotData.h"
+#include "support/CliRunner.h"
 
 namespace jitstar {
 namespace {
@@ -93,17 +95,27 @@ TEST(RobotInputs, NonFiniteJointOriginIsAnError) {
   }
 }
 
-// A mesh (or box, cylinder) URDF loaded without any collision model: the checker checks
-// spheres only, so such a link must be spherized or explicitly allowed.
-TEST(RobotInputs, LinksWithoutSpheresAreRefusedUnlessAllowed) {
+// A mesh, box or cylinder link without spheres is spherised (SphereCache_test.cpp); a mesh
+// that is missing is an error naming the link and the file, or, allowed unspherized, the
+// link is kept without a collision model and a warning names it.
+TEST(RobotInputs, LinksWithoutSpheresAreSpherizedOrAllowedWithout) {
+  const testing::TempDir cache;
+  ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
   for (const char* shape :
        {"<mesh filename=\"package://arm/arm.stl\"/>", "<box size=\"0.1 0.1 0.5\"/>",
         "<cylinder radius=\"0.05\" length=\"0.5\"/>"}) {
     SCOPED_TRACE(shape);
     const std::string path = writeTemp("mesh.urdf", armUrdf(std::string("<collision><geometry>") +
                                                             shape + "</geometry></collision>"));
-    expectRobotError([&] { RobotModel::fromUrdf(path); },
-                     {"'arm'", "no <sphere>", "--allow-unspherized"});
+    if (std::string(shape).find("mesh") != std::string::npos) {
+      expectRobotError([&] { RobotModel::fromUrdf(path); },
+                       {"link 'arm'", "package://arm/arm.stl", "not found", "--allow-unspherized"});
+    } else {
+      const RobotModel r = RobotModel::fromUrdf(path);
+      EXPECT_FALSE(r.links()[r.linkIndex("arm")].spheres.empty());
+      ASSERT_EQ(r.warnings().size(), 1u);
+      EXPECT_NE(r.warnings()[0].find("spherized 1 link"), std::string::npos) << r.warnings()[0];
+    }
     UrdfLoadOptions allow;
     allow.allowUnspherized = true;
     const RobotModel r = RobotModel::fromUrdf(path, "", {}, allow);
@@ -111,6 +123,7 @@ TEST(RobotInputs, LinksWithoutSpheresAreRefusedUnlessAllowed) {
     ASSERT_EQ(r.warnings().size(), 1u);
     EXPECT_NE(r.warnings()[0].find("'arm'"), std::string::npos) << r.warnings()[0];
   }
+  ::unsetenv("JITSTAR_CACHE_DIR");
   // A link with spheres and a mesh: the spheres are its model; the mesh is named.
   const RobotModel mixed = RobotModel::fromUrdf(writeTemp(
       "mixed.urdf", armUrdf(sphere("0.06") + "<collision><geometry><mesh filename=\"a.stl\"/>"
@@ -120,10 +133,14 @@ TEST(RobotInputs, LinksWithoutSpheresAreRefusedUnlessAllowed) {
   EXPECT_NE(mixed.warnings()[0].find("link 'arm'"), std::string::npos) << mixed.warnings()[0];
 }
 
-TEST(RobotInputs, MeshPandaIsRefusedNamingItsLinks) {
+// The mesh Panda away from its meshes: the first missing mesh is named with its link.
+TEST(RobotInputs, MeshPandaWithoutItsMeshesNamesTheMissingFile) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
-  expectRobotError([] { RobotModel::fromUrdf(testing::sharedData("robots/panda/panda.urdf")); },
-                   {"panda_link0", "no <sphere>"});
+  const testing::TempDir dir;
+  const std::string urdf = dir.file("panda.urdf");
+  testing::writeFile(urdf, testing::readFile(testing::sharedData("robots/panda/panda.urdf")));
+  expectRobotError([&] { RobotModel::fromUrdf(urdf); },
+                   {"panda_link0", "package://meshes/collision/link0.obj", "not found"});
 }
 
 TEST(RobotInputs, SrdfPairsNamingUnknownLinksAreWarnedAbout) {

@@ -211,24 +211,61 @@ TEST(CliRobotPlan, IgnoredInputsAreRefused) {
           "no 'world' key");
 }
 
-// The mesh Panda has no spheres: refused, or planned without collision geometry on request.
-TEST(CliRobotPlan, UnspherizedRobotNeedsAllowUnspherized) {
+// The mesh Panda has no spheres: spherised automatically (cached), or planned without
+// collision geometry on request.
+TEST(CliRobotPlan, UnspherizedRobotIsSpherizedOrAllowedWithout) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir cache;
+  ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
   // With its SRDF: the request's group_name (panda_arm) is one of its groups.
   const std::string args = "plan --robot " +
                            shellQuote(testing::sharedData("robots/panda/panda.urdf")) + " --srdf " +
                            shellQuote(testing::sharedData("robots/panda/panda.srdf")) +
                            " --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
                            shellQuote(mbm("box/request0001.yaml")) + " --max-iterations 200";
-  const auto refused = runCli(args);
-  EXPECT_EQ(refused.status, 2) << refused.out << refused.err;
-  EXPECT_NE(refused.err.find("panda_link0"), std::string::npos) << refused.err;
-  EXPECT_NE(refused.err.find("--allow-unspherized"), std::string::npos) << refused.err;
+  const auto spherized = runCli(args + " --no-motion-performance");
+  EXPECT_EQ(spherized.status, 0) << spherized.out << spherized.err;
+  EXPECT_NE(spherized.err.find("spherized 11 links"), std::string::npos) << spherized.err;
+  EXPECT_NE(spherized.err.find("computed and cached"), std::string::npos) << spherized.err;
+  const auto again = runCli(args + " --no-motion-performance");
+  EXPECT_EQ(again.status, 0) << again.out << again.err;
+  EXPECT_NE(again.err.find("from the cache"), std::string::npos) << again.err;
   const auto allowed = runCli(args + " --allow-unspherized --no-motion-performance");
   EXPECT_EQ(allowed.status, 0) << allowed.out << allowed.err;
   EXPECT_NE(allowed.err.find("warning: "), std::string::npos) << allowed.err;
   EXPECT_NE(allowed.err.find("panda_link0"), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("not checked for collisions"), std::string::npos) << allowed.err;
+  ::unsetenv("JITSTAR_CACHE_DIR");
+}
+
+// The mesh Panda and the mesh-box-cylinder Baxter plan from their plain URDFs (and their
+// SRDFs, whose groups the requests name): no spherized URDF needed.
+TEST(CliRobotPlan, PlainUrdfsPlanWithoutASpherizedUrdf) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
+  JITSTAR_REQUIRE_SHARED("robots/baxter/baxter.urdf");
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir cache;
+  ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
+  const auto panda =
+      runCli("plan --robot " + shellQuote(testing::sharedData("robots/panda/panda.urdf")) +
+             " --srdf " + shellQuote(testing::sharedData("robots/panda/panda.srdf")) + " --scene " +
+             shellQuote(mbm("box/scene0001.yaml")) + " --request " +
+             shellQuote(mbm("box/request0001.yaml")) + " --time 1");
+  EXPECT_EQ(panda.status, 0) << panda.out << panda.err;
+  EXPECT_NE(panda.out.find("VALID"), std::string::npos) << panda.out;
+  const std::string baxter = "mbm/baxter/bookshelf_tall_both_arms_easy/";
+  if (testing::haveFile(testing::sharedData(baxter + "scene0001.yaml"))) {
+    const auto b = runCli(
+        "plan --robot " + shellQuote(testing::sharedData("robots/baxter/baxter.urdf")) +
+        " --srdf " + shellQuote(testing::sharedData("robots/baxter/baxter.srdf")) + " --scene " +
+        shellQuote(testing::sharedData(baxter + "scene0001.yaml")) + " --request " +
+        shellQuote(testing::sharedData(baxter + "request0001.yaml")) + " --time 1");
+    EXPECT_EQ(b.status, 0) << b.out << b.err;
+    EXPECT_NE(b.out.find("VALID"), std::string::npos) << b.out;
+    EXPECT_NE(b.err.find("spherized"), std::string::npos) << b.err;
+  }
+  ::unsetenv("JITSTAR_CACHE_DIR");
 }
 
 }  // namespace
