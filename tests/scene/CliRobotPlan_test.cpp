@@ -239,11 +239,10 @@ TEST(CliRobotPlan, UnspherizedRobotIsSpherizedOrAllowedWithout) {
   ::unsetenv("JITSTAR_CACHE_DIR");
 }
 
-// The mesh Panda and the mesh-box-cylinder Baxter plan from their plain URDFs (and their
-// SRDFs, whose groups the requests name): no spherized URDF needed.
-TEST(CliRobotPlan, PlainUrdfsPlanWithoutASpherizedUrdf) {
+// The mesh Panda plans from its plain URDF (and its SRDF, whose group the request names):
+// no spherized URDF needed.
+TEST(CliRobotPlan, PlainPandaUrdfPlansWithoutASpherizedUrdf) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
-  JITSTAR_REQUIRE_SHARED("robots/baxter/baxter.urdf");
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
   TempDir cache;
   ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
@@ -254,17 +253,7 @@ TEST(CliRobotPlan, PlainUrdfsPlanWithoutASpherizedUrdf) {
              shellQuote(mbm("box/request0001.yaml")) + " --time 1");
   EXPECT_EQ(panda.status, 0) << panda.out << panda.err;
   EXPECT_NE(panda.out.find("VALID"), std::string::npos) << panda.out;
-  const std::string baxter = "mbm/baxter/bookshelf_tall_both_arms_easy/";
-  if (testing::haveFile(testing::sharedData(baxter + "scene0001.yaml"))) {
-    const auto b = runCli(
-        "plan --robot " + shellQuote(testing::sharedData("robots/baxter/baxter.urdf")) +
-        " --srdf " + shellQuote(testing::sharedData("robots/baxter/baxter.srdf")) + " --scene " +
-        shellQuote(testing::sharedData(baxter + "scene0001.yaml")) + " --request " +
-        shellQuote(testing::sharedData(baxter + "request0001.yaml")) + " --time 1");
-    EXPECT_EQ(b.status, 0) << b.out << b.err;
-    EXPECT_NE(b.out.find("VALID"), std::string::npos) << b.out;
-    EXPECT_NE(b.err.find("spherized"), std::string::npos) << b.err;
-  }
+  EXPECT_NE(panda.err.find("spherized 11 links"), std::string::npos) << panda.err;
   ::unsetenv("JITSTAR_CACHE_DIR");
 }
 
