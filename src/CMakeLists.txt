@@ -75,6 +75,9 @@ add_library(jitstar_robot
   robot/RobotGeometry.cpp
   robot/RobotModel.cpp
   robot/SelfCollisionPairs.cpp
+  robot/SphereCache.cpp
+  robot/Spherize.cpp
+  robot/SpherizedUrdf.cpp
   robot/SrdfReader.cpp
   robot/UrdfCollisions.cpp
   robot/UrdfLoader.cpp

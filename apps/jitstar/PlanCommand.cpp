@@ -146,6 +146,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   plan.resolution = o.robot.resolution;
   plan.motionPerformance = o.robot.motionPerformance;
   plan.allowUnspherized = o.robot.allowUnspherized;
+  plan.packagePath = o.robot.packagePath;
   plan.goalAsPose = o.robot.goalAsPose;
   plan.meshCheck = o.robot.meshCheck;
   if (o.robot.meshCheck) plan.meshCheckStep = o.robot.meshStep;  // --mesh-step needs it

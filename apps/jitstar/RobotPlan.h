@@ -22,6 +22,7 @@ struct RobotPlanOptions {
   std::string view;                      ///< --view FILE.html (registered by the plan command)
   bool motionPerformance{true};          ///< off: --no-motion-performance
   bool allowUnspherized{false};          ///< --allow-unspherized (UrdfLoadOptions)
+  std::vector<std::string> packagePath;  ///< --package-path (UrdfLoadOptions)
   bool goalAsPose{false};                ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
   bool meshCheck{false};                 ///< --mesh-check (bench::PlanOptions::meshCheck)
   double meshStep{0.002};                ///< --mesh-step
@@ -30,7 +31,7 @@ struct RobotPlanOptions {
 };
 
 /** Adds --robot, --srdf, --scene, --request, --resolution, --no-motion-performance,
- *  --allow-unspherized, --goal-as-pose, --mesh-check, --mesh-step, --mesh-urdf; returns
+ *  --allow-unspherized, --package-path, --goal-as-pose, --mesh-check, --mesh-step, --mesh-urdf; returns
  *  the --robot option. */
 CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o);
 /** Prints the summary of a robot plan, writes its result JSON to out (unless empty) and

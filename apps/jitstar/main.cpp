@@ -72,6 +72,7 @@ int run(int argc, char** argv) {
     const Command plan = addPlanCommand(app);
     const Command bench = addBenchCommand(app);
     const Command srdf = addSrdfCommand(app);
+    const Command spherize = addSpherizeCommand(app);
     try {
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -88,6 +89,7 @@ int run(int argc, char** argv) {
     if (plan.app->parsed()) return plan.run();
     if (bench.app->parsed()) return bench.run();
     if (srdf.app->parsed()) return srdf.run();
+    if (spherize.app->parsed()) return spherize.run();
     std::cout << app.help();
     return 0;
   } catch (const UsageError& e) {

@@ -133,6 +133,8 @@ struct PlanOptions {
   std::string motionCheck{"certified"};
   bool motionPerformance{true};
   bool allowUnspherized{false};
+  /** Package folders for a URDF's `package://` mesh names (UrdfLoadOptions::packagePath). */
+  std::vector<std::string> packagePath;
   bool goalAsPose{false};  ///< plan to the pose of the request's joint goal (RobotPlanOptions)
   /** Checks the returned path against the robot's original collision geometry
    *  (MeshCheck.h, --mesh-check): the result's mesh_check. */

@@ -211,24 +211,50 @@ TEST(CliRobotPlan, IgnoredInputsAreRefused) {
           "no 'world' key");
 }
 
-// The mesh Panda has no spheres: refused, or planned without collision geometry on request.
-TEST(CliRobotPlan, UnspherizedRobotNeedsAllowUnspherized) {
+// The mesh Panda has no spheres: spherised automatically (cached), or planned without
+// collision geometry on request.
+TEST(CliRobotPlan, UnspherizedRobotIsSpherizedOrAllowedWithout) {
   JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
   JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir cache;
+  ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
   // With its SRDF: the request's group_name (panda_arm) is one of its groups.
   const std::string args = "plan --robot " +
                            shellQuote(testing::sharedData("robots/panda/panda.urdf")) + " --srdf " +
                            shellQuote(testing::sharedData("robots/panda/panda.srdf")) +
                            " --scene " + shellQuote(mbm("box/scene0001.yaml")) + " --request " +
                            shellQuote(mbm("box/request0001.yaml")) + " --max-iterations 200";
-  const auto refused = runCli(args);
-  EXPECT_EQ(refused.status, 2) << refused.out << refused.err;
-  EXPECT_NE(refused.err.find("panda_link0"), std::string::npos) << refused.err;
-  EXPECT_NE(refused.err.find("--allow-unspherized"), std::string::npos) << refused.err;
+  const auto spherized = runCli(args + " --no-motion-performance");
+  EXPECT_EQ(spherized.status, 0) << spherized.out << spherized.err;
+  EXPECT_NE(spherized.err.find("spherized 11 links"), std::string::npos) << spherized.err;
+  EXPECT_NE(spherized.err.find("computed and cached"), std::string::npos) << spherized.err;
+  const auto again = runCli(args + " --no-motion-performance");
+  EXPECT_EQ(again.status, 0) << again.out << again.err;
+  EXPECT_NE(again.err.find("from the cache"), std::string::npos) << again.err;
   const auto allowed = runCli(args + " --allow-unspherized --no-motion-performance");
   EXPECT_EQ(allowed.status, 0) << allowed.out << allowed.err;
   EXPECT_NE(allowed.err.find("warning: "), std::string::npos) << allowed.err;
   EXPECT_NE(allowed.err.find("panda_link0"), std::string::npos) << allowed.err;
+  EXPECT_NE(allowed.err.find("not checked for collisions"), std::string::npos) << allowed.err;
+  ::unsetenv("JITSTAR_CACHE_DIR");
+}
+
+// The mesh Panda plans from its plain URDF (and its SRDF, whose group the request names):
+// no spherized URDF needed.
+TEST(CliRobotPlan, PlainPandaUrdfPlansWithoutASpherizedUrdf) {
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
+  JITSTAR_REQUIRE_SHARED("mbm/panda/box/scene0001.yaml");
+  TempDir cache;
+  ::setenv("JITSTAR_CACHE_DIR", cache.path().c_str(), 1);
+  const auto panda =
+      runCli("plan --robot " + shellQuote(testing::sharedData("robots/panda/panda.urdf")) +
+             " --srdf " + shellQuote(testing::sharedData("robots/panda/panda.srdf")) + " --scene " +
+             shellQuote(mbm("box/scene0001.yaml")) + " --request " +
+             shellQuote(mbm("box/request0001.yaml")) + " --time 1");
+  EXPECT_EQ(panda.status, 0) << panda.out << panda.err;
+  EXPECT_NE(panda.out.find("VALID"), std::string::npos) << panda.out;
+  EXPECT_NE(panda.err.find("spherized 11 links"), std::string::npos) << panda.err;
+  ::unsetenv("JITSTAR_CACHE_DIR");
 }
 
 }  // namespace

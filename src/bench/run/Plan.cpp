@@ -199,6 +199,7 @@ RobotModel loadRobot(const PlanOptions& o) {
   UrdfLoadOptions load;
   load.allowUnspherized = o.allowUnspherized;
   load.autoSelfCollisionPairs = true;  // used without an SRDF only
+  load.packagePath = o.packagePath;
   return RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
 }
 
