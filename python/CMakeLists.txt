@@ -1,7 +1,7 @@
 # The Python module `jitstar`: the extension jitstar._jitstar (pybind11) and the package
 # python/jitstar, laid out in the build tree as build/python/jitstar (PYTHONPATH=build/python)
 # and installed under PREFIX/lib/python3/dist-packages/jitstar.
-pybind11_add_module(jitstar_python MODULE NO_EXTRAS src/module.cpp)
+pybind11_add_module(jitstar_python MODULE NO_EXTRAS src/module.cpp src/Trajectory.cpp)
 set_target_properties(jitstar_python PROPERTIES
   OUTPUT_NAME _jitstar
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/jitstar)

@@ -62,6 +62,9 @@ add_library(jitstar_robot
   motion/PoseGoal.cpp
   motion/RobotManipulability.cpp
   motion/SegmentDistance.cpp
+  motion/Trajectory.cpp
+  motion/TrajectoryLimits.cpp
+  motion/TrajectoryYaml.cpp
   robot/ArmKinematics.cpp
   robot/DhLoader.cpp
   robot/InputFile.cpp

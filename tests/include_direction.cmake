@@ -9,7 +9,8 @@ set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedOb
                  MotionCertification ParamSpec Problem)
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
-                  MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotProblem Scene)
+                  MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotProblem Scene
+                  Trajectory)
 set(bench_headers Bench Cluster GitCommit Plan RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)

@@ -106,14 +106,17 @@ bool robotIsFile(const RobotPlanOptions& o) { return o.given() && !RobotModel::i
 void checkOutputs(const CLI::App& app, const PlanOptions& o) {
   requireNonEmpty(app, "--out", o.out);
   requireNonEmpty(app, "--view", o.robot.view);
+  requireNonEmpty(app, "--trajectory", o.robot.trajectory);
+  requireNonEmpty(app, "--joint-limits", o.robot.jointLimits);
   const std::vector<std::pair<const char*, std::string>> inputs = {
+      {"--joint-limits", o.robot.jointLimits},
       {"--problem", o.problemFile},
       {"--robot", robotIsFile(o.robot) ? o.robot.robot : std::string()},
       {"--srdf", o.robot.srdf},
       {"--scene", o.robot.scene},
       {"--request", o.robot.request}};
-  const std::vector<std::pair<const char*, std::string>> outputs = {{"--out", o.out},
-                                                                    {"--view", o.robot.view}};
+  const std::vector<std::pair<const char*, std::string>> outputs = {
+      {"--out", o.out}, {"--view", o.robot.view}, {"--trajectory", o.robot.trajectory}};
   for (const auto& [option, path] : outputs) {
     if (path.empty()) continue;
     for (const auto& [input, inputPath] : inputs) {
@@ -124,8 +127,14 @@ void checkOutputs(const CLI::App& app, const PlanOptions& o) {
     }
     checkOutputFile(path, option);
   }
-  if (!o.out.empty() && !o.robot.view.empty() && sameFile(o.out, o.robot.view)) {
-    throw UsageError("--out and --view name the same file '" + printable(o.out) + "'");
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const std::string& a = outputs[i].second;
+      if (!a.empty() && !outputs[j].second.empty() && sameFile(a, outputs[j].second)) {
+        throw UsageError(std::string(outputs[i].first) + " and " + outputs[j].first +
+                         " name the same file '" + printable(a) + "'");
+      }
+    }
   }
 }
 
@@ -134,6 +143,7 @@ int runPlan(const CLI::App& app, PlanOptions& o) {
   // OMPL's and urdfdom's messages go to the verbose output, not before the error line.
   routeLibraryMessages(o.verbose);
   checkOutputs(app, o);
+  checkTrajectoryOptions(o.robot);
   bench::PlanOptions plan;
   plan.problemFile = o.problemFile;
   plan.type = o.type;

@@ -21,6 +21,7 @@
 #include "jitstar/RobotRun.h"
 #include "jitstar/Run.h"
 #include "jitstar/Scene.h"
+#include "jitstar/Trajectory.h"
 #include "jitstar/View.h"
 
 namespace jitstar::cli {
@@ -64,10 +65,118 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
       "and 1e-3 rad) instead: the goal configuration is found by IK and, with the "
       "motion-performance module, the null-space goal optimisation, never worse "
       "conditioned than the given goal");
-  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose}) {
+  auto* trajectory = app.add_option(
+      "--trajectory", o.trajectory,
+      "Write the path timed for execution as a moveit_msgs/RobotTrajectory YAML file: "
+      "corners blended within 0.01 rad of the path, time-optimal under the joints' velocity "
+      "(URDF) and acceleration limits, sampled every 0.01 s, at rest at both ends");
+  auto* limits = app.add_option(
+      "--joint-limits", o.jointLimits,
+      "MoveIt joint_limits.yaml with the joints' max_velocity and max_acceleration (with "
+      "--trajectory; default: the URDF's velocities and 1 rad/s^2)");
+  auto* vs = app.add_option("--velocity-scaling", o.velocityScaling,
+                            "Scale the velocity limits, in (0, 1] (with --trajectory; "
+                            "default: the limits file's default_velocity_scaling_factor, else 1)");
+  auto* as = app.add_option(
+      "--acceleration-scaling", o.accelerationScaling,
+      "Scale the acceleration limits, in (0, 1] (with --trajectory; default: the limits "
+      "file's default_acceleration_scaling_factor, else 1)");
+  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, asPose, trajectory}) {
     opt->needs(robot);
   }
+  for (auto* opt : {limits, vs, as}) opt->needs(trajectory);
   return robot;
+}
+
+namespace {
+
+JointLimitsFile trajectoryLimitsFile(const RobotPlanOptions& o) {
+  try {
+    return o.jointLimits.empty() ? JointLimitsFile{} : loadJointLimits(o.jointLimits);
+  } catch (const TrajectoryError& e) {
+    throw UsageError(std::string("--joint-limits: ") + e.what());
+  }
+}
+
+TrajectoryLimits limitsFor(const RobotPlanOptions& o, const RobotModel& robot,
+                           const JointLimitsFile& file) {
+  try {
+    return trajectoryLimits(trajectoryJoints(robot), file, o.velocityScaling,
+                            o.accelerationScaling);
+  } catch (const TrajectoryError& e) {
+    throw UsageError(std::string("--trajectory: ") + e.what());
+  }
+}
+
+/** The path timed: blended, unless the blended samples fail the path's motion check;
+ *  then exactly along the path, at rest at each waypoint. */
+struct TimedPath {
+  Trajectory trajectory;
+  double lowerBound{0.0};
+  double deviation{0.0};
+  bool blended{true};
+  std::string blendRejected;  ///< why the blended trajectory was not kept
+};
+
+TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& details) {
+  const RobotModel& robot = *details.instance.robot;
+  const TrajectoryLimits limits = limitsFor(o, robot, trajectoryLimitsFile(o));
+  const std::vector<std::vector<double>>& waypoints = details.run.record.path;
+  Eigen::MatrixXd path(static_cast<Eigen::Index>(waypoints.size()),
+                       static_cast<Eigen::Index>(robot.dof()));
+  for (std::size_t r = 0; r < waypoints.size(); ++r) {
+    for (std::size_t c = 0; c < waypoints[r].size(); ++c) {
+      path(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = waypoints[r][c];
+    }
+  }
+  TimedPath out;
+  out.trajectory = timeParameterize(path, limits);
+  // The samples, joined by straight motions, pass the path's own check.
+  const RobotProblem& problem = details.instance.problem;
+  std::vector<std::vector<double>> samples;
+  for (Eigen::Index k = 0; k < out.trajectory.positions.rows(); ++k) {
+    const Eigen::VectorXd q = out.trajectory.positions.row(k).transpose();
+    samples.emplace_back(q.data(), q.data() + q.size());
+  }
+  const RobotPathCheck check =
+      validateRobotPath(*problem.checker, problem.query, samples, problem.motionCheck);
+  if (!check.valid) {
+    out.blended = false;
+    out.blendRejected = check.reason;
+    TrajectoryOptions stop;
+    stop.blending = TrajectoryBlending::Stop;
+    out.trajectory = timeParameterize(path, limits, stop);
+  }
+  out.deviation = pathDeviation(path, out.trajectory.positions);
+  out.lowerBound = trajectoryLowerBound(path, limits, out.blended ? kDefaultMaxDeviation : 0.0);
+  return out;
+}
+
+}  // namespace
+
+void checkTrajectoryOptions(const RobotPlanOptions& o) {
+  if (o.trajectory.empty()) return;
+  const JointLimitsFile file = trajectoryLimitsFile(o);
+  std::optional<RobotModel> robot;
+  try {
+    UrdfLoadOptions load;
+    load.allowUnspherized = o.allowUnspherized;
+    robot = RobotModel::isPreset(o.robot) ? RobotModel::preset(o.robot)
+                                          : RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
+  } catch (const std::exception&) {
+    // The plan reports a robot that does not load; the scalings are checked alone.
+  }
+  if (robot) {
+    limitsFor(o, *robot, file);
+  } else {
+    try {
+      TrajectoryJoints none;
+      none.velocityLimits.resize(0);
+      trajectoryLimits(none, {}, o.velocityScaling, o.accelerationScaling);
+    } catch (const TrajectoryError& e) {
+      throw UsageError(std::string("--trajectory: ") + e.what());
+    }
+  }
 }
 
 int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
@@ -139,6 +248,26 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
     }
   }
 
+  if (!o.trajectory.empty() && bench::solved(r)) {
+    const TimedPath timed = timePath(o, details);
+    const Trajectory& t = timed.trajectory;
+    os << "trajectory:       " << t.duration() << " s";
+    if (timed.lowerBound > 0.0) {
+      os << " (" << t.duration() / timed.lowerBound << " x the lower bound " << timed.lowerBound
+         << " s)";
+    }
+    os << ", " << t.time.size() << " points, ";
+    if (timed.blended) {
+      os << "corners blended, max deviation " << timed.deviation << " rad\n";
+    } else {
+      os << "at rest at each waypoint (the blended samples failed the motion check: "
+         << timed.blendRejected << ")\n";
+    }
+    writeFileAtomically(o.trajectory, trajectoryYaml(t));
+  } else if (!o.trajectory.empty()) {
+    std::cerr << "note: no exact path, so no trajectory written to '" << printable(o.trajectory)
+              << "'\n";
+  }
   if (!out.empty()) writeFileAtomically(out, formatJson(result.json));
   if (!o.view.empty() && !r.path.empty()) {
     PathViewOptions view;

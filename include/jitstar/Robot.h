@@ -68,6 +68,7 @@ class RobotModel {
     int coordinate{-1};             ///< index into q, -1 when not a state coordinate
     double fixedValue{0.0};         ///< joint value used when coordinate == -1
     double lower{0.0}, upper{0.0};  ///< joint limits (movable joints)
+    double velocity{0.0};           ///< velocity limit (URDF <limit velocity>); 0: none
     /** A URDF <mimic> joint: never a state coordinate, its value is mimicMultiplier *
      *  (the value of joint mimicJoint) + mimicOffset. Empty: an ordinary joint. */
     std::string mimicJoint;
@@ -127,6 +128,9 @@ class RobotModel {
   const std::vector<std::string>& jointNames() const { return jointNames_; }  ///< q order
   const Eigen::VectorXd& lowerLimits() const { return lower_; }
   const Eigen::VectorXd& upperLimits() const { return upper_; }
+  /** Velocity limits per coordinate (q order): the URDF's <limit velocity=...> as given
+   *  (rad/s or m/s), 0 where the description gives none (DH tables). */
+  Eigen::VectorXd velocityLimits() const;
   const ArmSpec& arm(std::size_t arm) const;
   /** Indices into q of the arm's joints, base to tip. */
   std::vector<std::size_t> armJoints(std::size_t arm) const;

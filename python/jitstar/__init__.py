@@ -8,6 +8,9 @@ campaigns as functions with the CLI's options as keyword arguments.
 - ``bench(**options)``: a campaign, as ``jitstar bench`` (``out`` is required); returns
   the rows of its ``kpi.csv`` as dicts.
 - ``planners()``: the planners' names.
+- ``trajectory(robot, path, ...)``: a path timed for execution, as ``jitstar plan
+  --trajectory`` times it: ``time``, ``positions``, ``velocities``, ``accelerations``
+  as NumPy arrays.
 
 Bad input (an unknown keyword, a wrong type, a value the CLI refuses) raises ValueError
 with the CLI's message. The GIL is released while planning and benchmarking; Ctrl-C stops
@@ -22,7 +25,7 @@ from . import _jitstar
 __version__ = _jitstar.__version__
 version = _jitstar.version
 
-__all__ = ["plan", "problem", "bench", "planners", "__version__", "version"]
+__all__ = ["plan", "problem", "bench", "planners", "trajectory", "__version__", "version"]
 
 _KPI_INTEGERS = {"runs"}
 _KPI_TEXT = {"problem", "planner"}
@@ -45,6 +48,34 @@ def plan(**options):
 def problem(**options):
     """A generated problem as a dict (``jitstar problem``): ``type``, ``dim``, ``seed``."""
     return _jitstar.problem(**options)
+
+
+def trajectory(robot, path, velocity_scaling=None, acceleration_scaling=None,
+               joint_limits=None, blending="blend", max_deviation=0.01, sample_period=0.01,
+               srdf=""):
+    """Times ``path`` (an (N, dof) array of waypoints in the robot's joint order) for
+    execution, as ``jitstar plan --trajectory`` does.
+
+    ``robot``: a preset name ("panda", "baxter", "two-pandas") or a URDF file (``srdf``
+    optional), or a robot object with ``joint_names``, ``velocity_limits`` (and
+    optionally ``has_joint(name)``). Limits: the URDF's velocities, accelerations
+    from ``joint_limits`` (a MoveIt joint_limits.yaml) or 1 rad/s^2, times
+    ``velocity_scaling`` and ``acceleration_scaling`` (in (0, 1]; None: the file's
+    default_*_scaling_factor, else 1). ``blending``: "blend" (corners blended within
+    ``max_deviation`` rad of the path, the default) or "stop" (exactly along the path,
+    at rest at each waypoint). Samples every ``sample_period`` seconds, and one at the
+    end, at rest at the path's last waypoint.
+
+    Returns a dict: ``time`` (samples), ``positions``, ``velocities``,
+    ``accelerations`` (samples x dof), ``joint_names``, ``max_velocity`` and
+    ``max_acceleration`` (the limits used) and ``lower_bound`` (seconds no trajectory
+    within the deviation can beat). Bad input raises ValueError.
+    """
+    return _jitstar.trajectory(robot, path, velocity_scaling=velocity_scaling,
+                               acceleration_scaling=acceleration_scaling,
+                               joint_limits=None if joint_limits is None else _os.fspath(joint_limits),
+                               blending=blending, max_deviation=max_deviation,
+                               sample_period=sample_period, srdf=_os.fspath(srdf))
 
 
 def planners():

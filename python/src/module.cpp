@@ -496,6 +496,8 @@ std::string bench(const py::kwargs& kwargs) {
 
 }  // namespace
 
+void bindTrajectory(py::module_& m);  // python/src/Trajectory.cpp
+
 PYBIND11_MODULE(_jitstar, m) {
   m.doc() = "JIT* motion planning: plans, problems and benchmark campaigns";
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -526,6 +528,7 @@ PYBIND11_MODULE(_jitstar, m) {
   m.def("problem", &problem, "Generates a problem, as `jitstar problem`.");
   m.def("bench", &bench, "Runs a campaign, as `jitstar bench`; returns its folder.");
   m.def("planners", &jitstar::plannerNames, "The names of the planners.");
+  bindTrajectory(m);
   m.attr("__version__") = jitstar::projectVersion();
   m.attr("version") = "jitstar " + jitstar::projectVersion() + " (commit " + jitstar::gitCommit() +
                       ", OMPL " + jitstar::omplVersion() + ")";

@@ -62,6 +62,14 @@ bool RobotModel::withinLimits(const Eigen::VectorXd& q) const {
   return true;
 }
 
+Eigen::VectorXd RobotModel::velocityLimits() const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(dof()));
+  for (const Link& l : links_) {
+    if (l.coordinate >= 0) v[l.coordinate] = l.velocity;
+  }
+  return v;
+}
+
 std::size_t RobotModel::linkIndex(const std::string& name) const {
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (links_[i].name == name) return i;

@@ -58,10 +58,12 @@ void addLink(const urdf::LinkConstSharedPtr& ul, int parent,
         if (j->type == urdf::Joint::CONTINUOUS) {
           l.lower = -M_PI;
           l.upper = M_PI;
+          if (j->limits) l.velocity = j->limits->velocity;
           continuous.push_back("'" + j->name + "'");
         } else if (j->limits) {
           l.lower = j->limits->lower;
           l.upper = j->limits->upper;
+          l.velocity = j->limits->velocity;
         } else {
           throw RobotError("joint '" + j->name + "' has no <limit>");
         }
