@@ -46,8 +46,9 @@ double expectValid(const Eigen::MatrixXd& path, const TrajectoryLimits& limits, 
   EXPECT_EQ(t.positions.cols(), path.cols());
   EXPECT_EQ(t.time.front(), 0.0);
   for (Eigen::Index k = 0; k < n; ++k) {
-    if (k > 0)
+    if (k > 0) {
       EXPECT_GT(t.time[static_cast<std::size_t>(k)], t.time[static_cast<std::size_t>(k - 1)]);
+    }
     for (Eigen::Index i = 0; i < path.cols(); ++i) {
       EXPECT_LE(std::abs(t.velocities(k, i)), limits.maxVelocity[i] * (1 + 1e-6))
           << "sample " << k << " joint " << i;
@@ -135,22 +136,30 @@ TEST(Trajectory, BlendedCornersStayWithinTheDeviationAndTheLimits) {
   const Eigen::MatrixXd path =
       rows({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.2, 1.1, 0.9}, {0.2, 1.1, 0.0}});
   const TrajectoryLimits limits = limitsOf({1.0, 0.7, 1.5}, {2.0, 1.0, 3.0});
+  // Stopping at each waypoint: exactly along the path, the closed-form profiles.
+  TrajectoryOptions stop;
+  stop.blending = TrajectoryBlending::Stop;
+  const Trajectory exact = timeParameterize(path, limits, stop);
+  expectValid(path, limits, exact, 0.0);
+  double previous = exact.duration();
   for (const double deviation : {0.0, 0.001, 0.01, 0.1}) {
     TrajectoryOptions o;
     o.maxDeviation = deviation;
     const Trajectory t = timeParameterize(path, limits, o);
     const double measured = expectValid(path, limits, t, deviation);
-    if (deviation > 0.0) EXPECT_GT(measured, 0.2 * deviation) << "the corners are blended";
-    const double bound = trajectoryLowerBound(path, limits, deviation);
-    EXPECT_GE(t.duration(), bound);
-    EXPECT_LE(t.duration(), 1.5 * bound) << "deviation " << deviation;
+    if (deviation > 0.0) {
+      EXPECT_GT(measured, 0.2 * deviation) << "the corners are blended";
+    }
+    EXPECT_GE(t.duration(), trajectoryLowerBound(path, limits, deviation));
+    if (deviation == 0.0) {
+      // Stopped at every corner too: the grid's timing is the closed form's, nearly.
+      EXPECT_NEAR(t.duration(), exact.duration(), 1e-3 * exact.duration());
+    } else {
+      // A wider blend is faster (these corners are all turns of 60 degrees or more).
+      EXPECT_LT(t.duration(), previous) << "deviation " << deviation;
+    }
+    previous = t.duration();
   }
-  // Stopping at each waypoint is exact and slower.
-  TrajectoryOptions stop;
-  stop.blending = TrajectoryBlending::Stop;
-  const Trajectory exact = timeParameterize(path, limits, stop);
-  expectValid(path, limits, exact, 0.0);
-  EXPECT_GT(exact.duration(), timeParameterize(path, limits).duration());
 }
 
 TEST(Trajectory, ReversalsAndRandomPathsMeetEveryLimit) {
