@@ -108,14 +108,15 @@ TrajectoryLimits limitsFor(const RobotPlanOptions& o, const RobotModel& robot,
   }
 }
 
-/** The path timed: blended, unless the blended samples fail the path's motion check;
- *  then exactly along the path, at rest at each waypoint. */
+/** The path timed: blended within kDefaultMaxDeviation, else (when those samples fail
+ *  the path's motion check) within a tenth of it, else exactly along the path, at rest at
+ *  each waypoint. */
 struct TimedPath {
   Trajectory trajectory;
   double lowerBound{0.0};
-  double deviation{0.0};
-  bool blended{true};
-  std::string blendRejected;  ///< why the blended trajectory was not kept
+  double tolerance{0.0};  ///< the deviation allowed; 0: at rest at each waypoint
+  double deviation{0.0};  ///< measured
+  std::string rejected;   ///< why a wider blend was not kept
 };
 
 TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& details) {
@@ -130,25 +131,30 @@ TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& det
     }
   }
   TimedPath out;
-  out.trajectory = timeParameterize(path, limits);
-  // The samples, joined by straight motions, pass the path's own check.
   const RobotProblem& problem = details.instance.problem;
-  std::vector<std::vector<double>> samples;
-  for (Eigen::Index k = 0; k < out.trajectory.positions.rows(); ++k) {
-    const Eigen::VectorXd q = out.trajectory.positions.row(k).transpose();
-    samples.emplace_back(q.data(), q.data() + q.size());
-  }
-  const RobotPathCheck check =
-      validateRobotPath(*problem.checker, problem.query, samples, problem.motionCheck);
-  if (!check.valid) {
-    out.blended = false;
-    out.blendRejected = check.reason;
-    TrajectoryOptions stop;
-    stop.blending = TrajectoryBlending::Stop;
-    out.trajectory = timeParameterize(path, limits, stop);
+  for (const double tolerance : {kDefaultMaxDeviation, 0.1 * kDefaultMaxDeviation, 0.0}) {
+    TrajectoryOptions options;
+    options.maxDeviation = tolerance;
+    if (tolerance == 0.0) options.blending = TrajectoryBlending::Stop;
+    out.trajectory = timeParameterize(path, limits, options);
+    out.tolerance = tolerance;
+    if (tolerance == 0.0) break;  // along the checked path itself
+    // The samples, joined by straight motions, pass the path's own check.
+    std::vector<std::vector<double>> samples;
+    for (Eigen::Index k = 0; k < out.trajectory.positions.rows(); ++k) {
+      const Eigen::VectorXd q = out.trajectory.positions.row(k).transpose();
+      samples.emplace_back(q.data(), q.data() + q.size());
+    }
+    const RobotPathCheck check =
+        validateRobotPath(*problem.checker, problem.query, samples, problem.motionCheck);
+    if (check.valid) break;
+    if (out.rejected.empty()) {
+      out.rejected = "blended within " + formatNumber(tolerance) +
+                     " rad failed the motion check (" + check.reason + ")";
+    }
   }
   out.deviation = pathDeviation(path, out.trajectory.positions);
-  out.lowerBound = trajectoryLowerBound(path, limits, out.blended ? kDefaultMaxDeviation : 0.0);
+  out.lowerBound = trajectoryLowerBound(path, limits, out.tolerance);
   return out;
 }
 
@@ -257,12 +263,14 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
          << " s)";
     }
     os << ", " << t.time.size() << " points, ";
-    if (timed.blended) {
-      os << "corners blended, max deviation " << timed.deviation << " rad\n";
+    if (timed.tolerance > 0.0) {
+      os << "corners blended within " << timed.tolerance << " rad (max deviation "
+         << timed.deviation << " rad)";
     } else {
-      os << "at rest at each waypoint (the blended samples failed the motion check: "
-         << timed.blendRejected << ")\n";
+      os << "at rest at each waypoint";
     }
+    if (!timed.rejected.empty()) os << "; the samples " << timed.rejected;
+    os << "\n";
     writeFileAtomically(o.trajectory, trajectoryYaml(t));
   } else if (!o.trajectory.empty()) {
     std::cerr << "note: no exact path, so no trajectory written to '" << printable(o.trajectory)

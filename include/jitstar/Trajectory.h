@@ -87,8 +87,10 @@ TrajectoryLimits trajectoryLimits(const TrajectoryJoints& joints, const JointLim
 
 /** How the path's interior waypoints are passed. */
 enum class TrajectoryBlending {
-  /** Circular blends at the corners, at most maxDeviation from the path; time-optimal
-   *  along the blended path (up to its discretisation). The default. */
+  /** At most maxDeviation from the path: waypoints within half of it of the chord that
+   *  skips them are dropped (Douglas-Peucker), the corners left are blended by circular
+   *  arcs within the other half; time-optimal along the blended path (up to its
+   *  discretisation). The default. */
   Blend,
   /** Exactly along the path, at rest at every waypoint: each segment's time-optimal
    *  trapezoidal (or triangular) profile, in closed form. */

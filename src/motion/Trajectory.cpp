@@ -1,9 +1,11 @@
 // Time-optimal timing along a joint-space path.
 //
-// The path: straight segments between the waypoints, each interior corner replaced by a
-// circular arc tangent to both segments (Kunz and Stilman, "Time-Optimal Trajectory
+// The path: waypoints that lie within half the deviation of the chord that skips them
+// dropped (Douglas-Peucker), then straight segments between the waypoints left, each
+// interior corner replaced by a circular arc tangent to both segments (Kunz and
+// Stilman, "Time-Optimal Trajectory
 // Generation for Path Following with Bounded Acceleration and Velocity", RSS 2012): the
-// arc's distance from the corner is at most the deviation, and it takes at most half of
+// arc's distance from the corner is at most the other half, and it takes at most half of
 // each segment, so blends never overlap. A reversal (or a deviation of 0) leaves the corner
 // unblended: the trajectory stops there.
 //
@@ -105,6 +107,47 @@ std::vector<Eigen::VectorXd> distinctWaypoints(const Eigen::MatrixXd& path) {
   // The last waypoint exactly (a last one within kSameWaypoint replaces its neighbour).
   w.back() = path.row(path.rows() - 1).transpose();
   return w;
+}
+
+/** Distance of q from the segment a-b. */
+double segmentDistance(const Eigen::VectorXd& q, const Eigen::VectorXd& a,
+                       const Eigen::VectorXd& b) {
+  const Eigen::VectorXd d = b - a;
+  const double dd = d.squaredNorm();
+  const double t = dd > 0.0 ? std::clamp((q - a).dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (q - a - t * d).norm();
+}
+
+/** The waypoints of w that Douglas-Peucker keeps at tolerance eps: every dropped waypoint
+ *  is within eps of the chord that replaces it, so the chord's capsule (convex) holds the
+ *  path between its ends; the path's projection onto the chord covers it, so every point
+ *  of the chord is within eps of the path as well. */
+std::vector<Eigen::VectorXd> simplified(const std::vector<Eigen::VectorXd>& w, double eps) {
+  std::vector<bool> keep(w.size(), false);
+  keep.front() = keep.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> open{{0, w.size() - 1}};
+  while (!open.empty()) {
+    const auto [i, j] = open.back();
+    open.pop_back();
+    double worst = -1.0;
+    std::size_t at = i;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const double d = segmentDistance(w[k], w[i], w[j]);
+      if (d > worst) {
+        worst = d;
+        at = k;
+      }
+    }
+    if (at == i || worst <= eps) continue;
+    keep[at] = true;
+    open.emplace_back(i, at);
+    open.emplace_back(at, j);
+  }
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    if (keep[k]) out.push_back(w[k]);
+  }
+  return out;
 }
 
 /** The blended path through w (at least two waypoints); deviation 0: no blends. */
@@ -447,7 +490,12 @@ Trajectory timeParameterize(const Eigen::MatrixXd& path, const TrajectoryLimits&
     return out;
   }
   const bool blend = options.blending == TrajectoryBlending::Blend;
-  const Path p = blendedPath(w, blend ? options.maxDeviation : 0.0);
+  // Blend: half the deviation for dropping waypoints whose corners are needless, half for
+  // the blends of the corners kept.
+  const Path p =
+      blend && options.maxDeviation > 0.0
+          ? blendedPath(simplified(w, 0.5 * options.maxDeviation), 0.5 * options.maxDeviation)
+          : blendedPath(w, blend ? options.maxDeviation : 0.0);
   std::vector<Piece> pieces =
       blend ? Timing(p, limits, options.pathStep).pieces() : stopPieces(p, limits);
   const Sampler sampler{p, pieces};

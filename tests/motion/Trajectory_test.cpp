@@ -162,6 +162,24 @@ TEST(Trajectory, BlendedCornersStayWithinTheDeviationAndTheLimits) {
   }
 }
 
+// Planned paths have many waypoints on nearly straight stretches: their corners are
+// dropped within half the deviation instead of each slowing the motion down.
+TEST(Trajectory, DenseNearlyStraightWaypointsAreNotSlowCorners) {
+  const int n = 201;
+  Eigen::MatrixXd path(n, 2);
+  for (int k = 0; k < n; ++k) {
+    // 2 rad along joint 0, waypoints 0.01 rad apart, joint 1 zigzagging by 0.002 rad: each
+    // corner turns by some 0.4 rad.
+    path(k, 0) = 0.01 * k;
+    path(k, 1) = (k % 2 == 1 && k + 1 < n) ? 0.002 : 0.0;
+  }
+  const TrajectoryLimits limits = limitsOf({1.0, 1.0}, {1.0, 1.0});
+  const Trajectory t = timeParameterize(path, limits);
+  expectValid(path, limits, t, kDefaultMaxDeviation);
+  const double bound = trajectoryLowerBound(path, limits, kDefaultMaxDeviation);
+  EXPECT_LE(t.duration(), 1.1 * bound);
+}
+
 TEST(Trajectory, ReversalsAndRandomPathsMeetEveryLimit) {
   // A reversal is stopped at, not blended.
   const Eigen::MatrixXd back = rows({{0, 0}, {1, 0}, {0.5, 0}});
