@@ -109,8 +109,8 @@ TrajectoryLimits limitsFor(const RobotPlanOptions& o, const RobotModel& robot,
 }
 
 /** The path timed: blended within kDefaultMaxDeviation, else (when those samples fail
- *  the path's motion check) within a tenth of it, else exactly along the path, at rest at
- *  each waypoint. */
+ *  the path's motion check: a planned path may pass obstacles closely) within a tenth and
+ *  a hundredth of it, else exactly along the path, at rest at each waypoint. */
 struct TimedPath {
   Trajectory trajectory;
   double lowerBound{0.0};
@@ -132,7 +132,8 @@ TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& det
   }
   TimedPath out;
   const RobotProblem& problem = details.instance.problem;
-  for (const double tolerance : {kDefaultMaxDeviation, 0.1 * kDefaultMaxDeviation, 0.0}) {
+  for (const double tolerance :
+       {kDefaultMaxDeviation, 0.1 * kDefaultMaxDeviation, 0.01 * kDefaultMaxDeviation, 0.0}) {
     TrajectoryOptions options;
     options.maxDeviation = tolerance;
     if (tolerance == 0.0) options.blending = TrajectoryBlending::Stop;
@@ -148,10 +149,8 @@ TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& det
     const RobotPathCheck check =
         validateRobotPath(*problem.checker, problem.query, samples, problem.motionCheck);
     if (check.valid) break;
-    if (out.rejected.empty()) {
-      out.rejected = "blended within " + formatNumber(tolerance) +
-                     " rad failed the motion check (" + check.reason + ")";
-    }
+    out.rejected += (out.rejected.empty() ? "blended within " : ", within ") +
+                    formatNumber(tolerance) + " rad failed the motion check (" + check.reason + ")";
   }
   out.deviation = pathDeviation(path, out.trajectory.positions);
   out.lowerBound = trajectoryLowerBound(path, limits, out.tolerance);

@@ -1,6 +1,8 @@
 """jitstar.trajectory: a planned path timed within the limits, at rest at both ends, and
 the same trajectory as `jitstar plan --trajectory` writes."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -60,9 +62,12 @@ def test_trajectory_matches_the_cli(panda, cli, tmp_path):
                        request=box / "request0001.yaml", max_iterations=3000)
     file = tmp_path / "trajectory.yaml"
     proc = run_cli(cli, *args, "--trajectory", file)
-    assert "trajectory:" in proc.stdout
+    line = next(l for l in proc.stdout.splitlines() if l.startswith("trajectory:"))
+    # The CLI checks the samples against the scene and blends less where they collide.
+    match = re.search(r"corners blended within ([0-9.e+-]+) rad", line)
+    options = {"max_deviation": float(match.group(1))} if match else {"blending": "stop"}
     points = yaml.safe_load(file.read_text())["joint_trajectory"]["points"]
-    t = jitstar.trajectory(panda, out["path"])
+    t = jitstar.trajectory(panda, out["path"], **options)
     assert len(points) == len(t["time"])
     assert np.allclose([p["positions"] for p in points], t["positions"], atol=1e-12)
 

@@ -532,7 +532,11 @@ Trajectory timeParameterize(const Eigen::MatrixXd& path, const TrajectoryLimits&
     out.positions.row(last) = path.row(path.rows() - 1);
     out.velocities.row(last).setZero();
     out.accelerations.row(last).setZero();
-    if (ratio <= 1.0 + 1e-12 || round == 20) break;
+    if (ratio <= 1.0 + 1e-12) break;
+    if (round == 20) {
+      throw std::logic_error("trajectory timing: the samples still exceed the limits by a factor " +
+                             std::to_string(ratio));
+    }
     const double lambda = ratio * (1.0 + 1e-9);
     stretch(pieces, lambda);
     out.timeStretch *= lambda;
