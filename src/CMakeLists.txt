@@ -66,6 +66,9 @@ add_library(jitstar_robot
   motion/PoseGoal.cpp
   motion/RobotManipulability.cpp
   motion/SegmentDistance.cpp
+  motion/Trajectory.cpp
+  motion/TrajectoryLimits.cpp
+  motion/TrajectoryYaml.cpp
   robot/ArmKinematics.cpp
   robot/DhLoader.cpp
   robot/GeneratedSrdf.cpp

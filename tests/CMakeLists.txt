@@ -3,7 +3,7 @@ include(GoogleTest)
 file(GLOB_RECURSE JITSTAR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(jitstar_tests ${JITSTAR_TEST_SOURCES})
 target_include_directories(jitstar_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/src/planner)
-target_link_libraries(jitstar_tests PRIVATE jitstar GTest::gtest GTest::gtest_main Boost::boost)
+target_link_libraries(jitstar_tests PRIVATE jitstar GTest::gtest GTest::gtest_main Boost::boost yaml-cpp)
 # urdfdom and Orocos KDL (a test-only dependency: scripts/deps.sh installs it; without it
 # the KDL test skips) for the independent forward kinematics of bench/Planning_test.cpp.
 target_include_directories(jitstar_tests SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -10,7 +10,8 @@ set(core_headers BatchValidity DataFiles Files JITstar JsonInput LengthBoundedOb
 set(planners_headers Planners)
 set(robot_headers CollisionChecker DangerField ManipulabilityObjective MotionPerformance
                   MeshCheck MotionRequest OmplCheckers PoseGoal ReferenceCheck Robot RobotGeometry
-                  RobotProblem Scene SelfCollisionPairs Spherize)
+                  RobotProblem Scene SelfCollisionPairs Spherize
+                  Trajectory)
 set(bench_headers Bench Cluster GitCommit Plan Planning RobotRun Run Statistics Version)  # GitCommit.h: generated
 set(view_headers View)
 set(core_dirs planner problems)

@@ -22,6 +22,7 @@
 #include "jitstar/RobotRun.h"
 #include "jitstar/Run.h"
 #include "jitstar/Scene.h"
+#include "jitstar/Trajectory.h"
 #include "jitstar/View.h"
 
 namespace jitstar::cli {
@@ -84,10 +85,124 @@ CLI::Option* addRobotPlanOptions(CLI::App& app, RobotPlanOptions& o) {
                      "The URDF whose collision geometry --mesh-check uses (default: the robot's)");
   meshStep->needs(mesh);
   meshUrdf->needs(mesh);
-  for (auto* opt : {srdf, scene, request, res, check, noMp, unspherized, packages, asPose, mesh}) {
+  auto* trajectory = app.add_option(
+      "--trajectory", o.trajectory,
+      "Write the path timed for execution as a moveit_msgs/RobotTrajectory YAML file: "
+      "corners blended within 0.01 rad of the path, time-optimal under the joints' velocity "
+      "(URDF) and acceleration limits, sampled every 0.01 s, at rest at both ends");
+  auto* limits = app.add_option(
+      "--joint-limits", o.jointLimits,
+      "MoveIt joint_limits.yaml with the joints' max_velocity and max_acceleration (with "
+      "--trajectory; default: the URDF's velocities and 1 rad/s^2)");
+  auto* vs = app.add_option("--velocity-scaling", o.velocityScaling,
+                            "Scale the velocity limits, in (0, 1] (with --trajectory; "
+                            "default: the limits file's default_velocity_scaling_factor, else 1)");
+  auto* as = app.add_option(
+      "--acceleration-scaling", o.accelerationScaling,
+      "Scale the acceleration limits, in (0, 1] (with --trajectory; default: the limits "
+      "file's default_acceleration_scaling_factor, else 1)");
+  for (auto* opt :
+       {srdf, scene, request, res, check, noMp, unspherized, packages, asPose, mesh, trajectory}) {
     opt->needs(robot);
   }
+  for (auto* opt : {limits, vs, as}) opt->needs(trajectory);
   return robot;
+}
+
+namespace {
+
+JointLimitsFile trajectoryLimitsFile(const RobotPlanOptions& o) {
+  try {
+    return o.jointLimits.empty() ? JointLimitsFile{} : loadJointLimits(o.jointLimits);
+  } catch (const TrajectoryError& e) {
+    throw UsageError(std::string("--joint-limits: ") + e.what());
+  }
+}
+
+TrajectoryLimits limitsFor(const RobotPlanOptions& o, const RobotModel& robot,
+                           const JointLimitsFile& file) {
+  try {
+    return trajectoryLimits(trajectoryJoints(robot), file, o.velocityScaling,
+                            o.accelerationScaling);
+  } catch (const TrajectoryError& e) {
+    throw UsageError(std::string("--trajectory: ") + e.what());
+  }
+}
+
+/** The path timed: blended within kDefaultMaxDeviation, else (when those samples fail
+ *  the path's motion check: a planned path may pass obstacles closely) within a tenth and
+ *  a hundredth of it, else exactly along the path, at rest at each waypoint. */
+struct TimedPath {
+  Trajectory trajectory;
+  double lowerBound{0.0};
+  double tolerance{0.0};  ///< the deviation allowed; 0: at rest at each waypoint
+  double deviation{0.0};  ///< measured
+  std::string rejected;   ///< why a wider blend was not kept
+};
+
+TimedPath timePath(const RobotPlanOptions& o, const bench::RobotPlanDetails& details) {
+  const RobotModel& robot = *details.instance.robot;
+  const TrajectoryLimits limits = limitsFor(o, robot, trajectoryLimitsFile(o));
+  const std::vector<std::vector<double>>& waypoints = details.run.record.path;
+  Eigen::MatrixXd path(static_cast<Eigen::Index>(waypoints.size()),
+                       static_cast<Eigen::Index>(robot.dof()));
+  for (std::size_t r = 0; r < waypoints.size(); ++r) {
+    for (std::size_t c = 0; c < waypoints[r].size(); ++c) {
+      path(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = waypoints[r][c];
+    }
+  }
+  TimedPath out;
+  const RobotProblem& problem = details.instance.problem;
+  for (const double tolerance :
+       {kDefaultMaxDeviation, 0.1 * kDefaultMaxDeviation, 0.01 * kDefaultMaxDeviation, 0.0}) {
+    TrajectoryOptions options;
+    options.maxDeviation = tolerance;
+    if (tolerance == 0.0) options.blending = TrajectoryBlending::Stop;
+    out.trajectory = timeParameterize(path, limits, options);
+    out.tolerance = tolerance;
+    if (tolerance == 0.0) break;  // along the checked path itself
+    // The samples, joined by straight motions, pass the path's own check.
+    std::vector<std::vector<double>> samples;
+    for (Eigen::Index k = 0; k < out.trajectory.positions.rows(); ++k) {
+      const Eigen::VectorXd q = out.trajectory.positions.row(k).transpose();
+      samples.emplace_back(q.data(), q.data() + q.size());
+    }
+    const RobotPathCheck check =
+        validateRobotPath(*problem.checker, problem.query, samples, problem.motionCheck);
+    if (check.valid) break;
+    out.rejected += (out.rejected.empty() ? "blended within " : ", within ") +
+                    formatNumber(tolerance) + " rad failed the motion check (" + check.reason + ")";
+  }
+  out.deviation = pathDeviation(path, out.trajectory.positions);
+  out.lowerBound = trajectoryLowerBound(path, limits, out.tolerance);
+  return out;
+}
+
+}  // namespace
+
+void checkTrajectoryOptions(const RobotPlanOptions& o) {
+  if (o.trajectory.empty()) return;
+  const JointLimitsFile file = trajectoryLimitsFile(o);
+  std::optional<RobotModel> robot;
+  try {
+    UrdfLoadOptions load;
+    load.allowUnspherized = o.allowUnspherized;
+    robot = RobotModel::isPreset(o.robot) ? RobotModel::preset(o.robot)
+                                          : RobotModel::fromUrdf(o.robot, o.srdf, {}, load);
+  } catch (const std::exception&) {
+    // The plan reports a robot that does not load; the scalings are checked alone.
+  }
+  if (robot) {
+    limitsFor(o, *robot, file);
+  } else {
+    try {
+      TrajectoryJoints none;
+      none.velocityLimits.resize(0);
+      trajectoryLimits(none, {}, o.velocityScaling, o.accelerationScaling);
+    } catch (const TrajectoryError& e) {
+      throw UsageError(std::string("--trajectory: ") + e.what());
+    }
+  }
 }
 
 int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
@@ -185,6 +300,28 @@ int reportRobotPlan(const RobotPlanOptions& o, const std::string& planner,
       if (m.minDistance) os << ", min distance " << *m.minDistance << " m";
       os << "\n";
     }
+  }
+  if (!o.trajectory.empty() && bench::solved(r)) {
+    const TimedPath timed = timePath(o, details);
+    const Trajectory& t = timed.trajectory;
+    os << "trajectory:       " << t.duration() << " s";
+    if (timed.lowerBound > 0.0) {
+      os << " (" << t.duration() / timed.lowerBound << " x the lower bound " << timed.lowerBound
+         << " s)";
+    }
+    os << ", " << t.time.size() << " points, ";
+    if (timed.tolerance > 0.0) {
+      os << "corners blended within " << timed.tolerance << " rad (max deviation "
+         << timed.deviation << " rad)";
+    } else {
+      os << "at rest at each waypoint";
+    }
+    if (!timed.rejected.empty()) os << "; the samples " << timed.rejected;
+    os << "\n";
+    writeFileAtomically(o.trajectory, trajectoryYaml(t));
+  } else if (!o.trajectory.empty()) {
+    std::cerr << "note: no exact path, so no trajectory written to '" << printable(o.trajectory)
+              << "'\n";
   }
   if (!out.empty()) writeFileAtomically(out, formatJson(result.json));
   if (!o.view.empty() && !r.path.empty()) {

@@ -414,6 +414,16 @@ allow_unspherized=. Caches the collision checker of each scene it is used with.)
                                }
                                return tips;
                              })
+      .def_property_readonly("velocity_limits",
+                             [](const PlanningRobot& r) {
+                               const Eigen::VectorXd v = r.model().velocityLimits();
+                               return py::array_t<double>(v.size(), v.data());
+                             },
+                             "Each joint's velocity limit from the URDF (joint_names order).")
+      .def(
+          "has_joint",
+          [](const PlanningRobot& r, const std::string& name) { return r.model().hasJoint(name); },
+          py::arg("name"), "True when the name is a joint of the robot (planned or not).")
       .def_property_readonly("warnings",
                              [](const PlanningRobot& r) { return r.model().warnings(); })
       .def_property_readonly("checkers_built", &PlanningRobot::checkersBuilt,
