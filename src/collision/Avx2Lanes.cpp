@@ -1,27 +1,24 @@
 // The AVX2 + FMA float filter of 8 robot states (Avx2Lanes.h). Compiled with -mavx2 -mfma
-// (src/CMakeLists.txt); includes nothing but its own header and the intrinsics, and all
-// its helpers have internal linkage, so no code built for AVX2 can be picked by the
-// linker for a caller on a CPU without it.
+// (src/CMakeLists.txt); includes nothing but its own header, the generic kernels
+// (Kernels.h, run here on LaneFloat through Vector.h; no libm, no containers) and the
+// intrinsics, and all its helpers have internal linkage, so no code built for AVX2 can be
+// picked by the linker for a caller on a CPU without it.
 #include "collision/Avx2Lanes.h"
 
 #include <immintrin.h>
+
+#include "collision/Kernels.h"
 
 namespace jitstar::collision {
 
 namespace {
 
-using V = __m256;
+using V = LaneFloat;
 
 inline V set1(float x) { return _mm256_set1_ps(x); }
-inline V sub(V a, V b) { return _mm256_sub_ps(a, b); }
 inline V mul(V a, V b) { return _mm256_mul_ps(a, b); }
 /** a * b + c. */
 inline V fma(V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); }
-inline V absv(V a) { return _mm256_andnot_ps(set1(-0.0f), a); }
-/** max(0, a), NaN kept (maxps returns its second operand when either is NaN). */
-inline V positive(V a) { return _mm256_max_ps(_mm256_setzero_ps(), a); }
-/** All bits set in the lanes where !(a > b): not certainly beyond (NaN counts as not). */
-inline V notAbove(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NGT_UQ); }
 inline V andv(V a, V b) { return _mm256_and_ps(a, b); }
 inline V orv(V a, V b) { return _mm256_or_ps(a, b); }
 inline unsigned bits(V mask) { return static_cast<unsigned>(_mm256_movemask_ps(mask)); }
@@ -36,6 +33,12 @@ inline V laneMask(unsigned lanes) {
 struct Frame {
   V R[9];  ///< row-major
   V t[3];
+
+  using Value = V;
+  V& rot(int i, int j) { return R[3 * i + j]; }
+  V rot(int i, int j) const { return R[3 * i + j]; }
+  V& pos(int i) { return t[i]; }
+  V pos(int i) const { return t[i]; }
 };
 
 /** The scratch, aligned: frames, bounding sphere centres, sphere centres, the masks of
@@ -123,58 +126,49 @@ inline V toFloat(const double* q) {
                          _mm256_cvtpd_ps(_mm256_loadu_pd(q)));
 }
 
+/** The lanes of 8 doubles beyond 1e5 in magnitude or NaN. */
+inline unsigned beyondRange(const double* q) {
+  const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
+  const __m256d limit = _mm256_set1_pd(1e5);
+  return static_cast<unsigned>(_mm256_movemask_pd(
+             _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(q), absMask), limit, _CMP_NLT_UQ))) |
+         static_cast<unsigned>(_mm256_movemask_pd(
+             _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(q + 4), absMask), limit, _CMP_NLT_UQ)))
+             << 4;
+}
+
+/** The joint values of 8 states for forwardChain (Kernels.h), with the lanes whose
+ *  coordinates are out of range. */
+struct FloatJoints {
+  const FloatModel& m;
+  const double* q;
+  unsigned bad;
+  static const float* rotation(const FloatStep& s) { return s.R0; }
+  static const float* offset(const FloatStep& s) { return s.t0; }
+  static const float* axis(const FloatStep& s) { return s.axis; }
+  const double* coordinate(std::size_t k) const {
+    return q + static_cast<std::size_t>(m.steps[k].coordinate) * kAvx2Lanes;
+  }
+  V value(std::size_t k) {
+    bad |= beyondRange(coordinate(k));
+    return toFloat(coordinate(k));
+  }
+  void sinCos(std::size_t k, V& s, V& c) { collision::sinCos(coordinate(k), s, c, bad); }
+};
+
 /** Forward kinematics of all frames; returns the lanes with a coordinate that is not
  *  finite or beyond 1e5 in magnitude. */
 unsigned forward(const FloatModel& m, const double* q, Frame* frames) {
   Frame& world = frames[0];
   for (int i = 0; i < 9; ++i) world.R[i] = set1(i % 4 == 0 ? 1.0f : 0.0f);
   for (int i = 0; i < 3; ++i) world.t[i] = _mm256_setzero_ps();
-  unsigned bad = 0;
-  for (std::uint32_t k = 0; k < m.numSteps; ++k) {
-    const FloatStep& st = m.steps[k];
-    const Frame& p = frames[st.parent];
-    Frame& f = frames[k + 1];
-    for (int i = 0; i < 3; ++i) {
-      const V p0 = p.R[3 * i], p1 = p.R[3 * i + 1], p2 = p.R[3 * i + 2];
-      for (int j = 0; j < 3; ++j) {
-        f.R[3 * i + j] =
-            fma(p0, set1(st.R0[j]), fma(p1, set1(st.R0[3 + j]), mul(p2, set1(st.R0[6 + j]))));
-      }
-      f.t[i] = fma(p0, set1(st.t0[0]), fma(p1, set1(st.t0[1]), fma(p2, set1(st.t0[2]), p.t[i])));
-    }
-    const double* qk = q + static_cast<std::size_t>(st.coordinate) * kAvx2Lanes;
-    if (st.prismatic) {
-      const V v = toFloat(qk);
-      const __m256d absMask = _mm256_castsi256_pd(_mm256_set1_epi64x(0x7fffffffffffffffLL));
-      const __m256d limit = _mm256_set1_pd(1e5);
-      bad |= static_cast<unsigned>(_mm256_movemask_pd(
-          _mm256_cmp_pd(_mm256_and_pd(_mm256_loadu_pd(qk), absMask), limit, _CMP_NLT_UQ)));
-      bad |= static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(
-                 _mm256_and_pd(_mm256_loadu_pd(qk + 4), absMask), limit, _CMP_NLT_UQ)))
-             << 4;
-      const V ax = mul(v, set1(st.axis[0])), ay = mul(v, set1(st.axis[1])),
-              az = mul(v, set1(st.axis[2]));
-      for (int i = 0; i < 3; ++i) {
-        f.t[i] = fma(f.R[3 * i], ax, fma(f.R[3 * i + 1], ay, fma(f.R[3 * i + 2], az, f.t[i])));
-      }
-    } else {  // rotation about the frame's z: mix the first two columns
-      V s, c;
-      sinCos(qk, s, c, bad);
-      for (int i = 0; i < 3; ++i) {
-        const V c0 = f.R[3 * i], c1 = f.R[3 * i + 1];
-        f.R[3 * i] = fma(c, c0, mul(s, c1));
-        f.R[3 * i + 1] = _mm256_fmsub_ps(c, c1, mul(s, c0));
-      }
-    }
-  }
-  return bad;
+  FloatJoints joints{m, q, 0};
+  forwardChain(m.steps, m.numSteps, frames, joints);
+  return joints.bad;
 }
 
 inline void transform(const Frame& f, float lx, float ly, float lz, V* out) {
-  const V x = set1(lx), y = set1(ly), z = set1(lz);
-  for (int i = 0; i < 3; ++i) {
-    out[i] = fma(f.R[3 * i], x, fma(f.R[3 * i + 1], y, fma(f.R[3 * i + 2], z, f.t[i])));
-  }
+  placePoint(f, lx, ly, lz, out[0], out[1], out[2]);
 }
 
 void place(const FloatModel& m, std::uint32_t slot, Scratch& s) {
@@ -186,44 +180,28 @@ void place(const FloatModel& m, std::uint32_t slot, Scratch& s) {
   s.placed[slot] = 1.0f;
 }
 
-/** Squared distance of points (x, y, z) to primitive k of a set, by type (Primitives.h). */
-template <std::uint32_t Type>
-inline V distanceSq(const FloatPrimitives& p, std::uint32_t k, V x, V y, V z) {
-  const V dx = sub(x, set1(p.px[k])), dy = sub(y, set1(p.py[k])), dz = sub(z, set1(p.pz[k]));
-  if (Type == 2) return fma(dx, dx, fma(dy, dy, mul(dz, dz)));
-  const V lx = fma(set1(p.r00[k]), dx, fma(set1(p.r01[k]), dy, mul(set1(p.r02[k]), dz)));
-  const V ly = fma(set1(p.r10[k]), dx, fma(set1(p.r11[k]), dy, mul(set1(p.r12[k]), dz)));
-  const V lz = fma(set1(p.r20[k]), dx, fma(set1(p.r21[k]), dy, mul(set1(p.r22[k]), dz)));
-  if (Type == 0) {
-    const V ex = positive(sub(absv(lx), set1(p.a[k])));
-    const V ey = positive(sub(absv(ly), set1(p.b[k])));
-    const V ez = positive(sub(absv(lz), set1(p.c[k])));
-    return fma(ex, ex, fma(ey, ey, mul(ez, ez)));
-  }
-  const V radial = positive(sub(_mm256_sqrt_ps(fma(lx, lx, mul(ly, ly))), set1(p.b[k])));
-  const V axial = positive(sub(absv(lz), set1(p.a[k])));
-  return fma(radial, radial, mul(axial, axial));
-}
-
 /** Slot against one primitive in the lanes `lanes`: its bounding sphere first, then its
  *  spheres; the lanes that are not certainly free. */
 template <std::uint32_t Type>
 unsigned slotNear(const FloatModel& m, std::uint32_t slot, std::uint32_t k, Scratch& s,
                   unsigned lanes) {
   const FloatPrimitives& p = m.sets[Type];
-  const float extra = Type == 2 ? p.a[k] : 0.0f;
   const V* b = s.bound + 3 * slot;
-  const V br = set1(m.slotSceneRadius[slot] + extra);
-  lanes &= bits(notAbove(distanceSq<Type>(p, k, b[0], b[1], b[2]), mul(br, br)));
+  lanes &= bits(touches<Type>(p, k, b[0], b[1], b[2], set1(m.slotSceneRadius[slot])));
   if (lanes == 0) return 0;
   place(m, slot, s);
   V near = _mm256_setzero_ps();
   for (std::uint32_t i = m.slotBegin[slot]; i < m.slotEnd[slot]; ++i) {
     const V* c = s.sphere + 3 * i;
-    const V r = set1(m.sceneRadius[i] + extra);
-    near = orv(near, notAbove(distanceSq<Type>(p, k, c[0], c[1], c[2]), mul(r, r)));
+    near = orv(near, touches<Type>(p, k, c[0], c[1], c[2], set1(m.sceneRadius[i])));
   }
   return bits(near) & lanes;
+}
+
+/** Outside a candidate's box grown by (ex, ey, ez) on some axis: certainly free. */
+inline unsigned outsideBox(const V* b, const FloatCandidate& c, float ex, float ey, float ez) {
+  return bits(collision::outsideBox(b[0], b[1], b[2], set1(c.px), set1(c.py), set1(c.pz), set1(ex),
+                                    set1(ey), set1(ez)));
 }
 
 unsigned sceneUncertain(const FloatModel& m, std::uint32_t slot, Scratch& s, unsigned active) {
@@ -232,10 +210,7 @@ unsigned sceneUncertain(const FloatModel& m, std::uint32_t slot, Scratch& s, uns
   const FloatCandidate* end = m.candidates + m.candidateBegin[slot + 1];
   for (; c != end; ++c) {
     // Outside the bounding box grown by the bounding radius on some axis: certainly free.
-    const V outside = orv(orv(_mm256_cmp_ps(absv(sub(b[0], set1(c->px))), set1(c->ex), _CMP_GT_OQ),
-                              _mm256_cmp_ps(absv(sub(b[1], set1(c->py))), set1(c->ey), _CMP_GT_OQ)),
-                          _mm256_cmp_ps(absv(sub(b[2], set1(c->pz))), set1(c->ez), _CMP_GT_OQ));
-    const unsigned lanes = ~bits(outside) & active;
+    const unsigned lanes = ~outsideBox(b, *c, c->ex, c->ey, c->ez) & active;
     if (lanes == 0) continue;
     unsigned u = 0;
     switch (c->type) {
@@ -252,14 +227,6 @@ unsigned sceneUncertain(const FloatModel& m, std::uint32_t slot, Scratch& s, uns
     if (u != 0) return u;
   }
   return 0;
-}
-
-/** Outside a candidate's box grown by (ex, ey, ez) on some axis: certainly free. */
-inline unsigned outsideBox(const V* b, const FloatCandidate& c, float ex, float ey, float ez) {
-  const V outside = orv(orv(_mm256_cmp_ps(absv(sub(b[0], set1(c.px))), set1(ex), _CMP_GT_OQ),
-                            _mm256_cmp_ps(absv(sub(b[1], set1(c.py))), set1(ey), _CMP_GT_OQ)),
-                        _mm256_cmp_ps(absv(sub(b[2], set1(c.pz))), set1(ez), _CMP_GT_OQ));
-  return bits(outside);
 }
 
 unsigned slotNearCandidate(const FloatModel& m, std::uint32_t slot, const FloatCandidate& c,
@@ -305,9 +272,8 @@ bool nearOther(const FloatModel& m, std::uint32_t slot, std::uint32_t other, Scr
   V any = _mm256_setzero_ps();
   for (std::uint32_t i = m.slotBegin[slot]; i < m.slotEnd[slot]; ++i) {
     const V* c = s.sphere + 3 * i;
-    const V dx = sub(c[0], b[0]), dy = sub(c[1], b[1]), dz = sub(c[2], b[2]);
     const V r = set1(m.selfRadius[i] + rb);
-    s.mask[i] = andv(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(r, r)), lanes);
+    s.mask[i] = andv(spheresTouch(c[0], c[1], c[2], b[0], b[1], b[2], r), lanes);
     any = orv(any, s.mask[i]);
   }
   return bits(any) != 0;
@@ -317,10 +283,8 @@ unsigned selfUncertain(const FloatModel& m, std::uint32_t a, std::uint32_t b, Sc
                        unsigned active) {
   const V* ba = s.bound + 3 * a;
   const V* bb = s.bound + 3 * b;
-  const V dx = sub(ba[0], bb[0]), dy = sub(ba[1], bb[1]), dz = sub(ba[2], bb[2]);
   const V rr = set1(m.slotSelfRadius[a] + m.slotSelfRadius[b]);
-  const unsigned lanes =
-      bits(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(rr, rr))) & active;
+  const unsigned lanes = bits(spheresTouch(ba[0], ba[1], ba[2], bb[0], bb[1], bb[2], rr)) & active;
   if (lanes == 0) return 0;
   place(m, a, s);
   place(m, b, s);
@@ -334,9 +298,8 @@ unsigned selfUncertain(const FloatModel& m, std::uint32_t a, std::uint32_t b, Sc
     const float ri = m.selfRadius[i];
     for (std::uint32_t j = m.slotBegin[b]; j < m.slotEnd[b]; ++j) {
       const V* cj = s.sphere + 3 * j;
-      const V ex = sub(ci[0], cj[0]), ey = sub(ci[1], cj[1]), ez = sub(ci[2], cj[2]);
       const V r = set1(ri + m.selfRadius[j]);
-      hit = orv(hit, andv(andv(notAbove(fma(ex, ex, fma(ey, ey, mul(ez, ez))), mul(r, r)), mi),
+      hit = orv(hit, andv(andv(spheresTouch(ci[0], ci[1], ci[2], cj[0], cj[1], cj[2], r), mi),
                           s.mask[j]));
     }
   }
@@ -386,8 +349,7 @@ unsigned avx2UncertainLanes(const FloatModel& m, const double* q, unsigned activ
   // Then a run of several pairs of one slot as a whole: the slot's bounding sphere
   // against the other frame's.
   const auto near = [](const V* a, const V* b, float r) {
-    const V dx = sub(a[0], b[0]), dy = sub(a[1], b[1]), dz = sub(a[2], b[2]);
-    return bits(notAbove(fma(dx, dx, fma(dy, dy, mul(dz, dz))), mul(set1(r), set1(r))));
+    return bits(spheresTouch(a[0], a[1], a[2], b[0], b[1], b[2], set1(r)));
   };
   for (std::uint32_t g = 0; g < m.numSelfGroups; ++g) {
     const std::uint32_t* group = m.selfGroups + 6 * g;

@@ -213,8 +213,8 @@ struct CollisionChecker::Impl {
                          std::size_t* which) const {
     const Eigen::Vector3d& b = s.bound[slot];
     const double br = spheres.slotRadius[slot];
-    if (std::abs(b.x() - c.px) > c.ex + br || std::abs(b.y() - c.py) > c.ey + br ||
-        std::abs(b.z() - c.pz) > c.ez + br) {
+    if (collision::outsideBox(b.x(), b.y(), b.z(), c.px, c.py, c.pz, c.ex + br, c.ey + br,
+                              c.ez + br)) {
       return false;
     }
     const PrimitiveSet& set = prims.set(c.type);
@@ -242,8 +242,8 @@ struct CollisionChecker::Impl {
     const double fr = spheres.frameRadius[g.frame];
     for (std::uint32_t i = g.candidateBegin; i < g.candidateEnd; ++i) {
       const Candidate& c = sceneGroups.candidates[i];
-      if (std::abs(f.x() - c.px) > c.ex + fr || std::abs(f.y() - c.py) > c.ey + fr ||
-          std::abs(f.z() - c.pz) > c.ez + fr) {
+      if (collision::outsideBox(f.x(), f.y(), f.z(), c.px, c.py, c.pz, c.ex + fr, c.ey + fr,
+                                c.ez + fr)) {
         continue;
       }
       for (std::uint32_t j = g.slotBegin; j < g.slotEnd; ++j) {
@@ -270,9 +270,8 @@ struct CollisionChecker::Impl {
       const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = spheres.r[i];
       for (std::size_t v = 0; v < nb; ++v) {
         const std::uint32_t j = s.nearB[v];
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r = ri + spheres.r[j];
-        if (dx * dx + dy * dy + dz * dz <= r * r) return true;
+        if (collision::spheresTouch(xi, yi, zi, s.x[j], s.y[j], s.z[j], r)) return true;
       }
     }
     return false;
@@ -285,10 +284,9 @@ struct CollisionChecker::Impl {
     const double cx = c.x(), cy = c.y(), cz = c.z(), rb = spheres.slotRadius[other];
     std::size_t n = 0;
     for (std::uint32_t i = spheres.slotBegin[slot]; i < spheres.slotEnd[slot]; ++i) {
-      const double dx = s.x[i] - cx, dy = s.y[i] - cy, dz = s.z[i] - cz;
       const double r = spheres.r[i] + rb;
       out[n] = i;
-      n += dx * dx + dy * dy + dz * dz <= r * r ? 1 : 0;
+      n += collision::spheresTouch(s.x[i], s.y[i], s.z[i], cx, cy, cz, r) ? 1 : 0;
     }
     return n;
   }

@@ -4,46 +4,7 @@ namespace jitstar::collision {
 
 namespace {
 
-/** The scalar distance kernels (Primitives.h) of a point in every lane, same operations. */
-inline LaneDouble boxDistanceSq(LaneDouble x, LaneDouble y, LaneDouble z, double hx, double hy,
-                                double hz) {
-  const LaneDouble zero{};
-  const LaneDouble dx = max(abs(x) - hx, zero);
-  const LaneDouble dy = max(abs(y) - hy, zero);
-  const LaneDouble dz = max(abs(z) - hz, zero);
-  return dx * dx + dy * dy + dz * dz;
-}
-
-inline LaneDouble cylinderDistanceSq(LaneDouble x, LaneDouble y, LaneDouble z, double halfHeight,
-                                     double radius) {
-  const LaneDouble zero{};
-  const LaneDouble radial = max(sqrt(x * x + y * y) - radius, zero);
-  const LaneDouble axial = max(abs(z) - halfHeight, zero);
-  return radial * radial + axial * axial;
-}
-
-template <std::uint32_t Type>
-inline LaneDouble primitiveDistanceSq(const PrimitiveSet& s, std::size_t k, LaneDouble x,
-                                      LaneDouble y, LaneDouble z) {
-  const LaneDouble dx = x - s.px[k], dy = y - s.py[k], dz = z - s.pz[k];
-  if (Type == kSphere) {
-    return dx * dx + dy * dy + dz * dz;
-  }
-  const LaneDouble lx = s.r00[k] * dx + s.r01[k] * dy + s.r02[k] * dz;
-  const LaneDouble ly = s.r10[k] * dx + s.r11[k] * dy + s.r12[k] * dz;
-  const LaneDouble lz = s.r20[k] * dx + s.r21[k] * dy + s.r22[k] * dz;
-  return Type == kBox ? boxDistanceSq(lx, ly, lz, s.a[k], s.b[k], s.c[k])
-                      : cylinderDistanceSq(lx, ly, lz, s.a[k], s.b[k]);
-}
-
-/** touches() (Primitives.h) in lanes, radius r the same for all lanes. */
-template <std::uint32_t Type>
-inline LaneMask touches(const PrimitiveSet& s, std::size_t k, LaneDouble x, LaneDouble y,
-                        LaneDouble z, double r) {
-  const LaneDouble d2 = primitiveDistanceSq<Type>(s, k, x, y, z);
-  const double rr = Type == kSphere ? r + s.a[k] : r;
-  return d2 <= rr * rr;
-}
+using VL = VectorOps<LaneDouble>;
 
 }  // namespace
 
@@ -98,19 +59,20 @@ bool LaneChecker::slotHitsScene(std::size_t slot, Scratch& s) const {
   for (; c != end; ++c) {
     // The bounding-box pre-test, then the primitive against the bounding sphere, then
     // the spheres: each only in the lanes that passed the tests before it.
-    const LaneMask outside = (abs(bx - c->px) > c->ex + br) | (abs(by - c->py) > c->ey + br) |
-                             (abs(bz - c->pz) > c->ez + br);
+    const LaneMask outside =
+        outsideBox(bx, by, bz, VL::broadcast(c->px), VL::broadcast(c->py), VL::broadcast(c->pz),
+                   VL::broadcast(c->ex + br), VL::broadcast(c->ey + br), VL::broadcast(c->ez + br));
     LaneMask lanes = outside == 0;
     if (!any(lanes)) continue;
     const PrimitiveSet& set = prims_.set(c->type);
     const auto test = [&](auto type) {
       constexpr std::uint32_t kType = decltype(type)::value;
-      lanes &= touches<kType>(set, c->k, bx, by, bz, br);
+      lanes &= touches<kType>(set, c->k, bx, by, bz, VL::broadcast(br));
       if (!any(lanes)) return false;
       place(slot, s);
       LaneMask hit{};
       for (std::uint32_t i = robot_.slotBegin[slot]; i < robot_.slotEnd[slot]; ++i) {
-        hit |= touches<kType>(set, c->k, s.x[i].v, s.y[i].v, s.z[i].v, robot_.r[i]);
+        hit |= touches<kType>(set, c->k, s.x[i].v, s.y[i].v, s.z[i].v, VL::broadcast(robot_.r[i]));
       }
       return any(hit & lanes);
     };
@@ -132,10 +94,9 @@ bool LaneChecker::slotHitsScene(std::size_t slot, Scratch& s) const {
 }
 
 bool LaneChecker::slotsTouch(std::size_t a, std::size_t b, Scratch& s) const {
-  const LaneDouble dx = s.bx[a].v - s.bx[b].v, dy = s.by[a].v - s.by[b].v,
-                   dz = s.bz[a].v - s.bz[b].v;
   const double rr = robot_.slotRadius[a] + robot_.slotRadius[b];
-  const LaneMask lanes = dx * dx + dy * dy + dz * dz <= rr * rr;
+  const LaneMask lanes = spheresTouch(s.bx[a].v, s.by[a].v, s.bz[a].v, s.bx[b].v, s.by[b].v,
+                                      s.bz[b].v, VL::broadcast(rr));
   if (!any(lanes)) return false;
   place(a, s);
   place(b, s);
@@ -146,9 +107,9 @@ bool LaneChecker::slotsTouch(std::size_t a, std::size_t b, Scratch& s) const {
     const double rb = robot_.slotRadius[other];
     std::size_t n = 0;
     for (std::uint32_t i = robot_.slotBegin[slot]; i < robot_.slotEnd[slot]; ++i) {
-      const LaneDouble ex = s.x[i].v - cx, ey = s.y[i].v - cy, ez = s.z[i].v - cz;
       const double r = robot_.r[i] + rb;
-      const LaneMask m = (ex * ex + ey * ey + ez * ez <= r * r) & lanes;
+      const LaneMask m =
+          spheresTouch(s.x[i].v, s.y[i].v, s.z[i].v, cx, cy, cz, VL::broadcast(r)) & lanes;
       out[n] = i;
       outMask[n] = m;
       n += any(m) ? 1 : 0;
@@ -164,9 +125,9 @@ bool LaneChecker::slotsTouch(std::size_t a, std::size_t b, Scratch& s) const {
     const double ri = robot_.r[i];
     for (std::size_t v = 0; v < nb; ++v) {
       const std::uint32_t j = s.nearB[v];
-      const LaneDouble ex = xi - s.x[j].v, ey = yi - s.y[j].v, ez = zi - s.z[j].v;
       const double r = ri + robot_.r[j];
-      if (any((ex * ex + ey * ey + ez * ez <= r * r) & s.maskA[u] & s.maskB[v])) return true;
+      const LaneMask m = spheresTouch(xi, yi, zi, s.x[j].v, s.y[j].v, s.z[j].v, VL::broadcast(r));
+      if (any(m & s.maskA[u] & s.maskB[v])) return true;
     }
   }
   return false;
@@ -183,12 +144,7 @@ bool LaneChecker::anyInCollision(const double* q) const {
   for (std::size_t k = 0; k < slots; ++k) {
     const LaneFrame& f = s.frames[static_cast<std::size_t>(robot_.slotFrame[k])];
     const Eigen::Vector3d& c = robot_.slotCenter[k];
-    s.bx[k].v = f.R[0] * c.x() + f.R[1] * c.y() + f.R[2] * c.z();
-    s.by[k].v = f.R[3] * c.x() + f.R[4] * c.y() + f.R[5] * c.z();
-    s.bz[k].v = f.R[6] * c.x() + f.R[7] * c.y() + f.R[8] * c.z();
-    s.bx[k].v += f.t[0];
-    s.by[k].v += f.t[1];
-    s.bz[k].v += f.t[2];
+    placePoint(f, c.x(), c.y(), c.z(), s.bx[k].v, s.by[k].v, s.bz[k].v);
     s.placed[k] = 0;
   }
   for (std::size_t k = 0; k < slots; ++k) {

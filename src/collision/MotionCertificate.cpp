@@ -21,10 +21,10 @@ double clearance(const Primitives& prims, const Candidate* c, const Candidate* e
                  double y, double z, double r, double cap) {
   double best = cap + r;  // distances beyond this are not needed
   for (; c != end; ++c) {
-    const double dx = std::max(std::abs(x - c->px) - c->ex, 0.0);
-    const double dy = std::max(std::abs(y - c->py) - c->ey, 0.0);
-    const double dz = std::max(std::abs(z - c->pz) - c->ez, 0.0);
-    if (dx * dx + dy * dy + dz * dz >= best * best) continue;
+    // The distance to the primitive's bounding box first.
+    if (boxDistanceSq(x - c->px, y - c->py, z - c->pz, c->ex, c->ey, c->ez) >= best * best) {
+      continue;
+    }
     const PrimitiveSet& set = prims.set(c->type);
     double d = 0.0;
     switch (c->type) {

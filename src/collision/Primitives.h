@@ -8,14 +8,10 @@
 #include <vector>
 
 #include "collision/Culling.h"
+#include "collision/Kernels.h"
 #include "jitstar/Scene.h"
 
 namespace jitstar::collision {
-
-/** Primitive type tags: the template argument of the distance kernels and the `type` of a
- *  Candidate (index into Primitives::sets()). */
-enum PrimitiveType : std::uint32_t { kBox = 0, kCylinder = 1, kSphere = 2 };
-constexpr std::uint32_t kPrimitiveTypes = 3;
 
 /** Primitives of one type, structure of arrays. Local point: p' = Rinv (p - c). */
 struct PrimitiveSet {
@@ -93,47 +89,8 @@ struct Primitives {
   }
 };
 
-/** Squared distance from a point (in the primitive's frame) to a box of half sides. */
-inline double boxDistanceSq(double x, double y, double z, double hx, double hy, double hz) {
-  const double dx = std::max(std::abs(x) - hx, 0.0);
-  const double dy = std::max(std::abs(y) - hy, 0.0);
-  const double dz = std::max(std::abs(z) - hz, 0.0);
-  return dx * dx + dy * dy + dz * dz;
-}
-
-/** Squared distance from a point (cylinder frame, axis z) to a solid cylinder. */
-inline double cylinderDistanceSq(double x, double y, double z, double halfHeight, double radius) {
-  const double radial = std::max(std::sqrt(x * x + y * y) - radius, 0.0);
-  const double axial = std::max(std::abs(z) - halfHeight, 0.0);
-  return radial * radial + axial * axial;
-}
-
-/** Distance kernels on structure-of-arrays data, by PrimitiveType. */
-template <std::uint32_t Type>
-inline double primitiveDistanceSq(const PrimitiveSet& s, std::size_t k, double x, double y,
-                                  double z) {
-  const double dx = x - s.px[k], dy = y - s.py[k], dz = z - s.pz[k];
-  if (Type == kSphere) {
-    return dx * dx + dy * dy + dz * dz;
-  }
-  const double lx = s.r00[k] * dx + s.r01[k] * dy + s.r02[k] * dz;
-  const double ly = s.r10[k] * dx + s.r11[k] * dy + s.r12[k] * dz;
-  const double lz = s.r20[k] * dx + s.r21[k] * dy + s.r22[k] * dz;
-  return Type == kBox ? boxDistanceSq(lx, ly, lz, s.a[k], s.b[k], s.c[k])
-                      : cylinderDistanceSq(lx, ly, lz, s.a[k], s.b[k]);
-}
-
-/** Sphere (x, y, z, r) touches primitive k: distance <= r (for spheres, centre distance
- *  <= r + radius). */
-template <std::uint32_t Type>
-inline bool touches(const PrimitiveSet& s, std::size_t k, double x, double y, double z, double r) {
-  const double d2 = primitiveDistanceSq<Type>(s, k, x, y, z);
-  const double rr = Type == kSphere ? r + s.a[k] : r;
-  return d2 <= rr * rr;
-}
-
 /** Spheres begin..end (world centres x, y, z, radii r) against primitive k: true when
- *  any touches (branch-free, so that compilers can vectorise it). */
+ *  any touches (Kernels.h; branch-free, so that compilers can vectorise it). */
 template <std::uint32_t Type>
 inline bool anyTouches(const PrimitiveSet& s, std::size_t k, const double* __restrict x,
                        const double* __restrict y, const double* __restrict z,

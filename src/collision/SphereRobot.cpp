@@ -61,7 +61,7 @@ SphereRobot::SphereRobot(const RobotModel& robot) {
     s.coordinate = l.coordinate;
     s.prismatic = l.type == RobotModel::JointType::Prismatic;
     const Eigen::Matrix3d turn = s.prismatic ? Eigen::Matrix3d::Identity() : zTo(l.axis);
-    s.R0 = toJoint.linear() * turn;
+    s.R0 = Eigen::Matrix3d(toJoint.linear() * turn);
     s.t0 = toJoint.translation();
     s.axis = l.axis;
     steps.push_back(s);
@@ -150,6 +150,44 @@ SphereRobot::SphereRobot(const RobotModel& robot) {
   }
 }
 
+namespace {
+
+/** The joint values of one state for forwardChain (Kernels.h): sines and cosines computed
+ *  beforehand. */
+struct ScalarJoints {
+  const SphereRobot& robot;
+  const double* q;
+  const double* trig;
+  static const double* rotation(const KinematicStep& s) { return s.R0.data(); }
+  static const double* offset(const KinematicStep& s) { return s.t0.data(); }
+  static const double* axis(const KinematicStep& s) { return s.axis.data(); }
+  double value(std::size_t k) const { return q[robot.steps[k].coordinate]; }
+  void sinCos(std::size_t k, double& s, double& c) const {
+    s = trig[2 * k];
+    c = trig[2 * k + 1];
+  }
+};
+
+/** The joint values of kLanes states (q coordinate-major). */
+struct LaneJoints {
+  const SphereRobot& robot;
+  const double* q;
+  static const double* rotation(const KinematicStep& s) { return s.R0.data(); }
+  static const double* offset(const KinematicStep& s) { return s.t0.data(); }
+  static const double* axis(const KinematicStep& s) { return s.axis.data(); }
+  LaneDouble value(std::size_t k) const {
+    LaneDouble v;
+    const std::size_t i = static_cast<std::size_t>(robot.steps[k].coordinate) * kLanes;
+    for (std::size_t l = 0; l < kLanes; ++l) v[l] = q[i + l];
+    return v;
+  }
+  void sinCos(std::size_t k, LaneDouble& s, LaneDouble& c) const {
+    collision::sinCos(value(k), s, c);
+  }
+};
+
+}  // namespace
+
 void SphereRobot::forward(const double* q, Frame* frames, double* trig) const {
   // The joints' sines and cosines first: they are independent of each other, so their
   // polynomial chains overlap instead of waiting on the frame products.
@@ -157,31 +195,13 @@ void SphereRobot::forward(const double* q, Frame* frames, double* trig) const {
   for (std::size_t k = 0; k < n; ++k) {
     if (!steps[k].prismatic) sinCos(q[steps[k].coordinate], trig[2 * k], trig[2 * k + 1]);
   }
-  for (std::size_t k = 0; k < n; ++k) {
-    const KinematicStep& s = steps[k];
-    const Frame& p = frames[s.parent];
-    Frame& f = frames[k + 1];
-    f.R.noalias() = p.R * s.R0;
-    f.t.noalias() = p.R * s.t0;
-    f.t += p.t;
-    if (s.prismatic) {
-      f.t += f.R * (q[s.coordinate] * s.axis);
-    } else {  // rotation about the frame's z: mix the first two columns
-      const double sn = trig[2 * k], c = trig[2 * k + 1];
-      const Eigen::Vector3d c0 = f.R.col(0), c1 = f.R.col(1);
-      f.R.col(0) = c * c0 + sn * c1;
-      f.R.col(1) = c * c1 - sn * c0;
-    }
-  }
+  ScalarJoints joints{*this, q, trig};
+  forwardChain(steps.data(), n, frames, joints);
 }
 
 void SphereRobot::placeSpheres(std::size_t slot, const Frame* frames, double* x, double* y,
                                double* z) const {
-  const Frame& f = frames[slotFrame[slot]];
-  const double r00 = f.R(0, 0), r01 = f.R(0, 1), r02 = f.R(0, 2);
-  const double r10 = f.R(1, 0), r11 = f.R(1, 1), r12 = f.R(1, 2);
-  const double r20 = f.R(2, 0), r21 = f.R(2, 1), r22 = f.R(2, 2);
-  const double tx = f.t.x(), ty = f.t.y(), tz = f.t.z();
+  const Frame f = frames[slotFrame[slot]];  // a copy: the stores below cannot change it
   const double* __restrict lx = cx.data();
   const double* __restrict ly = cy.data();
   const double* __restrict lz = cz.data();
@@ -189,65 +209,20 @@ void SphereRobot::placeSpheres(std::size_t slot, const Frame* frames, double* x,
   double* __restrict oy = y;
   double* __restrict oz = z;
   for (std::uint32_t k = slotBegin[slot]; k < slotEnd[slot]; ++k) {
-    ox[k] = r00 * lx[k] + r01 * ly[k] + r02 * lz[k] + tx;
-    oy[k] = r10 * lx[k] + r11 * ly[k] + r12 * lz[k] + ty;
-    oz[k] = r20 * lx[k] + r21 * ly[k] + r22 * lz[k] + tz;
+    placePoint(f, lx[k], ly[k], lz[k], ox[k], oy[k], oz[k]);
   }
 }
 
-}  // namespace jitstar::collision
-
-namespace jitstar::collision {
-
 void SphereRobot::forwardLanes(const double* q, LaneFrame* frames) const {
-  const std::size_t n = steps.size();
-  const auto coordinate = [&](const KinematicStep& s) {
-    LaneDouble v;
-    for (std::size_t l = 0; l < kLanes; ++l) {
-      v[l] = q[static_cast<std::size_t>(s.coordinate) * kLanes + l];
-    }
-    return v;
-  };
-  for (std::size_t k = 0; k < n; ++k) {
-    const KinematicStep& s = steps[k];
-    const LaneFrame& p = frames[s.parent];
-    LaneFrame& f = frames[k + 1];
-    // R = pR * R0 and t = pR * t0 + pt, summed over the inner index in order as Eigen's
-    // fixed-size products do.
-    for (int i = 0; i < 3; ++i) {
-      const LaneDouble p0 = p.R[3 * i], p1 = p.R[3 * i + 1], p2 = p.R[3 * i + 2];
-      for (int j = 0; j < 3; ++j) {
-        f.R[3 * i + j] = p0 * s.R0(0, j) + p1 * s.R0(1, j) + p2 * s.R0(2, j);
-      }
-      f.t[i] = p0 * s.t0.x() + p1 * s.t0.y() + p2 * s.t0.z();
-      f.t[i] += p.t[i];
-    }
-    const LaneDouble v = coordinate(s);
-    if (s.prismatic) {
-      const LaneDouble ax = v * s.axis.x(), ay = v * s.axis.y(), az = v * s.axis.z();
-      for (int i = 0; i < 3; ++i) {
-        f.t[i] += f.R[3 * i] * ax + f.R[3 * i + 1] * ay + f.R[3 * i + 2] * az;
-      }
-    } else {  // rotation about the frame's z: mix the first two columns
-      LaneDouble sn, c;
-      sinCos(v, sn, c);
-      for (int i = 0; i < 3; ++i) {
-        const LaneDouble c0 = f.R[3 * i], c1 = f.R[3 * i + 1];
-        f.R[3 * i] = c * c0 + sn * c1;
-        f.R[3 * i + 1] = c * c1 - sn * c0;
-      }
-    }
-  }
+  LaneJoints joints{*this, q};
+  forwardChain(steps.data(), steps.size(), frames, joints);
 }
 
 void SphereRobot::placeSphereLanes(std::size_t slot, const LaneFrame* frames, Lane* x, Lane* y,
                                    Lane* z) const {
   const LaneFrame& f = frames[slotFrame[slot]];
   for (std::uint32_t k = slotBegin[slot]; k < slotEnd[slot]; ++k) {
-    const double lx = cx[k], ly = cy[k], lz = cz[k];
-    x[k].v = f.R[0] * lx + f.R[1] * ly + f.R[2] * lz + f.t[0];
-    y[k].v = f.R[3] * lx + f.R[4] * ly + f.R[5] * lz + f.t[1];
-    z[k].v = f.R[6] * lx + f.R[7] * ly + f.R[8] * lz + f.t[2];
+    placePoint(f, cx[k], cy[k], cz[k], x[k].v, y[k].v, z[k].v);
   }
 }
 

@@ -9,29 +9,44 @@
 #include <cstdint>
 #include <vector>
 
+#include "collision/Kernels.h"
 #include "collision/Lanes.h"
 #include "jitstar/Robot.h"
 
 namespace jitstar::collision {
 
+/** A frame: rotation and translation (with the accessors of the kinematics kernels,
+ *  Kernels.h). */
 struct Frame {
   Eigen::Matrix3d R;
   Eigen::Vector3d t;
+
+  using Value = double;
+  double& rot(int i, int j) { return R(i, j); }
+  double rot(int i, int j) const { return R(i, j); }
+  double& pos(int i) { return t[i]; }
+  double pos(int i) const { return t[i]; }
 };
 
 /** kLanes frames at once: rotation (row-major) and translation, one lane per state. */
 struct LaneFrame {
   LaneDouble R[9];
   LaneDouble t[3];
+
+  using Value = LaneDouble;
+  LaneDouble& rot(int i, int j) { return R[3 * i + j]; }
+  LaneDouble rot(int i, int j) const { return R[3 * i + j]; }
+  LaneDouble& pos(int i) { return t[i]; }
+  LaneDouble pos(int i) const { return t[i]; }
 };
 
 /** One moving joint's step of forward kinematics: frame = parent frame * (R0, t0) *
  *  joint motion. */
 struct KinematicStep {
-  std::int32_t parent{0};      ///< frame index; 0 is the world
-  std::int32_t coordinate{0};  ///< index into q
-  bool prismatic{false};       ///< else revolute about the frame's z axis
-  Eigen::Matrix3d R0;
+  std::int32_t parent{0};                           ///< frame index; 0 is the world
+  std::int32_t coordinate{0};                       ///< index into q
+  bool prismatic{false};                            ///< else revolute about the frame's z axis
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R0;  ///< row-major, as Kernels.h takes it
   Eigen::Vector3d t0;
   Eigen::Vector3d axis;  ///< prismatic: unit direction in the joint frame
 };

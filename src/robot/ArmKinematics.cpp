@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "collision/Kernels.h"
+
 namespace jitstar {
 
 namespace {
@@ -26,6 +28,22 @@ struct ArmKinematics::Frames {
   Eigen::Vector3d t[kMaxFrames];
   Eigen::Vector3d origin[kMaxFrames];  ///< the joint frame's origin before its motion
 };
+
+namespace {
+
+/** Frame k of Frames for the kinematics kernels (collision/Kernels.h). */
+struct FrameRef {
+  Eigen::Matrix3d& R;
+  Eigen::Vector3d& t;
+
+  using Value = double;
+  double& rot(int i, int j) { return R(i, j); }
+  double rot(int i, int j) const { return R(i, j); }
+  double& pos(int i) { return t[i]; }
+  double pos(int i) const { return t[i]; }
+};
+
+}  // namespace
 
 ArmKinematics::ArmKinematics(const RobotModel& model, std::size_t arm) {
   const RobotModel::ArmChain& c = model.chain(arm);
@@ -60,7 +78,7 @@ ArmKinematics::ArmKinematics(const RobotModel& model, std::size_t arm) {
     s.value = l.fixedValue;
     s.prismatic = l.type == RobotModel::JointType::Prismatic;
     const Eigen::Matrix3d turn = s.prismatic ? Eigen::Matrix3d::Identity() : zTo(l.axis);
-    s.R0 = toJoint.linear() * turn;
+    s.R0 = Eigen::Matrix3d(toJoint.linear() * turn);
     s.t0 = toJoint.translation();
     s.axis = l.axis;
     steps_.push_back(s);
@@ -90,18 +108,16 @@ void ArmKinematics::forward(const double* q, Frames& f) const {
     const Step& s = steps_[k];
     const auto p = static_cast<std::size_t>(s.parent);
     const double v = s.coordinate >= 0 ? q[s.coordinate] : s.value;
-    Eigen::Matrix3d& R = f.R[k + 1];
-    R.noalias() = f.R[p] * s.R0;
-    f.origin[k + 1].noalias() = f.R[p] * s.t0;
-    f.origin[k + 1] += f.t[p];
+    // The same transform chain as the collision checker's (SphereRobot), with libm's
+    // sine and cosine and the joint origins kept for the Jacobian.
+    const FrameRef parent{f.R[p], f.t[p]};
+    FrameRef frame{f.R[k + 1], f.t[k + 1]};
+    collision::composeFrame(parent, s.R0.data(), s.t0.data(), frame);
+    f.origin[k + 1] = f.t[k + 1];
     if (s.prismatic) {
-      f.t[k + 1] = f.origin[k + 1] + R * (v * s.axis);
+      collision::translateAlong(frame, v, s.axis.data());
     } else {  // rotation about the frame's z: mix the first two columns
-      f.t[k + 1] = f.origin[k + 1];
-      const double sn = std::sin(v), cs = std::cos(v);
-      const Eigen::Vector3d c0 = R.col(0), c1 = R.col(1);
-      R.col(0) = cs * c0 + sn * c1;
-      R.col(1) = cs * c1 - sn * c0;
+      collision::rotateAboutZ(frame, std::sin(v), std::cos(v));
     }
   }
 }

@@ -44,7 +44,8 @@ class ArmKinematics {
     std::int32_t coordinate{-1};  ///< index into q; -1: held at `value`
     double value{0.0};            ///< the held value
     bool prismatic{false};        ///< else revolute about the frame's z axis
-    Eigen::Matrix3d R0{Eigen::Matrix3d::Identity()};
+    /** Row-major, as the kinematics kernels (collision/Kernels.h) take it. */
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> R0{Eigen::Matrix3d::Identity()};
     Eigen::Vector3d t0{Eigen::Vector3d::Zero()};
     Eigen::Vector3d axis{Eigen::Vector3d::UnitZ()};  ///< prismatic: unit, in the joint frame
   };
