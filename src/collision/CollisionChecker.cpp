@@ -213,8 +213,8 @@ struct CollisionChecker::Impl {
                          std::size_t* which) const {
     const Eigen::Vector3d& b = s.bound[slot];
     const double br = spheres.slotRadius[slot];
-    if (collision::outsideBox(b.x(), b.y(), b.z(), c.px, c.py, c.pz, c.ex + br, c.ey + br,
-                              c.ez + br)) {
+    if (std::abs(b.x() - c.px) > c.ex + br || std::abs(b.y() - c.py) > c.ey + br ||
+        std::abs(b.z() - c.pz) > c.ez + br) {
       return false;
     }
     const PrimitiveSet& set = prims.set(c.type);
@@ -242,8 +242,8 @@ struct CollisionChecker::Impl {
     const double fr = spheres.frameRadius[g.frame];
     for (std::uint32_t i = g.candidateBegin; i < g.candidateEnd; ++i) {
       const Candidate& c = sceneGroups.candidates[i];
-      if (collision::outsideBox(f.x(), f.y(), f.z(), c.px, c.py, c.pz, c.ex + fr, c.ey + fr,
-                                c.ez + fr)) {
+      if (std::abs(f.x() - c.px) > c.ex + fr || std::abs(f.y() - c.py) > c.ey + fr ||
+          std::abs(f.z() - c.pz) > c.ez + fr) {
         continue;
       }
       for (std::uint32_t j = g.slotBegin; j < g.slotEnd; ++j) {
