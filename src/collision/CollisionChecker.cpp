@@ -308,9 +308,8 @@ struct CollisionChecker::Impl {
       const double xi = s.x[i], yi = s.y[i], zi = s.z[i], ri = spheres.r[i];
       for (std::size_t v = 0; v < nb; ++v) {
         const std::uint32_t j = s.nearB[v];
-        const double dx = xi - s.x[j], dy = yi - s.y[j], dz = zi - s.z[j];
         const double r = ri + spheres.r[j];
-        if (dx * dx + dy * dy + dz * dz <= r * r) return true;
+        if (collision::spheresTouch(xi, yi, zi, s.x[j], s.y[j], s.z[j], r)) return true;
       }
     }
     return false;
@@ -323,10 +322,9 @@ struct CollisionChecker::Impl {
     const double cx = c.x(), cy = c.y(), cz = c.z(), rb = spheres.slotRadius[other];
     std::size_t n = 0;
     for (std::uint32_t i = spheres.slotBegin[slot]; i < spheres.slotEnd[slot]; ++i) {
-      const double dx = s.x[i] - cx, dy = s.y[i] - cy, dz = s.z[i] - cz;
       const double r = spheres.r[i] + rb;
       out[n] = i;
-      n += dx * dx + dy * dy + dz * dz <= r * r ? 1 : 0;
+      n += collision::spheresTouch(s.x[i], s.y[i], s.z[i], cx, cy, cz, r) ? 1 : 0;
     }
     return n;
   }
