@@ -43,6 +43,10 @@ else
   build_dir=${JITSTAR_BUILD_DIR:-build}
   config=()
 fi
+# JITSTAR_PYTHON=0 leaves the Python module (and its pytest tests) out of the build.
+if [[ "${JITSTAR_PYTHON:-}" == 0 ]]; then
+  config+=(-DJITSTAR_BUILD_PYTHON=OFF)
+fi
 if [[ "${JITSTAR_WERROR:-0}" == 1 ]]; then
   config+=(-DJITSTAR_WERROR=ON)
 else
