@@ -18,12 +18,16 @@ def readme_example():
 
 def test_readme_example_runs():
     code = readme_example()
-    # The trajectory line, when the README has one, needs jitstar.trajectory; everything
-    # else runs either way.
-    if not hasattr(jitstar, "trajectory"):
-        code = "\n".join(line for line in code.split("\n")
-                         if "jitstar.trajectory(" not in line)
+    assert "jitstar.trajectory(" in code, "the example times its path"
     namespace = {}
     exec(compile(code, "README.md", "exec"), namespace)
     assert namespace["r"]["solved"]
     assert namespace["ok"].shape == (1000,)
+    traj = namespace["traj"]
+    path = namespace["r"]["path"]
+    # At rest at both ends, from the path's start to its end.
+    assert traj["positions"].shape[1] == path.shape[1]
+    assert abs(traj["positions"][0] - path[0]).max() < 1e-9
+    assert abs(traj["positions"][-1] - path[-1]).max() < 1e-9
+    assert abs(traj["velocities"][0]).max() == 0 and abs(traj["velocities"][-1]).max() == 0
+    assert traj["time"][-1] > 0
