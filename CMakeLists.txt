@@ -153,6 +153,11 @@ if(JITSTAR_BUILD_TESTS)
   target_compile_definitions(jitstar_tests PRIVATE
     JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}"
     JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  if(TARGET jitstar_kdl_tests)
+    target_compile_definitions(jitstar_kdl_tests PRIVATE
+      JITSTAR_SHARED_DATA_DIR="${JITSTAR_SHARED_DATA_DIR}"
+      JITSTAR_REPO_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  endif()
 endif()
 if(JITSTAR_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -10,6 +10,7 @@
 
 #include "Commands.h"
 #include "Messages.h"
+#include "OptionNames.h"
 #include "jitstar/Files.h"
 #include "jitstar/Plan.h"
 #include "jitstar/Robot.h"
@@ -67,7 +68,7 @@ Command addSrdfCommand(CLI::App& parent) {
     try {
       options.seed = bench::parseSeed(o->seed, std::numeric_limits<std::uint64_t>::max());
     } catch (const bench::PlanError& e) {
-      throw UsageError(e.what());
+      throw UsageError(cliMessage(e));
     }
     if (!o->out.empty()) checkOutputFile(o->out, "--out");
     RobotModel robot;

@@ -17,13 +17,6 @@
 #include <string>
 #include <vector>
 
-#ifdef JITSTAR_HAVE_KDL
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/frames.hpp>
-#include <kdl/jntarray.hpp>
-#endif
-
 #include "collision/FloatLanes.h"
 #include "jitstar/CollisionChecker.h"
 #include "jitstar/MotionRequest.h"
@@ -391,62 +384,6 @@ TEST(ForwardKinematics, AgreesWithUrdfdomsModel) {
       EXPECT_LE((pose.matrix() - reference.at(link).matrix()).cwiseAbs().maxCoeff(), 1e-12) << link;
     }
   }
-}
-
-TEST(ForwardKinematics, AgreesWithKdl) {
-#ifndef JITSTAR_HAVE_KDL
-  GTEST_SKIP() << "built without Orocos KDL (scripts/deps.sh installs liborocos-kdl-dev)";
-#else
-  JITSTAR_REQUIRE_SHARED("robots/panda/panda_spherized.urdf");
-  std::ifstream in(RobotModel::dataDirectory() + "/robots/panda/panda_spherized.urdf");
-  std::stringstream text;
-  text << in.rdbuf();
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  ASSERT_TRUE(model);
-  // The chain panda_link0 -> panda_hand, as kdl_parser builds one from URDF joints: each
-  // segment's joint at its origin, its axis in the parent frame.
-  std::vector<std::string> links;
-  for (std::string link = "panda_hand"; link != "panda_link0";) {
-    links.insert(links.begin(), link);
-    link = model->getLink(link)->getParent()->name;
-  }
-  KDL::Chain chain;
-  for (const std::string& link : links) {
-    const urdf::Joint& j = *model->getLink(link)->parent_joint;
-    const urdf::Pose& o = j.parent_to_joint_origin_transform;
-    double qx, qy, qz, qw;
-    o.rotation.getQuaternion(qx, qy, qz, qw);
-    const KDL::Frame origin(KDL::Rotation::Quaternion(qx, qy, qz, qw),
-                            KDL::Vector(o.position.x, o.position.y, o.position.z));
-    const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x, j.axis.y, j.axis.z);
-    const KDL::Joint joint = j.type == urdf::Joint::REVOLUTE
-                                 ? KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis)
-                                 : KDL::Joint(j.name, KDL::Joint::None);
-    chain.addSegment(KDL::Segment(link, joint, origin));
-  }
-  ASSERT_EQ(chain.getNrOfJoints(), 7u);
-  KDL::ChainFkSolverPos_recursive solver(chain);
-  const PlanningRobot robot = PlanningRobot::load("panda");
-  const std::vector<double> states = randomStates(robot.model(), 200);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < 200; ++k) {
-    const Eigen::Map<const Eigen::VectorXd> q(states.data() + k * 7, 7);
-    KDL::JntArray values(7);
-    for (unsigned i = 0; i < 7; ++i) values(i) = q[i];
-    const auto poses = bench::forwardKinematics(robot.model(), q);
-    std::map<std::string, Eigen::Isometry3d> byName(poses.begin(), poses.end());
-    for (std::size_t s = 0; s < links.size(); ++s) {
-      KDL::Frame f;
-      ASSERT_GE(solver.JntToCart(values, f, static_cast<int>(s) + 1), 0);
-      const Eigen::Matrix4d& ours = byName.at(links[s]).matrix();
-      for (int r = 0; r < 3; ++r) {
-        worst = std::max(worst, std::abs(ours(r, 3) - f.p(r)));
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(ours(r, c) - f.M(r, c)));
-      }
-    }
-  }
-  EXPECT_LE(worst, 1e-12);
-#endif
 }
 
 TEST(ForwardKinematics, SpheresAreTheLinksSpheresInTheWorld) {

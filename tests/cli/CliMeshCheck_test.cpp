@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/Report.h"
+#include "bench/report/Report.h"
 #include "jitstar/Bench.h"
 #include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"

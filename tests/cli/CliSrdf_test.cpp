@@ -1,6 +1,7 @@
 // `jitstar srdf`: the self-collision pairs of a URDF written as an SRDF, run as a subprocess.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "jitstar/Robot.h"
@@ -59,9 +60,21 @@ TEST(CliSrdf, BadInputExitsTwo) {
   expect2(runCli("srdf " + urdf + " --out " + shellQuote(dir.file("no/such/folder/x.srdf"))),
           "--out");
   expect2(runCli("srdf"), "robot");
-  // The mesh Panda has no spheres.
-  expect2(runCli("srdf " + shellQuote(sharedData("robots/panda/panda.urdf"))),
-          "--allow-unspherized");
+  // A mesh that cannot be found names the link and the file.
+  const std::string moved = dir.file("panda.urdf");
+  std::filesystem::copy_file(sharedData("robots/panda/panda.urdf"), moved);
+  expect2(runCli("srdf " + shellQuote(moved)), "link0.obj");
+}
+
+TEST(CliSrdf, AMeshUrdfIsSpherizedFirst) {
+  // The mesh Panda's links are spherised (Spherize.h), then its pairs are found on them.
+  JITSTAR_REQUIRE_SHARED("robots/panda/panda.urdf");
+  TempDir dir;
+  const auto r = runCli("srdf " + shellQuote(sharedData("robots/panda/panda.urdf")) +
+                        " --samples 2000 --out " + shellQuote(dir.file("p.srdf")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("spherized 11 links"), std::string::npos) << r.err;
+  EXPECT_NE(readFile(dir.file("p.srdf")).find("reason=\"Adjacent\""), std::string::npos);
 }
 
 }  // namespace

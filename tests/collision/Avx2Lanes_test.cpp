@@ -7,6 +7,7 @@
 // per robot, on whichever path is active.)
 #include <gtest/gtest.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>
