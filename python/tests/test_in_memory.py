@@ -211,7 +211,7 @@ def test_checks_run_while_another_thread_plans(panda):
     (lambda r, s: s.valid(r, np.full((3, 7), np.nan)), "Q[0, 0] is not finite"),
     (lambda r, s: s.valid(r, [0] * 6), "Q has 6 values"),
     (lambda r, s: s.motion_valid(r, START, [0] * 5), "qb has 5 values"),
-    (lambda r, s: s.motion_valid(r, START, START, motion_check="sometimes"), "--motion-check"),
+    (lambda r, s: s.motion_valid(r, START, START, motion_check="sometimes"), "'motion_check'"),
     (lambda r, s: r.fk([0] * 3), "q has 3 values"),
     (lambda r, s: s.move("table", position=[0, 0, 0]), "no object 'table'"),
     (lambda r, s: s.remove("table"), "no object 'table'"),
@@ -250,5 +250,5 @@ def test_urdf_string_loads_the_same_robot(panda):
 
 
 def test_file_based_plan_still_takes_a_preset_name_without_start():
-    with pytest.raises(ValueError, match="--robot needs --scene"):
+    with pytest.raises(ValueError, match="'robot' needs 'scene'"):
         jitstar.plan(robot="panda")

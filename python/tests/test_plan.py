@@ -125,7 +125,7 @@ def test_robot_plan_motion_check(tasks, panda):
     result = jitstar.plan(motion_check="resolution", **args)
     assert result["problem"]["motion_check"] == "resolution"
     assert result["exact"] is True
-    with pytest.raises(ValueError, match="motion-check must be 'certified' or 'resolution'"):
+    with pytest.raises(ValueError, match="'motion_check' must be 'certified' or 'resolution'"):
         jitstar.plan(motion_check="fine", **args)
     with pytest.raises(ValueError, match="'motion_check' needs 'robot'"):
         jitstar.plan(type="rr", dim=2, motion_check="certified")
@@ -142,7 +142,7 @@ def test_robot_plan_mesh_check(tasks, panda):
     assert check["states"] > len(result["path"])
     assert check["valid"] == (check["colliding_states"] == 0
                               and check["self_colliding_states"] == 0)
-    with pytest.raises(ValueError, match="--mesh-step goes with --mesh-check"):
+    with pytest.raises(ValueError, match="'mesh_step' goes with 'mesh_check'"):
         jitstar.plan(mesh_step=0.01, **args)
     with pytest.raises(ValueError, match="'mesh_check' needs 'robot'"):
         jitstar.plan(type="rr", dim=2, mesh_check=True)
