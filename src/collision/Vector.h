@@ -27,12 +27,14 @@
 #include <immintrin.h>
 #endif
 
-// GCC notes that 32-byte vectors passed by value change the calling convention between
+// GCC and clang note that 32-byte vectors passed by value change the calling convention between
 // builds with and without AVX. Lane values never cross the library's boundary (lane
 // functions are inline or internal, and the library is compiled with one set of flags),
 // so the note is silenced for the files that include this header (GCC reports it where
 // such a function is emitted, which is after any pop at the header's end).
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__clang__)
+#pragma clang diagnostic ignored "-Wpsabi"
+#elif defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
