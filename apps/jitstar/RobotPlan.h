@@ -19,15 +19,15 @@ struct RobotPlanOptions {
   std::string scene;
   std::string request;
   double resolution{0.03};
-  std::string motionCheck{"certified"};  ///< --motion-check
-  std::string view;                      ///< --view FILE.html (registered by the plan command)
-  bool motionPerformance{true};          ///< off: --no-motion-performance
-  bool allowUnspherized{false};          ///< --allow-unspherized (UrdfLoadOptions)
-  std::vector<std::string> packagePath;  ///< --package-path (UrdfLoadOptions)
-  bool goalAsPose{false};                ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
-  bool meshCheck{false};                 ///< --mesh-check (bench::PlanOptions::meshCheck)
-  double meshStep{0.002};                ///< --mesh-step
-  std::string meshUrdf;                  ///< --mesh-urdf
+  std::string motionCheck{"certified"};   ///< --motion-check
+  std::string view;                       ///< --view FILE.html (registered by the plan command)
+  bool motionPerformance{true};           ///< off: --no-motion-performance
+  bool allowUnspherized{false};           ///< --allow-unspherized (UrdfLoadOptions)
+  std::vector<std::string> packagePath;   ///< --package-path (UrdfLoadOptions)
+  bool goalAsPose{false};                 ///< --goal-as-pose (bench::RobotPlanOptions::goalAsPose)
+  bool meshCheck{false};                  ///< --mesh-check (bench::PlanOptions::meshCheck)
+  double meshStep{0.002};                 ///< --mesh-step
+  std::string meshUrdf;                   ///< --mesh-urdf
   std::string trajectory;                 ///< --trajectory FILE.yaml (moveit_msgs/RobotTrajectory)
   std::string jointLimits;                ///< --joint-limits joint_limits.yaml
   std::optional<double> velocityScaling;  ///< --velocity-scaling

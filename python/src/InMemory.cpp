@@ -414,12 +414,13 @@ allow_unspherized=. Caches the collision checker of each scene it is used with.)
                                }
                                return tips;
                              })
-      .def_property_readonly("velocity_limits",
-                             [](const PlanningRobot& r) {
-                               const Eigen::VectorXd v = r.model().velocityLimits();
-                               return py::array_t<double>(v.size(), v.data());
-                             },
-                             "Each joint's velocity limit from the URDF (joint_names order).")
+      .def_property_readonly(
+          "velocity_limits",
+          [](const PlanningRobot& r) {
+            const Eigen::VectorXd v = r.model().velocityLimits();
+            return py::array_t<double>(v.size(), v.data());
+          },
+          "Each joint's velocity limit from the URDF (joint_names order).")
       .def(
           "has_joint",
           [](const PlanningRobot& r, const std::string& name) { return r.model().hasJoint(name); },

@@ -10,9 +10,9 @@
 #include <set>
 
 #include "jitstar/Robot.h"
-#include "robot/GeneratedSrdf.h"
 #include "jitstar/RobotGeometry.h"
 #include "jitstar/Spherize.h"
+#include "robot/GeneratedSrdf.h"
 #include "robot/InputFile.h"
 #include "robot/RobotBuilder.h"
 #include "robot/SphereCache.h"

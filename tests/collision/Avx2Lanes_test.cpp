@@ -6,8 +6,8 @@
 // anyInCollision and the rake with the scalar checker and FCL on 10,000 states and motions
 // per robot, on whichever path is active.)
 #include <gtest/gtest.h>
-#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <cmath>

@@ -15,8 +15,8 @@
 #include "jitstar/MeshCheck.h"
 #include "jitstar/MotionRequest.h"
 #include "jitstar/Planners.h"
-#include "jitstar/RobotGeometry.h"
 #include "jitstar/Planning.h"
+#include "jitstar/RobotGeometry.h"
 
 namespace jitstar::bench {
 
@@ -250,8 +250,8 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
     const double step = o.meshCheckStep.value_or(MeshCheckOptions{}.step);
     if (!(std::isfinite(step) && step > 0.0 && step <= kMaxResolution)) {
       throw PlanError("mesh_step", "must be a positive number of radians, at most " +
-                                       formatNumber(kMaxResolution) + " (got " + formatNumber(step) +
-                                       ")");
+                                       formatNumber(kMaxResolution) + " (got " +
+                                       formatNumber(step) + ")");
     }
     d.meshUrdf = o.meshUrdf.empty() ? meshGeometryUrdf(o.robot) : o.meshUrdf;
     try {
@@ -262,7 +262,8 @@ RobotPlanDetails prepareRobot(const PlanOptions& o, const std::string& planner,
     }
   } else if (!o.meshUrdf.empty() || o.meshCheckStep) {
     const std::string field = o.meshCheckStep ? "mesh_step" : "mesh_urdf";
-    throw PlanError(field, {PlanError::option(field), " goes with ", PlanError::option("mesh_check")});
+    throw PlanError(field,
+                    {PlanError::option(field), " goes with ", PlanError::option("mesh_check")});
   }
   try {
     d.instance = makeRobotInstance(d.robot, d.scene, motion, options);
